@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.20)
+project(nvd LANGUAGES CXX VERSION 0.1.0)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(NVD_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(NVD_WITH_TORCH "Build the libtorch comparison into nvd-bench when libtorch is installed" ON)
+option(NVD_WITH_CGAL "Build the CGAL Efficient RANSAC baseline (GPL-3, bench only)" ON)
+
+find_package(Vulkan REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenCASCADE REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_program(SPIRV_VAL spirv-val REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Shared warnings/includes for every nvd library.
+add_library(nvd_options INTERFACE)
+target_include_directories(nvd_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nvd_options INTERFACE Eigen3::Eigen Threads::Threads)
+
+# Stage libraries, in data-flow order. Each folder owns its CMakeLists.txt.
+foreach(dir core shaders engine io net cad synth eval fit)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+add_subdirectory(cli)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+if(NVD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

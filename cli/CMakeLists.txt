@@ -1,0 +1,10 @@
+# One executable; every cli/cmd_*.cpp registers one sub-command.
+file(GLOB NVD_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(nvd ${NVD_CLI_SOURCES})
+set_target_properties(nvd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_link_libraries(nvd PRIVATE nvd_options CLI11::CLI11)
+foreach(lib nvd_core nvd_engine nvd_io nvd_net nvd_cad nvd_synth nvd_eval nvd_fit)
+  if(TARGET ${lib})
+    target_link_libraries(nvd PRIVATE ${lib})
+  endif()
+endforeach()

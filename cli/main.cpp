@@ -1,0 +1,33 @@
+#include <cstdio>
+#include <new>
+
+#include "cli/command.h"
+#include "core/error.h"
+
+namespace nvd::cli {
+std::vector<CommandSetup>& commandRegistry() {
+  static std::vector<CommandSetup> registry;
+  return registry;
+}
+}  // namespace nvd::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"nvd: point cloud / mesh / distance field to B-Rep CAD (Split-and-Fit)"};
+  app.require_subcommand(1);
+  for (auto& setup : nvd::cli::commandRegistry()) setup(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const nvd::Error& e) {
+    std::fprintf(stderr, "nvd: error: %s\n", e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "nvd: error: out of memory\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "nvd: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,4 @@
+add_library(nvd_core STATIC
+  frame.cpp
+)
+target_link_libraries(nvd_core PUBLIC nvd_options)

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian 12 packages nvd needs, skipping what is already installed.
+# Usage: scripts/setup.sh [base|bench]   (bench adds libtorch for the benchmark executable)
+set -euo pipefail
+profile="${1:-base}"
+
+base_packages=(
+  build-essential cmake ccache pkg-config
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools spirv-tools
+  libeigen3-dev libglm-dev libgtest-dev nlohmann-json3-dev libcli11-dev libtbb-dev
+  libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
+  libocct-data-exchange-dev occt-misc
+  libcgal-dev
+)
+bench_packages=(libtorch-dev)
+
+wanted=("${base_packages[@]}")
+if [ "$profile" = "bench" ]; then wanted+=("${bench_packages[@]}"); fi
+
+missing=()
+for p in "${wanted[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "setup: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
