@@ -28,7 +28,7 @@ find_package(Threads REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(SPIRV_VAL spirv-val REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
 # Shared warnings/includes for every nvd library.
 add_library(nvd_options INTERFACE)
@@ -36,13 +36,18 @@ target_include_directories(nvd_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nvd_options INTERFACE Eigen3::Eigen Threads::Threads)
 
 # Stage libraries, in data-flow order. Each folder owns its CMakeLists.txt.
-foreach(dir core shaders engine io net cad synth eval fit)
+# NVD_MODULES lets a developer configure a subset while other folders are mid-change.
+set(NVD_MODULES "core;shaders;engine;io;net;cad;synth;eval;fit" CACHE STRING "stage folders to build")
+option(NVD_BUILD_CLI "Build the nvd CLI" ON)
+foreach(dir ${NVD_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
 
-add_subdirectory(cli)
+if(NVD_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

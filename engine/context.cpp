@@ -1,0 +1,339 @@
+#include "engine/context.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "core/error.h"
+#include "engine/pipeline.h"
+#include "engine/vk_check.h"
+
+namespace nvd::gpu {
+namespace {
+
+std::atomic<uint64_t> g_validation_errors{0};
+
+VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                   VkDebugUtilsMessageTypeFlagsEXT,
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void*) {
+  if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
+    ++g_validation_errors;
+    std::fprintf(stderr, "vulkan validation error: %s\n", data->pMessage);
+  } else if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+    std::fprintf(stderr, "vulkan validation warning: %s\n", data->pMessage);
+  }
+  return VK_FALSE;
+}
+
+bool envFlag(const char* name) {
+  const char* v = std::getenv(name);
+  return v && *v && std::strcmp(v, "0") != 0;
+}
+
+bool layerAvailable(const char* name) {
+  uint32_t n = 0;
+  vkEnumerateInstanceLayerProperties(&n, nullptr);
+  std::vector<VkLayerProperties> layers(n);
+  vkEnumerateInstanceLayerProperties(&n, layers.data());
+  for (auto& l : layers)
+    if (std::strcmp(l.layerName, name) == 0) return true;
+  return false;
+}
+
+const char* typeName(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "cpu";
+    default: return "other";
+  }
+}
+
+int typePreference(VkPhysicalDeviceType t) {
+  switch (t) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 3;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 1;
+    default: return 0;
+  }
+}
+
+int computeQueueFamily(VkPhysicalDevice pd) {
+  uint32_t n = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, nullptr);
+  std::vector<VkQueueFamilyProperties> families(n);
+  vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, families.data());
+  for (uint32_t i = 0; i < n; ++i)
+    if (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) return int(i);
+  return -1;
+}
+
+DeviceInfo describe(VkPhysicalDevice pd, int index, uint32_t queue_family) {
+  VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+  VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  driver.pNext = &subgroup;
+  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+  props.pNext = &driver;
+  vkGetPhysicalDeviceProperties2(pd, &props);
+  const auto& p = props.properties;
+  const auto& lim = p.limits;
+
+  DeviceInfo info;
+  info.index = index;
+  info.name = p.deviceName;
+  info.type = typeName(p.deviceType);
+  info.driver = std::string(driver.driverName) + ": " + driver.driverInfo;
+  info.api_version = p.apiVersion;
+  info.subgroup_size = subgroup.subgroupSize;
+  info.max_storage_buffer_range = lim.maxStorageBufferRange;
+  info.min_storage_buffer_offset_alignment = lim.minStorageBufferOffsetAlignment;
+  info.max_uniform_buffer_range = lim.maxUniformBufferRange;
+  info.min_uniform_buffer_offset_alignment = lim.minUniformBufferOffsetAlignment;
+  info.non_coherent_atom_size = lim.nonCoherentAtomSize;
+  {
+    VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+    VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    p2.pNext = &m3;
+    vkGetPhysicalDeviceProperties2(pd, &p2);
+    info.max_buffer_size = m3.maxMemoryAllocationSize;
+  }
+  for (int i = 0; i < 3; ++i) info.max_workgroup_count[i] = lim.maxComputeWorkGroupCount[i];
+  info.max_workgroup_invocations = lim.maxComputeWorkGroupInvocations;
+  info.max_push_constants = lim.maxPushConstantsSize;
+  info.timestamp_period_ns = lim.timestampPeriod;
+
+  uint32_t n = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, nullptr);
+  std::vector<VkQueueFamilyProperties> families(n);
+  vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, families.data());
+  info.has_timestamps = queue_family < n && families[queue_family].timestampValidBits > 0 &&
+                        lim.timestampComputeAndGraphics;
+
+  // Mapped device memory is the fast path only where it is the device's own memory:
+  // CPU drivers and integrated GPUs. Discrete GPUs go through staging copies.
+  VkPhysicalDeviceMemoryProperties mem;
+  vkGetPhysicalDeviceMemoryProperties(pd, &mem);
+  const VkMemoryPropertyFlags both = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+  bool mapped_device_local = false;
+  for (uint32_t i = 0; i < mem.memoryTypeCount; ++i)
+    if ((mem.memoryTypes[i].propertyFlags & both) == both) mapped_device_local = true;
+  info.host_visible_device_local =
+      mapped_device_local && p.deviceType != VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU;
+  return info;
+}
+
+VkInstance createInstance(bool validation, VkDebugUtilsMessengerEXT* messenger) {
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "nvd";
+  app.pEngineName = "nvd";
+  app.apiVersion = VK_API_VERSION_1_2;
+
+  std::vector<const char*> layers;
+  std::vector<const char*> extensions;
+  const char* kValidation = "VK_LAYER_KHRONOS_validation";
+  if (validation) {
+    if (!layerAvailable(kValidation))
+      throw Error("Vulkan validation was requested but VK_LAYER_KHRONOS_validation is not installed "
+                  "(apt-get install vulkan-validationlayers)");
+    layers.push_back(kValidation);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+
+  VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  messenger_info.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  messenger_info.pfnUserCallback = onValidationMessage;
+
+  VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+  VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+  features.enabledValidationFeatureCount = 1;
+  features.pEnabledValidationFeatures = enables;
+  features.pNext = &messenger_info;
+
+  VkInstanceCreateInfo ci{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  ci.pApplicationInfo = &app;
+  ci.enabledLayerCount = uint32_t(layers.size());
+  ci.ppEnabledLayerNames = layers.data();
+  ci.enabledExtensionCount = uint32_t(extensions.size());
+  ci.ppEnabledExtensionNames = extensions.data();
+  if (validation) ci.pNext = &features;
+
+  VkInstance instance = VK_NULL_HANDLE;
+  VkResult r = vkCreateInstance(&ci, nullptr, &instance);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
+    throw Error("no Vulkan device: the Vulkan loader found no driver (for the CPU driver: apt-get install "
+                "mesa-vulkan-drivers)");
+  if (r != VK_SUCCESS) throwVulkanError("vkCreateInstance", r);
+
+  if (validation) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+    if (!create) {
+      vkDestroyInstance(instance, nullptr);
+      throw Error("Vulkan validation: vkCreateDebugUtilsMessengerEXT is unavailable");
+    }
+    NVD_VK(create(instance, &messenger_info, nullptr, messenger));
+  }
+  return instance;
+}
+
+std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
+  uint32_t n = 0;
+  NVD_VK(vkEnumeratePhysicalDevices(instance, &n, nullptr));
+  std::vector<VkPhysicalDevice> devices(n);
+  NVD_VK(vkEnumeratePhysicalDevices(instance, &n, devices.data()));
+  return devices;
+}
+
+int chooseDevice(const std::vector<VkPhysicalDevice>& devices, int requested) {
+  if (devices.empty()) throw Error("no Vulkan device: the driver reports no physical devices");
+  if (requested < 0) {
+    if (const char* env = std::getenv("NVD_DEVICE"); env && *env) {
+      char* end = nullptr;
+      long v = std::strtol(env, &end, 10);
+      if (*end != '\0' || v < 0) throw Error(std::string("NVD_DEVICE='") + env + "' is not a device index");
+      requested = int(v);
+    }
+  }
+  if (requested >= 0) {
+    if (requested >= int(devices.size()))
+      throw Error("Vulkan device " + std::to_string(requested) + " does not exist (" +
+                  std::to_string(devices.size()) + " found; see `nvd devices`)");
+    if (computeQueueFamily(devices[requested]) < 0)
+      throw Error("Vulkan device " + std::to_string(requested) + " has no compute queue");
+    return requested;
+  }
+  int best = -1, best_score = -1;
+  for (size_t i = 0; i < devices.size(); ++i) {
+    if (computeQueueFamily(devices[i]) < 0) continue;
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(devices[i], &p);
+    int score = typePreference(p.deviceType);
+    if (score > best_score) best = int(i), best_score = score;
+  }
+  if (best < 0) throw Error("no Vulkan device with a compute queue");
+  return best;
+}
+
+}  // namespace
+
+uint64_t validationErrorCount() { return g_validation_errors.load(); }
+void resetValidationErrorCount() { g_validation_errors = 0; }
+
+std::vector<DeviceInfo> listDevices() {
+  VkDebugUtilsMessengerEXT unused = VK_NULL_HANDLE;
+  VkInstance instance = createInstance(false, &unused);
+  std::vector<DeviceInfo> out;
+  try {
+    auto devices = physicalDevices(instance);
+    for (size_t i = 0; i < devices.size(); ++i) {
+      int qf = computeQueueFamily(devices[i]);
+      out.push_back(describe(devices[i], int(i), qf < 0 ? 0 : uint32_t(qf)));
+    }
+  } catch (...) {
+    vkDestroyInstance(instance, nullptr);
+    throw;
+  }
+  vkDestroyInstance(instance, nullptr);
+  return out;
+}
+
+std::unique_ptr<Context> Context::create(const ContextOptions& options) {
+  std::unique_ptr<Context> ctx(new Context());
+  ctx->owns_device_ = true;
+  const bool validation = options.validation || envFlag("NVD_VALIDATION");
+  ctx->instance_ = createInstance(validation, &ctx->messenger_);
+  auto devices = physicalDevices(ctx->instance_);
+  int index = chooseDevice(devices, options.device_index);
+  ctx->physical_ = devices[index];
+  ctx->queue_family_ = uint32_t(computeQueueFamily(ctx->physical_));
+
+  float priority = 1.0f;
+  VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  qci.queueFamilyIndex = ctx->queue_family_;
+  qci.queueCount = 1;
+  qci.pQueuePriorities = &priority;
+  VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  dci.queueCreateInfoCount = 1;
+  dci.pQueueCreateInfos = &qci;
+  NVD_VK(vkCreateDevice(ctx->physical_, &dci, nullptr, &ctx->device_));
+  vkGetDeviceQueue(ctx->device_, ctx->queue_family_, 0, &ctx->queue_);
+  ctx->info_ = describe(ctx->physical_, index, ctx->queue_family_);
+  ctx->initCommon(options);
+  return ctx;
+}
+
+std::unique_ptr<Context> Context::borrow(const BorrowedDevice& h, const ContextOptions& options) {
+  if (!h.instance || !h.physical_device || !h.device || !h.queue)
+    throw Error("borrowed Vulkan device: instance, physical device, device and queue must all be set");
+  std::unique_ptr<Context> ctx(new Context());
+  ctx->owns_device_ = false;
+  ctx->instance_ = h.instance;
+  ctx->physical_ = h.physical_device;
+  ctx->device_ = h.device;
+  ctx->queue_ = h.queue;
+  ctx->queue_family_ = h.queue_family;
+  int index = -1;
+  auto devices = physicalDevices(h.instance);
+  for (size_t i = 0; i < devices.size(); ++i)
+    if (devices[i] == h.physical_device) index = int(i);
+  ctx->info_ = describe(ctx->physical_, index, ctx->queue_family_);
+  ctx->initCommon(options);
+  return ctx;
+}
+
+void Context::initCommon(const ContextOptions& options) {
+  profiling_ = options.profiling;
+  vkGetPhysicalDeviceMemoryProperties(physical_, &memory_properties_);
+  VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pci.queueFamilyIndex = queue_family_;
+  NVD_VK(vkCreateCommandPool(device_, &pci, nullptr, &command_pool_));
+  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  NVD_VK(vkCreateFence(device_, &fci, nullptr, &fence_));
+  VkPipelineCacheCreateInfo cci{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+  NVD_VK(vkCreatePipelineCache(device_, &cci, nullptr, &pipeline_cache_));
+}
+
+Context::~Context() {
+  if (device_) vkDeviceWaitIdle(device_);
+  pipelines_.clear();
+  if (pipeline_cache_) vkDestroyPipelineCache(device_, pipeline_cache_, nullptr);
+  if (fence_) vkDestroyFence(device_, fence_, nullptr);
+  if (command_pool_) vkDestroyCommandPool(device_, command_pool_, nullptr);
+  if (!owns_device_) return;  // borrowed handles belong to the application
+  if (device_) vkDestroyDevice(device_, nullptr);
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(instance_, messenger_, nullptr);
+  }
+  if (instance_) vkDestroyInstance(instance_, nullptr);
+}
+
+const Pipeline& Context::pipeline(const PipelineDesc& desc) {
+  std::lock_guard<std::mutex> lock(pipelines_mutex_);
+  auto key = desc.key();
+  auto it = pipelines_.find(key);
+  if (it != pipelines_.end()) return *it->second;
+  auto p = std::make_unique<Pipeline>(*this, desc, pipeline_cache_);
+  const Pipeline& ref = *p;
+  pipelines_.emplace(key, std::move(p));
+  return ref;
+}
+
+void Context::submitAndWait(VkCommandBuffer cmd) {
+  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cmd;
+  NVD_VK(vkResetFences(device_, 1, &fence_));
+  NVD_VK(vkQueueSubmit(queue_, 1, &si, fence_));
+  NVD_VK(vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX));
+}
+
+}  // namespace nvd::gpu

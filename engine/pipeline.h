@@ -1,0 +1,55 @@
+#pragma once
+// A compute pipeline built from an embedded SPIR-V module. Every static size of an op is a
+// specialization constant (constant_id i gets spec[i]), so the shader compiler sees the
+// shapes as constants and can unroll; dynamic values go in push constants.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace nvd::gpu {
+
+class Context;
+
+struct PipelineDesc {
+  std::string shader;                      // file name under shaders/ without .comp
+  std::vector<uint32_t> spec;              // constant_id i <- spec[i]
+  std::vector<VkDescriptorType> bindings;  // binding i's type (storage or uniform buffer)
+  uint32_t push_constant_bytes = 0;
+
+  std::string key() const;
+};
+
+inline uint32_t specFloat(float value) {
+  uint32_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+
+class Pipeline {
+ public:
+  Pipeline(Context& context, const PipelineDesc& desc, VkPipelineCache cache);
+  ~Pipeline();
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  VkPipeline handle() const { return pipeline_; }
+  VkPipelineLayout layout() const { return layout_; }
+  VkDescriptorSetLayout setLayout() const { return set_layout_; }
+  const PipelineDesc& desc() const { return desc_; }
+
+ private:
+  Context& ctx_;
+  PipelineDesc desc_;
+  VkShaderModule module_ = VK_NULL_HANDLE;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+};
+
+// The SPIR-V words of an embedded shader; throws nvd::Error for an unknown name.
+std::vector<uint32_t> shaderCode(const std::string& name);
+
+}  // namespace nvd::gpu

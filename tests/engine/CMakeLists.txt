@@ -1,0 +1,2 @@
+nvd_add_test(test_engine_core GPU SOURCES engine_core_test.cpp LIBS nvd_engine)
+nvd_add_test(test_engine_borrow SOURCES borrow_test.cpp LIBS nvd_engine)

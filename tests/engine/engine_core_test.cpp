@@ -1,0 +1,146 @@
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include "core/error.h"
+#include "engine/memory.h"
+#include "engine/pipeline.h"
+#include "engine/recorder.h"
+#include "tests/support/gpu_test.h"
+
+using namespace nvd;
+using namespace nvd::gpu;
+
+namespace {
+
+class EngineCore : public nvd::testing::GpuTest {
+ protected:
+  const Pipeline& axpy(float alpha) {
+    PipelineDesc d;
+    d.shader = "vector_axpy";
+    d.spec = {64, specFloat(alpha)};
+    d.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+    d.push_constant_bytes = 4;
+    return context().pipeline(d);
+  }
+};
+
+std::vector<float> randomVector(size_t n, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  std::vector<float> v(n);
+  for (auto& x : v) x = u(rng);
+  return v;
+}
+
+}  // namespace
+
+TEST_F(EngineCore, DeviceInfoIsFilled) {
+  const auto& info = context().info();
+  EXPECT_FALSE(info.name.empty());
+  EXPECT_GT(info.subgroup_size, 0u);
+  EXPECT_GE(info.max_storage_buffer_range, 1u << 20);
+  EXPECT_FALSE(listDevices().empty());
+}
+
+TEST_F(EngineCore, UploadDownloadRoundTrip) {
+  Arena arena(context(), MemoryClass::Activations);
+  auto data = randomVector(1001, 1);
+  const Buffer& b = arena.allocate(data.size() * 4);
+  upload(context(), b, data.data(), data.size() * 4);
+  std::vector<float> back(data.size());
+  download(context(), b, back.data(), back.size() * 4);
+  EXPECT_EQ(data, back);
+  EXPECT_THROW(upload(context(), b, data.data(), data.size() * 4, 8), nvd::Error);
+}
+
+TEST_F(EngineCore, StagingArenaIsHostVisible) {
+  Arena staging(context(), MemoryClass::Staging);
+  EXPECT_NE(staging.allocate(64).mapped, nullptr);
+}
+
+TEST_F(EngineCore, SpecializedAxpyMatchesCpu) {
+  const size_t n = 1000;  // not a multiple of the workgroup size
+  auto x = randomVector(n, 2), y = randomVector(n, 3);
+  Arena arena(context(), MemoryClass::Activations);
+  const Buffer& bx = arena.allocate(n * 4);
+  const Buffer& by = arena.allocate(n * 4);
+  upload(context(), bx, x.data(), n * 4);
+  upload(context(), by, y.data(), n * 4);
+  Recorder rec(context());
+  uint32_t count = n;
+  rec.dispatch(axpy(2.5f), {{bx, Access::Read}, {by, Access::ReadWrite}}, &count, 4, (n + 63) / 64);
+  rec.submitAndWait();
+  std::vector<float> out(n);
+  download(context(), by, out.data(), n * 4);
+  for (size_t i = 0; i < n; ++i) EXPECT_FLOAT_EQ(out[i], 2.5f * x[i] + y[i]) << i;
+}
+
+// Dependent dispatches on the same buffer: the recorder must insert the barriers itself,
+// or synchronization validation reports a hazard and the fixture fails the test.
+TEST_F(EngineCore, ChainedDispatchesGetBarriers) {
+  const size_t n = 4096;
+  auto x = randomVector(n, 4);
+  std::vector<float> y(n, 0.f);
+  Arena arena(context(), MemoryClass::Activations);
+  const Buffer& bx = arena.allocate(n * 4);
+  const Buffer& by = arena.allocate(n * 4);
+  upload(context(), bx, x.data(), n * 4);
+  upload(context(), by, y.data(), n * 4);
+  Recorder rec(context());
+  uint32_t count = n;
+  for (int k = 0; k < 5; ++k)
+    rec.dispatch(axpy(1.0f), {{bx, Access::Read}, {by, Access::ReadWrite}}, &count, 4, n / 64);
+  rec.fill(bx, 0);  // write after read: needs a barrier too
+  rec.dispatch(axpy(1.0f), {{bx, Access::Read}, {by, Access::ReadWrite}}, &count, 4, n / 64);
+  EXPECT_EQ(rec.barrierCount(), 6u);
+  rec.submitAndWait();
+  std::vector<float> out(n);
+  download(context(), by, out.data(), n * 4);
+  for (size_t i = 0; i < n; ++i) EXPECT_FLOAT_EQ(out[i], 5.0f * x[i]) << i;
+}
+
+// Two halves of one buffer bound as separate ranges, as ops do to respect
+// maxStorageBufferRange.
+TEST_F(EngineCore, SubRangeBindings) {
+  const size_t n = 2048, half = n / 2;
+  auto x = randomVector(n, 5);
+  std::vector<float> y(n, 1.f);
+  Arena arena(context(), MemoryClass::Activations);
+  const Buffer& bx = arena.allocate(n * 4);
+  const Buffer& by = arena.allocate(n * 4);
+  upload(context(), bx, x.data(), n * 4);
+  upload(context(), by, y.data(), n * 4);
+  Recorder rec(context());
+  uint32_t count = half;
+  for (size_t h = 0; h < 2; ++h)
+    rec.dispatch(axpy(-1.f), {{BufferRange(bx, h * half * 4, half * 4), Access::Read},
+                              {BufferRange(by, h * half * 4, half * 4), Access::ReadWrite}},
+                 &count, 4, half / 64);
+  EXPECT_EQ(rec.barrierCount(), 0u) << "disjoint ranges need no barrier";
+  rec.submitAndWait();
+  std::vector<float> out(n);
+  download(context(), by, out.data(), n * 4);
+  for (size_t i = 0; i < n; ++i) EXPECT_FLOAT_EQ(out[i], 1.f - x[i]) << i;
+}
+
+TEST_F(EngineCore, RejectsOversizedBinding) {
+  const auto limit = context().info().max_storage_buffer_range;
+  Arena arena(context(), MemoryClass::Activations, 16 << 20);
+  const Buffer& bx = arena.allocate(64);
+  const Buffer& by = arena.allocate(64);
+  Recorder rec(context());
+  uint32_t count = 16;
+  EXPECT_THROW(rec.dispatch(axpy(1.f), {{BufferRange(bx, 0, limit + 4), Access::Read}, {by, Access::ReadWrite}},
+                            &count, 4, 1),
+               nvd::Error);
+  EXPECT_THROW(rec.dispatch(axpy(1.f), {{bx, Access::Read}}, &count, 4, 1), nvd::Error);
+}
+
+TEST_F(EngineCore, UnknownShaderIsAnError) {
+  PipelineDesc d;
+  d.shader = "no_such_shader";
+  EXPECT_THROW(context().pipeline(d), nvd::Error);
+}
