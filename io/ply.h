@@ -18,9 +18,20 @@ struct PlyPoints {
   std::map<std::string, std::vector<int>> int_props;   // each empty or one per point
 };
 
+enum class PlyEncoding { Ascii, BinaryLittleEndian, BinaryBigEndian };
+
+// Vertices with x/y/z, nx/ny/nz when all three exist, and every other integer-typed scalar
+// vertex property in int_props. Faces and other elements are skipped.
 PlyPoints readPlyPoints(const std::string& path);
-void writePlyPoints(const std::string& path, const PlyPoints& points);
+// Vertices plus the `face` element's vertex_indices (or vertex_index) list, polygons
+// fan-triangulated. Throws if there is no face element or an index is out of range.
 TriangleMesh readPlyMesh(const std::string& path);
+
+// Binary little endian; x/y/z (and nx/ny/nz) as float, int_props as int.
+void writePlyPoints(const std::string& path, const PlyPoints& points);
+void writePlyPoints(const std::string& path, const PlyPoints& points, PlyEncoding encoding);
+// Vertices as float, faces as `list uchar int vertex_indices`.
 void writePlyMesh(const std::string& path, const TriangleMesh& mesh);
+void writePlyMesh(const std::string& path, const TriangleMesh& mesh, PlyEncoding encoding);
 
 }  // namespace nvd::io

@@ -1,0 +1,11 @@
+add_library(nvd_io STATIC
+  input_file.cpp
+  output_file.cpp
+  text_tokens.cpp
+  ply_header.cpp
+  ply_read.cpp
+  ply_write.cpp
+  npy.cpp
+  grid_npy.cpp
+)
+target_link_libraries(nvd_io PUBLIC nvd_core nvd_options)
