@@ -1,0 +1,42 @@
+#pragma once
+// Exact nearest-neighbour distances in 3D for the metrics. Points are stored as float (what
+// the PLY files hold, as in the reference's float32 nanoflann trees) and distances are
+// computed in double. Each node keeps the tight bounding box of its points, and a subtree is
+// skipped when that box is farther than the best distance found so far; with tight boxes a
+// query far from a sampled patch still visits only the few leaves near its foot point, which
+// is what keeps the all-pairs primitive costs of a 100k-point shape fast.
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace nvd::eval {
+
+class KdTree {
+ public:
+  KdTree() = default;
+  explicit KdTree(const std::vector<Vec3f>& points);
+
+  bool empty() const { return points_.empty(); }
+  size_t size() const { return points_.size(); }
+
+  // Euclidean distance from `query` to the nearest stored point; +inf for an empty tree.
+  double nearestDistance(const Vec3f& query) const;
+
+ private:
+  struct Node {
+    float box_min[3];
+    float box_max[3];
+    uint32_t begin = 0, end = 0;        // range in points_ (leaves only)
+    int32_t left = -1, right = -1;      // children; -1 on leaves
+  };
+  static constexpr uint32_t kLeafSize = 12;
+
+  int32_t build(uint32_t begin, uint32_t end);
+  void search(int32_t node, const double query[3], double& best_squared) const;
+
+  std::vector<Vec3f> points_;  // reordered so that every node owns a contiguous range
+  std::vector<Node> nodes_;
+};
+
+}  // namespace nvd::eval

@@ -1,0 +1,115 @@
+// Round trips through files on disk (needs io/ply), the authors' <id>/eval/ form, folder mode.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+#include "eval/evaluate_directories.h"
+#include "io/ply.h"
+#include "synthetic_shapes.h"
+
+namespace fs = std::filesystem;
+
+namespace nvd::eval {
+namespace {
+
+class EvalFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("nvd_eval_test_" + std::to_string(getpid()) + "_" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  std::string path(const std::string& relative) const { return (root_ / relative).string(); }
+  fs::path root_;
+};
+
+TEST_F(EvalFiles, RoundTripKeepsEverything) {
+  const EvaluationLayout gt = testing::separatedPatches();
+  writeEvaluationLayout(path("gt"), gt);
+  const EvaluationLayout back = readEvaluationLayout(path("gt"));
+  ASSERT_EQ(back.surfaces.size(), gt.surfaces.size());
+  ASSERT_EQ(back.curves.size(), gt.curves.size());
+  EXPECT_EQ(back.vertices, gt.vertices);
+  for (size_t s = 0; s < gt.surfaces.size(); ++s) EXPECT_EQ(back.surfaces[s], gt.surfaces[s]);
+  for (size_t c = 0; c < gt.curves.size(); ++c) EXPECT_EQ(back.curves[c], gt.curves[c]);
+  EXPECT_EQ(back.fe, gt.fe);
+  EXPECT_EQ(back.ev, gt.ev);
+
+  // The authors' layout: <id>/eval/..., scored against the files on disk.
+  EvaluationLayout pred = gt;
+  for (Vec3f& p : pred.surfaces[1]) p.z() += 0.015f;
+  writeEvaluationLayout(path("pred/eval"), pred);
+  const DirectoryEvaluation result = evaluateDirectories(path("pred"), path("gt"));
+  ASSERT_TRUE(result.single_shape);
+  const ShapeMetrics& m = result.shapes.at(0).metrics;
+  EXPECT_NEAR(*m.surfaces.chamfer, 0.0075, 1e-6);
+  EXPECT_NEAR(*m.surfaces.precision, 0.9, 1e-6);
+  EXPECT_NEAR(*m.curves.f1, 1.0, 1e-6);
+}
+
+TEST_F(EvalFiles, FolderModeScoresMissingPredictionAsEmpty) {
+  const EvaluationLayout gt = testing::separatedPatches();
+  writeEvaluationLayout(path("gt/a"), gt);
+  writeEvaluationLayout(path("gt/b"), gt);
+  writeEvaluationLayout(path("pred/a/eval"), gt);
+  fs::create_directories(path("pred/b/mesh"));  // extraction ran but wrote no eval layout
+  const DirectoryEvaluation result = evaluateDirectories(path("pred"), path("gt"));
+  ASSERT_FALSE(result.single_shape);
+  ASSERT_EQ(result.shapes.size(), 2u);
+  EXPECT_EQ(result.shapes[0].name, "a");
+  EXPECT_NEAR(*result.shapes[0].metrics.surfaces.f1, 1.0, 1e-6);
+  EXPECT_EQ(*result.shapes[1].metrics.surfaces.f1, 0.0);
+  EXPECT_EQ(*result.shapes[1].metrics.surfaces.chamfer, 1.0);
+  ASSERT_EQ(result.notes.size(), 1u);
+  const std::string json = folderJson(result.shapes);
+  EXPECT_NE(json.find("\"shape_count\": 2"), std::string::npos);
+  const std::string table = folderTable(result.shapes);
+  EXPECT_NE(table.find("mean"), std::string::npos);
+}
+
+TEST_F(EvalFiles, BadInputIsOneLineError) {
+  auto expectError = [](auto&& call, const std::string& fragment) {
+    try {
+      call();
+      ADD_FAILURE() << "no error, expected: " << fragment;
+    } catch (const Error& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find(fragment), std::string::npos) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+  };
+  expectError([&] { readEvaluationLayout(path("nowhere")); }, "no such directory");
+  fs::create_directories(path("empty"));
+  expectError([&] { readEvaluationLayout(path("empty")); }, "no evaluation layout");
+
+  const EvaluationLayout gt = testing::separatedPatches();
+  writeEvaluationLayout(path("partial"), gt);
+  fs::remove(path("partial/curves.ply"));
+  expectError([&] { readEvaluationLayout(path("partial")); }, "curves.ply: missing");
+
+  writeEvaluationLayout(path("badadj"), gt);
+  std::ofstream(path("badadj/adj_matrix.txt")) << "FE\n0 zero\nEV\n";
+  expectError([&] { readEvaluationLayout(path("badadj")); }, "adj_matrix.txt:2");
+
+  writeEvaluationLayout(path("noindex"), gt);
+  io::PlyPoints plain;
+  plain.points = gt.surfaces[0];
+  io::writePlyPoints(path("noindex/surfaces.ply"), plain);
+  expectError([&] { readEvaluationLayout(path("noindex")); }, "primitive_index");
+
+  writeEvaluationLayout(path("negative"), gt);
+  io::PlyPoints negative;
+  negative.points = gt.surfaces[0];
+  negative.int_props["primitive_index"].assign(negative.points.size(), 0);
+  negative.int_props["primitive_index"][5] = -2;
+  io::writePlyPoints(path("negative/surfaces.ply"), negative);
+  expectError([&] { readEvaluationLayout(path("negative")); }, "negative");
+}
+
+}  // namespace
+}  // namespace nvd::eval

@@ -1,0 +1,106 @@
+// Hungarian against brute force, and the kd-tree against a linear scan.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "core/error.h"
+#include "eval/chamfer.h"
+#include "eval/hungarian.h"
+#include "eval/kdtree.h"
+
+namespace nvd::eval {
+namespace {
+
+// Minimum over all injective maps from the smaller side into the larger one.
+double bruteForceMinimum(const std::vector<std::vector<double>>& c) {
+  const int rows = int(c.size()), cols = int(c[0].size());
+  const bool wide = rows <= cols;
+  const int small = std::min(rows, cols), large = std::max(rows, cols);
+  std::vector<int> pick(large);
+  std::iota(pick.begin(), pick.end(), 0);
+  double best = INFINITY;
+  // Every permutation of the large side; its first `small` entries are one injective map.
+  do {
+    double sum = 0;
+    for (int k = 0; k < small; ++k) sum += wide ? c[k][pick[k]] : c[pick[k]][k];
+    best = std::min(best, sum);
+  } while (std::next_permutation(pick.begin(), pick.end()));
+  return best;
+}
+
+TEST(EvalHungarian, MatchesBruteForceOnRandomMatrices) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> value(0.0, 1.0);
+  std::uniform_int_distribution<int> coarse(0, 3);  // many ties
+  for (int trial = 0; trial < 300; ++trial) {
+    const int rows = 1 + trial % 6, cols = 1 + (trial / 6) % 6;
+    std::vector<std::vector<double>> c(rows, std::vector<double>(cols));
+    for (auto& row : c)
+      for (double& x : row) x = (trial % 3 == 0) ? coarse(rng) : value(rng);
+    const std::vector<int> assignment = solveAssignment(c);
+    ASSERT_EQ(int(assignment.size()), rows);
+    std::vector<char> used(cols, 0);
+    int matched = 0;
+    double sum = 0;
+    for (int i = 0; i < rows; ++i) {
+      if (assignment[i] < 0) continue;
+      ASSERT_LT(assignment[i], cols);
+      ASSERT_FALSE(used[assignment[i]]) << "column used twice";
+      used[assignment[i]] = 1;
+      ++matched;
+      sum += c[i][assignment[i]];
+    }
+    EXPECT_EQ(matched, std::min(rows, cols));
+    EXPECT_NEAR(sum, bruteForceMinimum(c), 1e-9) << rows << "x" << cols << " trial " << trial;
+  }
+}
+
+TEST(EvalHungarian, KnownThreeByThree) {
+  const std::vector<std::vector<double>> c = {{4, 1, 3}, {2, 0, 5}, {3, 2, 2}};
+  EXPECT_EQ(solveAssignment(c), (std::vector<int>{1, 0, 2}));  // 1 + 2 + 2 = 5
+}
+
+TEST(EvalHungarian, RejectsBadInput) {
+  EXPECT_THROW(solveAssignment({{1, 2}, {3}}), Error);
+  EXPECT_THROW(solveAssignment({{1, NAN}}), Error);
+  EXPECT_TRUE(solveAssignment({}).empty());
+}
+
+TEST(EvalHungarian, TruncatedCostsAreTheReferenceIntegers) {
+  const auto t = truncatedReferenceCosts({{0.01239, 0.5}});
+  EXPECT_EQ(t[0][0], 123.0);
+  EXPECT_EQ(t[0][1], 5000.0);
+}
+
+TEST(EvalKdTree, NearestDistanceEqualsLinearScan) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> coord(-1.f, 1.f);
+  for (int n : {1, 5, 13, 200, 3000}) {
+    std::vector<Vec3f> points(n);
+    for (auto& p : points) p = Vec3f(coord(rng), coord(rng), 0.1f * coord(rng));  // flat-ish, like patches
+    const KdTree tree(points);
+    for (int q = 0; q < 200; ++q) {
+      const Vec3f query(2 * coord(rng), 2 * coord(rng), 2 * coord(rng));
+      double best = INFINITY;
+      for (const auto& p : points) best = std::min(best, (p.cast<double>() - query.cast<double>()).norm());
+      EXPECT_DOUBLE_EQ(tree.nearestDistance(query), best);
+    }
+  }
+  EXPECT_TRUE(std::isinf(KdTree(std::vector<Vec3f>{}).nearestDistance(Vec3f::Zero())));
+}
+
+TEST(EvalChamfer, SumOfOneWayMeans) {
+  // P = {0, 1} on a line, G = {0}: M(P→G) = 0.5, M(G→P) = 0, CD = 0.5; the pair cost is 0.25.
+  const std::vector<Vec3f> p = {Vec3f(0, 0, 0), Vec3f(1, 0, 0)}, g = {Vec3f(0, 0, 0)};
+  EXPECT_DOUBLE_EQ(*chamferDistance(p, g), 0.5);
+  EXPECT_DOUBLE_EQ(primitiveCostMatrix({p}, {g})[0][0], 0.25);
+  EXPECT_FALSE(chamferDistance(p, {}));
+  EXPECT_DOUBLE_EQ(*chamferDistance({}, g), 1.0);
+  EXPECT_DOUBLE_EQ(vertexCostMatrix({Vec3f(3, 4, 0)}, {Vec3f::Zero()})[0][0], 5.0);
+}
+
+}  // namespace
+}  // namespace nvd::eval
