@@ -1,4 +1,4 @@
-#include <tbb/info.h>
+#include <tbb/global_control.h>
 
 #include <cstring>
 #include <fstream>
@@ -24,7 +24,7 @@ std::string cpuModelName() {
 CpuReferenceBackend::CpuReferenceBackend(FoldedUNet net) : net_(std::move(net)) {}
 
 std::string CpuReferenceBackend::device() const {
-  return cpuModelName() + ", " + std::to_string(tbb::info::default_concurrency()) + " TBB threads";
+  return cpuModelName() + ", " + std::to_string(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)) + " TBB threads";
 }
 
 void CpuReferenceBackend::forward(const float* patches, int count, float* logits) {

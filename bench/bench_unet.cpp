@@ -1,0 +1,181 @@
+// nvd-bench unet: the full NVD-Net U-Net on N deterministic UDF-like 32^3 patches, with the
+// CPU reference and every registered runner (torch, later vulkan), same weights, same
+// threads, same process. Prints one JSON object; fields of runners that are not built are null.
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "bench/bench_registry.h"
+#include "bench/synthetic_patches.h"
+#include "bench/unet_runners.h"
+#include "core/error.h"
+#include "net/backend.h"
+#include "net/folded.h"
+#include "net/weights.h"
+
+namespace nvd::bench {
+
+namespace {
+
+struct UNetBenchOptions {
+  bool json = false;  // the output is always JSON; the flag is accepted for uniform scripts
+  int patches = 8;
+  int width = 16;
+  int batch = 4;
+  int threads = 0;  // 0 = TBB's default concurrency
+  uint64_t seed = 1;
+  std::string weights_path;
+};
+
+struct Timing {
+  double seconds = 0.0;
+  std::vector<float> logits;
+};
+
+Timing timeBackend(net::UNetBackend& backend, const std::vector<float>& inputs, int patches, int batch) {
+  const net::UNetArchitecture& arch = backend.architecture();
+  const size_t in_floats = size_t(arch.input_channels) * net::kPatchVoxels;
+  const size_t out_floats = size_t(arch.output_channels) * net::kPatchVoxels;
+  if (backend.maxBatch() > 0) batch = std::min(batch, backend.maxBatch());
+  Timing t;
+  t.logits.assign(size_t(patches) * out_floats, 0.f);
+  const auto start = std::chrono::steady_clock::now();
+  for (int first = 0; first < patches; first += batch) {
+    const int count = std::min(batch, patches - first);
+    backend.forward(inputs.data() + size_t(first) * in_floats, count, t.logits.data() + size_t(first) * out_floats);
+  }
+  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return t;
+}
+
+double maxAbsDifference(const std::vector<float>& a, const std::vector<float>& b) {
+  double m = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const double d = std::abs(double(a[i]) - double(b[i]));
+    if (!(d <= m)) m = d;  // NaN propagates as NaN
+  }
+  return m;
+}
+
+double loadAverage1m() {
+  std::ifstream f("/proc/loadavg");
+  double v = -1.0;
+  f >> v;
+  return v;
+}
+
+// 2 FLOP per multiply-add of every conv on one 32^3 patch.
+double gflopPerPatch(const net::FoldedUNet& net) {
+  double flop = 0.0;
+  auto add = [&](const net::ConvLayer& l, int edge) {
+    flop += 2.0 * l.in_channels * l.out_channels * l.kernel * l.kernel * l.kernel * double(edge) * edge * edge;
+  };
+  add(net.stem, net::kPatchSize);
+  for (int i = 0; i < net.architecture.depth; ++i) {
+    const int edge = net::kPatchSize >> i;
+    add(net.encoder[size_t(i)].first, edge);
+    add(net.encoder[size_t(i)].second, edge);
+    add(net.up[size_t(i)], edge);
+    add(net.decoder[size_t(i)].first, edge);
+    add(net.decoder[size_t(i)].second, edge);
+  }
+  add(net.head, net::kPatchSize);
+  return flop * 1e-9;
+}
+
+void runUNetBench(const UNetBenchOptions& o) {
+  if (o.patches < 1) throw Error("unet bench: --patches must be >= 1");
+  if (o.batch < 1) throw Error("unet bench: --batch must be >= 1");
+  std::unique_ptr<tbb::global_control> thread_limit;
+  if (o.threads > 0)
+    thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(o.threads));
+  const int threads = int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+
+  net::UNetArchitecture arch = net::paperArchitecture();
+  arch.base_width = o.width;
+  const net::UNetWeights weights =
+      o.weights_path.empty() ? net::randomUNetWeights(arch, o.seed) : net::readUNetWeights(o.weights_path, arch);
+  const net::FoldedUNet folded = net::foldBatchNorm(weights);
+  const std::vector<float> inputs = syntheticUdfPatches(o.patches);
+  const double load_before = loadAverage1m();
+
+  net::CpuReferenceBackend reference(folded);
+  const Timing ref = timeBackend(reference, inputs, o.patches, o.batch);
+  double max_abs_logit = 0.0;
+  for (float v : ref.logits) max_abs_logit = std::max(max_abs_logit, double(std::abs(v)));
+
+  nlohmann::ordered_json out;
+  out["bench"] = "unet";
+  out["device"] = reference.device();
+  out["threads"] = threads;
+  out["architecture"] = arch.describe();
+  out["parameters"] = net::trainableParameterCount(arch);
+  out["gflop_per_patch"] = gflopPerPatch(folded);
+  out["weights"] = o.weights_path.empty() ? "random seed " + std::to_string(o.seed) : o.weights_path;
+  out["patches"] = o.patches;
+  out["batch"] = o.batch;
+  out["cpu_ref_seconds"] = ref.seconds;
+  out["cpu_ref_patches_per_s"] = o.patches / ref.seconds;
+  out["cpu_ref_max_abs_logit"] = max_abs_logit;
+
+  // Every runner key gets the same fields; torch and vulkan always appear (null when absent).
+  std::map<std::string, double> patches_per_s;
+  std::vector<std::string> keys{"torch", "vulkan"};
+  for (const UNetRunner& r : unetRunnerRegistry())
+    if (std::find(keys.begin(), keys.end(), r.key) == keys.end()) keys.push_back(r.key);
+  for (const std::string& key : keys) {
+    out[key + "_device"] = nullptr;
+    out[key + "_seconds"] = nullptr;
+    out[key + "_patches_per_s"] = nullptr;
+    out["max_abs_err_" + key + "_vs_cpu_ref"] = nullptr;
+    auto it = std::find_if(unetRunnerRegistry().begin(), unetRunnerRegistry().end(),
+                           [&](const UNetRunner& r) { return r.key == key; });
+    if (it == unetRunnerRegistry().end()) {
+      out[key + "_unavailable"] = "not built into this nvd-bench";
+      continue;
+    }
+    std::string why;
+    std::unique_ptr<net::UNetBackend> backend = it->create(UNetRunnerContext{weights, folded, threads}, why);
+    if (!backend) {
+      out[key + "_unavailable"] = why.empty() ? "runner declined" : why;
+      continue;
+    }
+    timeBackend(*backend, inputs, 1, 1);  // warm-up: lazy initialisation and allocation are not timed
+    const Timing t = timeBackend(*backend, inputs, o.patches, o.batch);
+    out[key + "_device"] = backend->device();
+    out[key + "_seconds"] = t.seconds;
+    out[key + "_patches_per_s"] = patches_per_s[key] = o.patches / t.seconds;
+    out["max_abs_err_" + key + "_vs_cpu_ref"] = maxAbsDifference(t.logits, ref.logits);
+  }
+  out["max_abs_err_vs_cpu_ref"] = out["max_abs_err_torch_vs_cpu_ref"];
+  out["ratio_vs_torch"] = nullptr;
+  if (patches_per_s.count("vulkan") && patches_per_s.count("torch"))
+    out["ratio_vs_torch"] = patches_per_s["vulkan"] / patches_per_s["torch"];
+  out["load_average_1m_before"] = load_before;
+  out["load_average_1m_after"] = loadAverage1m();
+  std::cout << out.dump(2) << std::endl;
+}
+
+const Registrar unet_bench([](CLI::App& app) {
+  auto options = std::make_shared<UNetBenchOptions>();
+  CLI::App* cmd = app.add_subcommand("unet", "U-Net patches/s: CPU reference vs libtorch (vs Vulkan when plugged in)");
+  cmd->add_flag("--json", options->json, "print JSON (always on)");
+  cmd->add_option("--patches", options->patches, "number of 32^3 patches")->capture_default_str();
+  cmd->add_option("--width", options->width, "base channel width (16 = the paper's)")->capture_default_str();
+  cmd->add_option("--batch", options->batch, "patches per backend call")->capture_default_str();
+  cmd->add_option("--threads", options->threads, "CPU threads for every runner (0 = all)")->capture_default_str();
+  cmd->add_option("--seed", options->seed, "seed of the random weights")->capture_default_str();
+  cmd->add_option("--weights", options->weights_path, "weight file (weights/FORMAT.md) instead of random weights");
+  cmd->callback([options] { runUNetBench(*options); });
+});
+
+}  // namespace
+
+}  // namespace nvd::bench
