@@ -1,0 +1,83 @@
+#include "cad/read_shape.h"
+
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <IGESControl_Reader.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <STEPControl_Reader.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp_Explorer.hxx>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+
+namespace nvd::cad {
+namespace {
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+// The translators print progress and warnings on stdout; the CLI's output must stay ours.
+void silenceOpenCascadeMessages() {
+  static bool done = false;
+  if (done) return;
+  done = true;
+  const Handle(Message_Messenger)& messenger = Message::DefaultMessenger();
+  messenger->ChangePrinters().Clear();
+}
+
+template <class Reader>
+TopoDS_Shape readWithTranslator(const std::string& path, const char* format) {
+  Reader reader;
+  if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+    throw Error(path + ": not a readable " + format + " file");
+  reader.TransferRoots();
+  if (reader.NbShapes() == 0) throw Error(path + ": " + format + " file holds no shape");
+  return reader.OneShape();
+}
+
+bool hasGeometry(const TopoDS_Shape& shape) {
+  if (shape.IsNull()) return false;
+  TopExp_Explorer faces(shape, TopAbs_FACE);
+  TopExp_Explorer edges(shape, TopAbs_EDGE);
+  return faces.More() || edges.More();
+}
+
+}  // namespace
+
+TopoDS_Shape readShape(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no such file");
+  silenceOpenCascadeMessages();
+  const std::string ext = lowerExtension(path);
+  TopoDS_Shape shape;
+  try {
+    if (ext == ".step" || ext == ".stp") {
+      shape = readWithTranslator<STEPControl_Reader>(path, "STEP");
+    } else if (ext == ".iges" || ext == ".igs") {
+      shape = readWithTranslator<IGESControl_Reader>(path, "IGES");
+    } else if (ext == ".brep" || ext == ".brp") {
+      BRep_Builder builder;
+      std::ifstream probe(path);
+      std::string first_line;
+      std::getline(probe, first_line);
+      if (first_line.find("CASCADE") == std::string::npos && first_line.find("DBRep") == std::string::npos)
+        throw Error(path + ": not an OpenCASCADE .brep file");
+      if (!BRepTools::Read(shape, path.c_str(), builder)) throw Error(path + ": not a readable .brep file");
+    } else {
+      throw Error(path + ": unknown CAD extension '" + ext + "' (expected .step .stp .iges .igs .brep)");
+    }
+  } catch (const Standard_Failure& failure) {
+    throw Error(path + ": OpenCASCADE failed to read it: " + failure.GetMessageString());
+  }
+  if (!hasGeometry(shape)) throw Error(path + ": the shape is empty (no faces or edges)");
+  return shape;
+}
+
+}  // namespace nvd::cad

@@ -1,0 +1,122 @@
+#include "cad/triangle_bvh.h"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+namespace nvd::cad {
+
+ClosestPointOnTriangle closestPointOnTriangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+  const Vec3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return {a, TriangleRegion::VertexA};
+  const Vec3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return {b, TriangleRegion::VertexB};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
+    const double v = d1 / (d1 - d3);
+    return {a + v * ab, TriangleRegion::EdgeAB};
+  }
+  const Vec3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return {c, TriangleRegion::VertexC};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
+    const double w = d2 / (d2 - d6);
+    return {a + w * ac, TriangleRegion::EdgeCA};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {b + w * (c - b), TriangleRegion::EdgeBC};
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  return {a + ab * v + ac * w, TriangleRegion::Interior};
+}
+
+TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<Eigen::Vector3i>& triangles)
+    : vertices_(vertices), triangles_(triangles) {
+  order_.resize(triangles.size());
+  std::iota(order_.begin(), order_.end(), 0);
+  std::vector<Vec3d> centroids(triangles.size());
+  for (size_t t = 0; t < triangles.size(); ++t)
+    centroids[t] = (vertices[triangles[t][0]] + vertices[triangles[t][1]] + vertices[triangles[t][2]]) / 3.0;
+  nodes_.reserve(2 * triangles.size() / 4 + 2);
+  if (!triangles.empty()) build(0, int(triangles.size()), centroids);
+}
+
+int TriangleBvh::build(int first, int count, std::vector<Vec3d>& centroids) {
+  const int index = int(nodes_.size());
+  nodes_.emplace_back();
+  Node node;
+  node.lo = Vec3d::Constant(std::numeric_limits<double>::infinity());
+  node.hi = -node.lo;
+  Vec3d clo = node.lo, chi = node.hi;
+  for (int i = first; i < first + count; ++i) {
+    const auto& t = triangles_[order_[i]];
+    for (int k = 0; k < 3; ++k) {
+      node.lo = node.lo.cwiseMin(vertices_[t[k]]);
+      node.hi = node.hi.cwiseMax(vertices_[t[k]]);
+    }
+    clo = clo.cwiseMin(centroids[order_[i]]);
+    chi = chi.cwiseMax(centroids[order_[i]]);
+  }
+  if (count <= 4) {
+    node.first = first;
+    node.count = count;
+    nodes_[index] = node;
+    return index;
+  }
+  int axis;
+  (chi - clo).maxCoeff(&axis);
+  const int mid = first + count / 2;
+  std::nth_element(order_.begin() + first, order_.begin() + mid, order_.begin() + first + count,
+                   [&](int x, int y) { return centroids[x][axis] < centroids[y][axis]; });
+  node.left = build(first, mid - first, centroids);
+  node.right = build(mid, first + count - mid, centroids);
+  nodes_[index] = node;
+  return index;
+}
+
+double TriangleBvh::boxSquaredDistance(const Node& n, const Vec3d& p) const {
+  const Vec3d d = (n.lo - p).cwiseMax(p - n.hi).cwiseMax(0.0);
+  return d.squaredNorm();
+}
+
+TriangleBvh::Hit TriangleBvh::closest(const Vec3d& p, int hint_triangle) const {
+  Hit best;
+  best.squared_distance = std::numeric_limits<double>::infinity();
+  auto test = [&](int t) {
+    const auto& tri = triangles_[t];
+    const ClosestPointOnTriangle c = closestPointOnTriangle(p, vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]);
+    const double d2 = (c.point - p).squaredNorm();
+    if (d2 < best.squared_distance) best = {t, d2, c.point, c.region};
+  };
+  if (hint_triangle >= 0 && hint_triangle < int(triangles_.size())) test(hint_triangle);
+  if (nodes_.empty()) return best;
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[stack[--top]];
+    if (boxSquaredDistance(n, p) >= best.squared_distance) continue;
+    if (n.count > 0) {
+      for (int i = n.first; i < n.first + n.count; ++i) test(order_[i]);
+      continue;
+    }
+    const double dl = boxSquaredDistance(nodes_[n.left], p), dr = boxSquaredDistance(nodes_[n.right], p);
+    // Push the farther child first so the nearer one is searched first.
+    if (dl < dr) {
+      if (dr < best.squared_distance) stack[top++] = n.right;
+      if (dl < best.squared_distance) stack[top++] = n.left;
+    } else {
+      if (dl < best.squared_distance) stack[top++] = n.left;
+      if (dr < best.squared_distance) stack[top++] = n.right;
+    }
+  }
+  return best;
+}
+
+}  // namespace nvd::cad
