@@ -5,6 +5,13 @@ add_library(nvd_io STATIC
   ply_header.cpp
   ply_read.cpp
   ply_write.cpp
+  xyz.cpp
+  obj.cpp
+  stl.cpp
+  off.cpp
+  readers.cpp
+  validate.cpp
+  canonical.cpp
   npy.cpp
   grid_npy.cpp
 )

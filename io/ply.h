@@ -20,6 +20,15 @@ struct PlyPoints {
 
 enum class PlyEncoding { Ascii, BinaryLittleEndian, BinaryBigEndian };
 
+// What a PLY header declares, without reading the body (for `nvd info` and format sniffing).
+struct PlyHeaderInfo {
+  PlyEncoding encoding = PlyEncoding::Ascii;
+  std::vector<std::pair<std::string, uint64_t>> elements;  // name, count, in file order
+  std::vector<std::string> vertex_properties;
+  uint64_t count(const std::string& element) const;        // 0 if absent
+};
+PlyHeaderInfo readPlyHeaderInfo(const std::string& path);
+
 // Vertices with x/y/z, nx/ny/nz when all three exist, and every other integer-typed scalar
 // vertex property in int_props. Faces and other elements are skipped.
 PlyPoints readPlyPoints(const std::string& path);

@@ -284,6 +284,25 @@ int faceIndexList(const Element& face, const InputFile& file) {
 
 }  // namespace
 
+uint64_t PlyHeaderInfo::count(const std::string& element) const {
+  for (const auto& e : elements)
+    if (e.first == element) return e.second;
+  return 0;
+}
+
+PlyHeaderInfo readPlyHeaderInfo(const std::string& path) {
+  InputFile file(path);
+  const Header header = ply::readHeader(file);
+  PlyHeaderInfo info;
+  info.encoding = header.encoding;
+  for (const auto& e : header.elements) {
+    info.elements.emplace_back(e.name, e.count);
+    if (e.name == "vertex")
+      for (const auto& p : e.properties) info.vertex_properties.push_back(p.name);
+  }
+  return info;
+}
+
 PlyPoints readPlyPoints(const std::string& path) {
   InputFile file(path);
   const Header header = ply::readHeader(file);
