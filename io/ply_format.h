@@ -51,7 +51,7 @@ inline bool hostIsLittleEndian() {
 
 // Decodes one scalar stored in the file's byte order (`swap` = differs from the host).
 inline double decodeScalar(const uint8_t* p, Type type, bool swap) {
-  uint8_t b[8];
+  uint8_t b[8] = {};
   const size_t n = typeBytes(type);
   if (swap)
     for (size_t i = 0; i < n; ++i) b[i] = p[n - 1 - i];

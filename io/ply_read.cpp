@@ -58,6 +58,20 @@ class BodyReader {
       const size_t record = element.recordBytes();
       const size_t per_chunk = std::max<size_t>(1, (size_t(4) << 20) / std::max<size_t>(record, 1));
       std::vector<uint8_t> block(per_chunk * record);
+      // Only the properties kept are decoded; float32 in host order is a plain copy.
+      auto field = [&](int index) { return element.properties[size_t(index)]; };
+      const Property px = field(layout.x), py = field(layout.y), pz = field(layout.z);
+      const Property pnx = normals ? field(layout.nx) : px, pny = normals ? field(layout.ny) : px,
+                     pnz = normals ? field(layout.nz) : px;
+      const bool swap = swap_;
+      auto asFloat = [swap](const uint8_t* base, const Property& p) {
+        if (p.type == Type::Float32 && !swap) {
+          float v;
+          std::memcpy(&v, base + p.offset, 4);
+          return v;
+        }
+        return float(ply::decodeScalar(base + p.offset, p.type, swap));
+      };
       uint64_t done = 0;
       while (done < count) {
         const size_t n = size_t(std::min<uint64_t>(per_chunk, count - done));
@@ -66,11 +80,13 @@ class BodyReader {
           truncated(element, done + got / std::max<size_t>(record, 1));
         for (size_t r = 0; r < n; ++r) {
           const uint8_t* base = block.data() + r * record;
-          for (size_t p = 0; p < values.size(); ++p) {
-            const Property& property = element.properties[p];
-            values[p] = ply::decodeScalar(base + property.offset, property.type, swap_);
+          const uint64_t i = done + r;
+          out.points[i] = Vec3f(asFloat(base, px), asFloat(base, py), asFloat(base, pz));
+          if (normals) out.normals[i] = Vec3f(asFloat(base, pnx), asFloat(base, pny), asFloat(base, pnz));
+          for (size_t k = 0; k < ints.size(); ++k) {
+            const Property& p = element.properties[size_t(layout.int_properties[k])];
+            (*ints[k])[i] = int(std::llround(ply::decodeScalar(base + p.offset, p.type, swap)));
           }
-          store(done + r, values.data());
         }
         done += n;
       }
