@@ -7,6 +7,8 @@
 
 #include "core/error.h"
 #include "net/cpu_ops.h"
+#include "net/folded.h"
+#include "net/weights.h"
 #include "net/inference.h"
 
 using namespace nvd;
@@ -214,4 +216,51 @@ TEST(NetInference, RejectsGridsThatDoNotFit) {
   InferenceOptions bad;
   bad.batch_size = 0;
   EXPECT_THROW(predictBoundary(UdfGrid(32, 4), backend, bad), Error);
+}
+
+TEST(NetInference, CpuReferenceBackendThroughTheDriverMatchesTheForward) {
+  // R = 32 is a single patch: without TTA the driver's probability at a centre voxel is the
+  // sigmoid of the network's logit there; with TTA it is the mean over the identity and the
+  // three mirrored evaluations (mirror axis a, negate g_a, run, read the mirrored voxel),
+  // computed here by hand with unetForward.
+  UNetArchitecture arch;
+  arch.base_width = 2;
+  const FoldedUNet net = foldBatchNorm(randomUNetWeights(arch, 21));
+  CpuReferenceBackend backend(net);
+  const UdfGrid udf = wobblyGrid(32);
+
+  std::vector<Volume> pass_logits;  // [0] identity, [1 + a] mirrored along axis a
+  for (int pass = 0; pass < 4; ++pass) {
+    const int axis = pass - 1;
+    Volume input(4, kPatchSize, kPatchSize, kPatchSize);
+    for (int c = 0; c < 4; ++c)
+      for (int i = 0; i < 32; ++i)
+        for (int j = 0; j < 32; ++j)
+          for (int k = 0; k < 32; ++k) {
+            const int src[3] = {axis == 0 ? 31 - i : i, axis == 1 ? 31 - j : j, axis == 2 ? 31 - k : k};
+            const float sign = (axis >= 0 && c == axis + 1) ? -1.f : 1.f;
+            input.at(c, i, j, k) = sign * udf.at(src[0], src[1], src[2], c);
+          }
+    pass_logits.push_back(unetForward(net, input));
+  }
+
+  InferenceOptions options;
+  options.keep_probabilities = true;
+  options.flip_tta = false;
+  const InferenceResult plain = predictBoundary(udf, backend, options);
+  options.flip_tta = true;
+  const InferenceResult tta = predictBoundary(udf, backend, options);
+  double max_tta_change = 0.0;
+  for (int i = 8; i < 24; ++i)
+    for (int j = 8; j < 24; ++j)
+      for (int k = 8; k < 24; ++k) {
+        const float p = sigmoid(pass_logits[0].at(0, i, j, k));
+        ASSERT_EQ(plain.probability.at(i, j, k), p);
+        ASSERT_EQ(plain.mask.at(i, j, k), p > 0.5f ? 1 : 0);
+        const float mean = (p + sigmoid(pass_logits[1].at(0, 31 - i, j, k)) + sigmoid(pass_logits[2].at(0, i, 31 - j, k)) +
+                            sigmoid(pass_logits[3].at(0, i, j, 31 - k))) / 4.f;
+        ASSERT_NEAR(tta.probability.at(i, j, k), mean, 1e-6);
+        max_tta_change = std::max(max_tta_change, double(std::abs(mean - p)));
+      }
+  EXPECT_GT(max_tta_change, 1e-4);  // a random network is not flip-equivariant
 }
