@@ -108,8 +108,12 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   auto path = std::make_shared<std::string>();
   cmd->add_option("INPUT", *path, "a .ply .xyz .pts .obj .stl .off or .npy file")->required();
   cmd->callback([path] {
-    std::fflush(stdout);
-    describe(*path);
+    try {
+      describe(*path);
+    } catch (...) {
+      std::fflush(stdout);  // what was found so far precedes the error line
+      throw;
+    }
   });
 });
 

@@ -120,8 +120,9 @@ TriangleMesh readAscii(InputFile& file) {
   return mesh;
 }
 
-// Text STL has only printable ASCII and whitespace; any other byte in the first kilobyte
-// marks a binary file whose header starts with "solid".
+// Text STL has no control bytes other than whitespace (bytes >= 128 may be UTF-8 in the
+// solid's name); binary data nearly always has zero bytes within its first kilobyte, e.g. the
+// high bytes of the triangle count at offset 80.
 bool looksLikeText(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return false;
@@ -129,7 +130,7 @@ bool looksLikeText(const std::string& path) {
   const size_t n = std::fread(bytes, 1, sizeof bytes, f);
   std::fclose(f);
   for (size_t i = 0; i < n; ++i)
-    if (bytes[i] >= 127 || (bytes[i] < 32 && bytes[i] != '\n' && bytes[i] != '\r' && bytes[i] != '\t'))
+    if (bytes[i] < 32 && bytes[i] != '\n' && bytes[i] != '\r' && bytes[i] != '\t' && bytes[i] != '\f')
       return false;
   return true;
 }

@@ -17,12 +17,25 @@ PointCloud readXyz(const std::string& path) {
   size_t columns = 0;
   int64_t declared_count = -1;
   bool normals = false;
+  bool header_skipped = false;
   uint64_t first_line = 0;
   while (file.readLine(line)) {
     const char lead = firstNonBlank(line);
     if (lead == '\0' || lead == '#' || (lead == '/' && line.find("//") != std::string_view::npos)) continue;
     splitTokens(line, tokens, true);
     if (columns == 0) {
+      // A first line of column names ("x y z", "X,Y,Z,nx,ny,nz") is a header, not data.
+      if (cloud.points.empty() && declared_count < 0 && !header_skipped) {
+        bool any_number = false;
+        for (auto t : tokens) {
+          double unused;
+          any_number |= parseDouble(t, unused);
+        }
+        if (!any_number) {
+          header_skipped = true;
+          continue;
+        }
+      }
       int64_t count;
       if (tokens.size() == 1 && declared_count < 0 && cloud.points.empty() && parseInt64(tokens[0], count)) {
         if (count < 0) file.fail("point count line says " + std::to_string(count));

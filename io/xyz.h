@@ -1,7 +1,8 @@
 #pragma once
 // Text point clouds, one point per line: "x y z" or "x y z nx ny nz" (separators: spaces,
 // tabs, commas, semicolons). PTS files may start with a point-count line and may carry
-// "x y z intensity [r g b]" (4 or 7 columns; the extras are ignored). '#' lines are comments.
+// "x y z intensity [r g b]" (4 or 7 columns; the extras are ignored). '#' lines are comments,
+// and a first line of column names without any number is skipped as a header.
 #include <string>
 
 #include "core/geometry.h"

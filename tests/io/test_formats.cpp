@@ -80,6 +80,10 @@ TEST(TextClouds, SeparatorsCommentsAndPtsIntensityColumns) {
   ASSERT_EQ(a.points.size(), 3u);
   EXPECT_EQ(a.points[2], Vec3f(7, 8, 9));
   EXPECT_FALSE(a.hasNormals());
+  writeBytes(dir.file("named.xyz"), "X,Y,Z,nx,ny,nz\n1,2,3,0,0,1\n");
+  const PointCloud named = readXyz(dir.file("named.xyz"));
+  ASSERT_EQ(named.points.size(), 1u);
+  EXPECT_EQ(named.normals[0], Vec3f(0, 0, 1));
   writeBytes(dir.file("b.pts"), "2\n1 2 3 -500 10 20 30\n4 5 6 12 1 2 3\n");
   const PointCloud b = readXyz(dir.file("b.pts"));
   ASSERT_EQ(b.points.size(), 2u);
@@ -166,6 +170,14 @@ TEST(Stl, BinaryWhoseHeaderStartsWithSolid) {
   // The same file cut short is reported as truncated binary, not as bad ascii.
   writeBytes(dir.file("solid_cut.stl"), bytes.substr(0, bytes.size() - 10));
   expectError([&] { readStl(dir.file("solid_cut.stl")); }, dir.file("solid_cut.stl"), "truncated binary STL");
+}
+
+TEST(Stl, AsciiWithUtf8SolidName) {
+  ScratchDir dir;
+  writeBytes(dir.file("u.stl"),
+             "solid Halterung \xc3\x9f\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+             "vertex 0 1 0\nendloop\nendfacet\nendsolid\n");
+  EXPECT_EQ(readStl(dir.file("u.stl")).triangles.size(), 1u);
 }
 
 TEST(Stl, BadFiles) {
