@@ -37,27 +37,6 @@ struct GenOptions {
   bool noStep = false;
 };
 
-// The seeds [first, first + count) must stay in one split (the one named, if any).
-void checkSeedRange(const GenOptions& o) {
-  if (o.count == 0) throw nvd::Error("--count must be at least 1");
-  if (o.seed > std::numeric_limits<uint64_t>::max() - (o.count - 1))
-    throw nvd::Error("--seed " + std::to_string(o.seed) + " --count " + std::to_string(o.count) +
-                     ": seed range overflows 64 bits");
-  const uint64_t last = o.seed + (o.count - 1);
-  const SeedSplit firstSplit = splitOfSeed(o.seed), lastSplit = splitOfSeed(last);
-  if (!o.split.empty()) {
-    const SeedSplit wanted = parseSplitName(o.split);
-    if (firstSplit != wanted || lastSplit != wanted)
-      throw nvd::Error("seeds " + std::to_string(o.seed) + ".." + std::to_string(last) + " are not all in split '" +
-                       o.split + "' (" + std::to_string(firstSeedOf(wanted)) + ".." +
-                       (wanted == SeedSplit::Test ? std::string("") : std::to_string(lastSeedOf(wanted))) + ")");
-  } else if (firstSplit != lastSplit && !o.allowMixedSplits) {
-    throw nvd::Error("seeds " + std::to_string(o.seed) + ".." + std::to_string(last) + " cross from split '" +
-                     splitName(firstSplit) + "' into '" + splitName(lastSplit) +
-                     "'; pass --allow-mixed-splits if that is intended");
-  }
-}
-
 nlohmann::json describe(const GeneratedPart& part) {
   nlohmann::json histogram = nlohmann::json::object();
   for (int k = 0; k < kFaceKindCount; ++k) histogram[faceKindName(FaceKind(k))] = part.summary.faceKinds[size_t(k)];
@@ -83,7 +62,7 @@ void quietOpenCascadeMessages() {
 }
 
 void runGen(const GenOptions& o) {
-  checkSeedRange(o);
+  checkSeedRange(o.seed, o.count, o.split, o.allowMixedSplits);
   quietOpenCascadeMessages();
   if (o.jobs < 1) throw nvd::Error("--jobs must be at least 1");
   namespace fs = std::filesystem;

@@ -20,4 +20,9 @@ uint64_t firstSeedOf(SeedSplit split);
 // Last seed of the split; UINT64_MAX for test.
 uint64_t lastSeedOf(SeedSplit split);
 
+// Throws nvd::Error unless the seeds [first, first + count) are non-empty, do not overflow,
+// and lie in `requiredSplit` when one is named ("" = any) or else in a single split, unless
+// allowMixed.
+void checkSeedRange(uint64_t first, uint64_t count, const std::string& requiredSplit, bool allowMixed);
+
 }  // namespace nvd::synth
