@@ -3,6 +3,7 @@
 // fails the checks, ends with the usual one-line error and exit status 1.
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <string>
 
 #include "cli/command.h"
@@ -90,15 +91,27 @@ void describe(const std::string& path) {
     for (size_t d : array.shape) shape += (shape.empty() ? "" : ", ") + std::to_string(d);
     std::printf("dtype:      %s\n", array.dtype.c_str());
     std::printf("shape:      (%s)\n", shape.c_str());
-    const UdfGrid grid = io::readUdfNpy(path);
-    float lo = INFINITY, hi = -INFINITY;
-    for (size_t i = 0; i < grid.data.size(); i += size_t(grid.channels)) {
-      lo = std::min(lo, grid.data[i]);
-      hi = std::max(hi, grid.data[i]);
+    if (array.dtype == "<f4") {
+      const UdfGrid grid = io::readUdfNpy(path);
+      float lo = INFINITY, hi = -INFINITY;
+      for (size_t i = 0; i < grid.data.size(); i += size_t(grid.channels)) {
+        lo = std::min(lo, grid.data[i]);
+        hi = std::max(hi, grid.data[i]);
+      }
+      std::printf("grid:       unsigned distance field, R=%d, %d channel%s, nodes span [-1,1]^3 (spacing %.6g)\n",
+                  grid.resolution, grid.channels, grid.channels == 1 ? "" : "s", gridSpacing(grid.resolution));
+      std::printf("distance:   min %.6g, max %.6g\n", lo, hi);
+    } else if (array.dtype == "|u1") {
+      const BoundaryMask mask = io::readBoundaryMaskNpy(path);
+      size_t set = 0;
+      for (uint8_t v : mask.data) set += v != 0;
+      std::printf("grid:       boundary mask, R=%d, %zu of %zu nodes set\n", mask.resolution, set, mask.data.size());
+    } else {
+      const LabelGrid labels = io::readLabelGridNpy(path);
+      std::set<int32_t> ids(labels.data.begin(), labels.data.end());
+      ids.erase(-1);
+      std::printf("grid:       label grid, R=%d, %zu distinct cell ids (-1 excluded)\n", labels.resolution, ids.size());
     }
-    std::printf("grid:       R=%d, %d channel%s, nodes span [-1,1]^3 (spacing %.6g)\n", grid.resolution,
-                grid.channels, grid.channels == 1 ? "" : "s", gridSpacing(grid.resolution));
-    std::printf("distance:   min %.6g, max %.6g\n", lo, hi);
   }
   std::printf("checks:     ok\n");
 }

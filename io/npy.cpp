@@ -184,7 +184,8 @@ NpyArray readNpy(const std::string& path) {
     array.dtype = "<f4", item = 4, big_endian = descr[0] == '>';
   } else if (descr == "<i4" || descr == ">i4") {
     array.dtype = "<i4", item = 4, big_endian = descr[0] == '>';
-  } else if (descr == "|u1" || descr == "u1" || descr == "<u1" || descr == ">u1") {
+  } else if (descr == "|u1" || descr == "u1" || descr == "<u1" || descr == ">u1" || descr == "|b1") {
+    // numpy bool arrays are one byte per value, 0 or 1: read as uint8.
     array.dtype = "|u1", item = 1;
   } else {
     file.fail("unsupported npy dtype '" + descr + "' (supported: <f4, <i4, |u1)");

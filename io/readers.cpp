@@ -26,7 +26,7 @@ const char* inputKindName(InputKind kind) {
   switch (kind) {
     case InputKind::PointCloud: return "point cloud";
     case InputKind::Mesh: return "mesh";
-    case InputKind::DistanceField: return "distance field";
+    case InputKind::DistanceField: return "grid (.npy: distance field, mask or labels)";
   }
   return "?";
 }

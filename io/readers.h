@@ -14,7 +14,7 @@ enum class InputKind { PointCloud, Mesh, DistanceField };
 // Throws "<path>: unknown extension ..." for anything else (and the usual missing/empty file
 // errors for .ply, whose header is read).
 InputKind detectInputKind(const std::string& path);
-const char* inputKindName(InputKind kind);  // "point cloud", "mesh", "distance field"
+const char* inputKindName(InputKind kind);  // "point cloud", "mesh", "grid (...)"
 
 PointCloud readPointCloud(const std::string& path);
 TriangleMesh readMesh(const std::string& path);
