@@ -77,6 +77,17 @@ TEST(Npy, BigEndianAndVersion2FromConstructedBytes) {
   EXPECT_EQ(a.asFloat(), (std::vector<float>{1.5f, -2.0f}));
 }
 
+TEST(Npy, NumpyBoolReadsAsUint8Mask) {
+  ScratchDir dir;
+  writeBytes(dir.file("bool.npy"), npyBytes("{'descr': '|b1', 'fortran_order': False, 'shape': (2, 2, 2), }",
+                                            std::string("\1\0\0\0\0\0\0\1", 8)));
+  const BoundaryMask mask = readBoundaryMaskNpy(dir.file("bool.npy"));
+  EXPECT_EQ(mask.resolution, 2);
+  EXPECT_EQ(mask.at(0, 0, 0), 1);
+  EXPECT_EQ(mask.at(1, 1, 1), 1);
+  EXPECT_EQ(mask.at(1, 0, 1), 0);
+}
+
 TEST(Npy, BadFilesNameTheFileAndTheProblem) {
   ScratchDir dir;
   auto read = [](const std::string& path) { return [path] { readNpy(path); }; };
