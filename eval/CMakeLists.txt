@@ -4,6 +4,7 @@ add_library(nvd_eval STATIC
   hungarian.cpp
   chamfer.cpp
   evaluation_layout.cpp
+  primitive_matching.cpp
   metrics.cpp
   report.cpp
   evaluate_directories.cpp

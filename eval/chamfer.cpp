@@ -19,8 +19,10 @@ std::optional<double> chamferDistance(const std::vector<Vec3f>& predicted, const
   if (truth.empty()) return std::nullopt;
   if (predicted.empty()) return 1.0;
   double forward = 0.0, backward = 0.0;
-  tbb::parallel_invoke([&] { forward = oneWayMeanDistance(predicted, KdTree(truth)); },
-                       [&] { backward = oneWayMeanDistance(truth, KdTree(predicted)); });
+  KdTree predicted_tree, truth_tree;
+  tbb::parallel_invoke([&] { predicted_tree = KdTree(predicted); }, [&] { truth_tree = KdTree(truth); });
+  tbb::parallel_invoke([&] { forward = truth_tree.meanNearestDistanceFrom(predicted_tree); },
+                       [&] { backward = predicted_tree.meanNearestDistanceFrom(truth_tree); });
   return forward + backward;
 }
 
@@ -41,8 +43,8 @@ std::vector<std::vector<double>> primitiveCostMatrix(const PointGroups& predicte
   tbb::parallel_for(tbb::blocked_range<size_t>(0, rows * cols), [&](const tbb::blocked_range<size_t>& range) {
     for (size_t k = range.begin(); k < range.end(); ++k) {
       const size_t i = k / cols, j = k % cols;
-      costs[i][j] = 0.5 * (oneWayMeanDistance(predicted[i], truth_trees[j]) +
-                           oneWayMeanDistance(truth[j], predicted_trees[i]));
+      costs[i][j] = 0.5 * (truth_trees[j].meanNearestDistanceFrom(predicted_trees[i]) +
+                           predicted_trees[i].meanNearestDistanceFrom(truth_trees[j]));
     }
   });
   return costs;

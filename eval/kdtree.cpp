@@ -19,6 +19,16 @@ double boxSquaredDistance(const float box_min[3], const float box_max[3], const 
   return sum;
 }
 
+double boxBoxSquaredDistance(const float a_min[3], const float a_max[3], const float b_min[3],
+                             const float b_max[3]) {
+  double sum = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double gap = std::max({0.0, double(a_min[a]) - b_max[a], double(b_min[a]) - a_max[a]});
+    sum += gap * gap;
+  }
+  return sum;
+}
+
 }  // namespace
 
 KdTree::KdTree(const std::vector<Vec3f>& points) : points_(points) {
@@ -57,13 +67,16 @@ int32_t KdTree::build(uint32_t begin, uint32_t end) {
   return index;
 }
 
-void KdTree::search(int32_t index, const double q[3], double& best_squared) const {
+void KdTree::search(int32_t index, const double q[3], double& best_squared, uint32_t& best_index) const {
   const Node& node = nodes_[index];
   if (node.left < 0) {
     for (uint32_t i = node.begin; i < node.end; ++i) {
       const double dx = points_[i].x() - q[0], dy = points_[i].y() - q[1], dz = points_[i].z() - q[2];
       const double d = dx * dx + dy * dy + dz * dz;
-      if (d < best_squared) best_squared = d;
+      if (d < best_squared) {
+        best_squared = d;
+        best_index = i;
+      }
     }
     return;
   }
@@ -76,16 +89,59 @@ void KdTree::search(int32_t index, const double q[3], double& best_squared) cons
     std::swap(near_child, far_child);
     std::swap(left_distance, right_distance);
   }
-  if (left_distance < best_squared) search(near_child, q, best_squared);
-  if (right_distance < best_squared) search(far_child, q, best_squared);
+  if (left_distance < best_squared) search(near_child, q, best_squared, best_index);
+  if (right_distance < best_squared) search(far_child, q, best_squared, best_index);
 }
 
 double KdTree::nearestDistance(const Vec3f& query) const {
   if (points_.empty()) return std::numeric_limits<double>::infinity();
   const double q[3] = {query.x(), query.y(), query.z()};
   double best_squared = std::numeric_limits<double>::infinity();
-  search(0, q, best_squared);
+  uint32_t best_index = 0;
+  search(0, q, best_squared, best_index);
   return std::sqrt(best_squared);
+}
+
+void KdTree::collectCover(int32_t index, int depth, std::vector<int32_t>& cover) const {
+  const Node& node = nodes_[index];
+  if (node.left < 0 || depth == 2) {
+    cover.push_back(index);
+    return;
+  }
+  collectCover(node.left, depth + 1, cover);
+  collectCover(node.right, depth + 1, cover);
+}
+
+double KdTree::meanDistanceLowerBoundFrom(const KdTree& from) const {
+  if (from.points_.empty()) return 0.0;
+  if (points_.empty()) return std::numeric_limits<double>::infinity();
+  std::vector<int32_t> cover;
+  collectCover(0, 0, cover);
+  double sum = 0.0;
+  for (const Node& leaf : from.nodes_) {
+    if (leaf.left >= 0) continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int32_t c : cover)
+      nearest = std::min(nearest, boxBoxSquaredDistance(leaf.box_min, leaf.box_max, nodes_[c].box_min, nodes_[c].box_max));
+    sum += std::sqrt(nearest) * double(leaf.end - leaf.begin);
+  }
+  return sum / double(from.points_.size());
+}
+
+double KdTree::meanNearestDistanceFrom(const KdTree& from) const {
+  if (from.points_.empty()) return 0.0;
+  if (points_.empty()) return std::numeric_limits<double>::infinity();
+  double sum = 0.0;
+  uint32_t best_index = 0;
+  for (const Vec3f& p : from.points_) {
+    const double q[3] = {p.x(), p.y(), p.z()};
+    const Vec3f& hint = points_[best_index];
+    const double dx = hint.x() - q[0], dy = hint.y() - q[1], dz = hint.z() - q[2];
+    double best_squared = dx * dx + dy * dy + dz * dz;  // a true distance, so exact as a start
+    search(0, q, best_squared, best_index);
+    sum += std::sqrt(best_squared);
+  }
+  return sum / double(from.points_.size());
 }
 
 }  // namespace nvd::eval

@@ -23,6 +23,19 @@ class KdTree {
   // Euclidean distance from `query` to the nearest stored point; +inf for an empty tree.
   double nearestDistance(const Vec3f& query) const;
 
+  // Mean nearest distance from every point of `from` to this tree. The queries are made in
+  // the spatial order of `from`'s tree, each starting from the distance to the previous
+  // query's nearest point: an exact upper bound that prunes most of the descent.
+  double meanNearestDistanceFrom(const KdTree& from) const;
+
+  // A cheap lower bound on meanNearestDistanceFrom(from): every point of a leaf of `from`
+  // is at least as far from this tree's points as the leaf box is from the nearest of this
+  // tree's depth-2 boxes (which cover all its points). O(leaves of from).
+  double meanDistanceLowerBoundFrom(const KdTree& from) const;
+
+  // The stored points, in the tree's (spatially coherent) order.
+  const std::vector<Vec3f>& orderedPoints() const { return points_; }
+
  private:
   struct Node {
     float box_min[3];
@@ -33,7 +46,8 @@ class KdTree {
   static constexpr uint32_t kLeafSize = 12;
 
   int32_t build(uint32_t begin, uint32_t end);
-  void search(int32_t node, const double query[3], double& best_squared) const;
+  void collectCover(int32_t node, int depth, std::vector<int32_t>& cover) const;
+  void search(int32_t node, const double query[3], double& best_squared, uint32_t& best_index) const;
 
   std::vector<Vec3f> points_;  // reordered so that every node owns a contiguous range
   std::vector<Node> nodes_;

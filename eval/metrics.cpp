@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "eval/hungarian.h"
+#include "eval/primitive_matching.h"
 
 namespace nvd::eval {
 
@@ -12,23 +13,19 @@ namespace {
 
 double guardedF1(double p, double r) { return 2.0 * p * r / (p + r + kGuard); }
 
+// `match` and `matched_cost` are per predicted element (see CategoryMetrics).
 CategoryMetrics scoreCategory(const std::vector<Vec3f>& predicted_pool, const std::vector<Vec3f>& truth_pool,
-                              const std::vector<std::vector<double>>& costs, int n_pred, int n_gt,
-                              const EvaluationOptions& options) {
+                              std::vector<int> match, std::vector<double> matched_cost, int n_pred, int n_gt) {
   CategoryMetrics m;
   m.n_pred = n_pred;
   m.n_gt = n_gt;
-  m.match.assign(n_pred, -1);
-  m.matched_cost.assign(n_pred, std::numeric_limits<double>::quiet_NaN());
+  m.match = std::move(match);
+  m.matched_cost = std::move(matched_cost);
+  m.match.resize(n_pred, -1);
+  m.matched_cost.resize(n_pred, std::numeric_limits<double>::quiet_NaN());
   m.chamfer = chamferDistance(predicted_pool, truth_pool);
-  if (n_pred > 0 && n_gt > 0) {
-    m.match = solveAssignment(options.reference_integer_costs ? truncatedReferenceCosts(costs) : costs);
-    for (int i = 0; i < n_pred; ++i)
-      if (m.match[i] >= 0) {
-        m.matched_cost[i] = costs[i][m.match[i]];
-        if (m.matched_cost[i] < kGoodThreshold) ++m.n_good;
-      }
-  }
+  for (int i = 0; i < n_pred; ++i)
+    if (m.match[i] >= 0 && m.matched_cost[i] < kGoodThreshold) ++m.n_good;
   if (n_gt == 0) return m;  // excluded: precision/recall/F1 stay nullopt
   double p_sum = 0.0, r_sum = 0.0, f_sum = 0.0;
   for (double t : kThresholds) {
@@ -72,12 +69,23 @@ ShapeMetrics evaluateShape(const EvaluationLayout& predicted_raw, const Evaluati
   const EvaluationLayout predicted = removeEmptyPrimitives(predicted_raw);
   const EvaluationLayout truth = removeEmptyPrimitives(truth_raw);
   ShapeMetrics out;
-  out.vertices = scoreCategory(predicted.vertices, truth.vertices, vertexCostMatrix(predicted.vertices, truth.vertices),
-                               int(predicted.vertices.size()), int(truth.vertices.size()), options);
+  std::vector<int> vertex_match;
+  std::vector<double> vertex_cost;
+  if (!predicted.vertices.empty() && !truth.vertices.empty()) {
+    // Vertices are few; their Euclidean cost matrix is computed in full.
+    const auto costs = vertexCostMatrix(predicted.vertices, truth.vertices);
+    vertex_match = solveAssignment(options.reference_integer_costs ? truncatedReferenceCosts(costs) : costs);
+    vertex_cost.assign(vertex_match.size(), std::numeric_limits<double>::quiet_NaN());
+    for (size_t i = 0; i < vertex_match.size(); ++i)
+      if (vertex_match[i] >= 0) vertex_cost[i] = costs[i][vertex_match[i]];
+  }
+  out.vertices = scoreCategory(predicted.vertices, truth.vertices, vertex_match, vertex_cost,
+                               int(predicted.vertices.size()), int(truth.vertices.size()));
   auto scoreGroups = [&](const PointGroups& p, const PointGroups& g) {
-    const bool both = !p.empty() && !g.empty();
-    return scoreCategory(pooledPoints(p), pooledPoints(g), both ? primitiveCostMatrix(p, g) : std::vector<std::vector<double>>{},
-                         int(p.size()), int(g.size()), options);
+    PrimitiveMatching matching;
+    if (!p.empty() && !g.empty()) matching = matchPrimitives(p, g, options.reference_integer_costs);
+    return scoreCategory(pooledPoints(p), pooledPoints(g), std::move(matching.match), std::move(matching.matched_cost),
+                         int(p.size()), int(g.size()));
   };
   out.curves = scoreGroups(predicted.curves, truth.curves);
   out.surfaces = scoreGroups(predicted.surfaces, truth.surfaces);

@@ -9,8 +9,8 @@ namespace {
 
 std::optional<double> count(int n) { return double(n); }
 
-nlohmann::json toJson(const MetricValues& values, bool integer_counts) {
-  nlohmann::json object = nlohmann::json::object();
+nlohmann::ordered_json toJson(const MetricValues& values, bool integer_counts) {
+  nlohmann::ordered_json object = nlohmann::ordered_json::object();
   for (const auto& [key, value] : values) {
     if (!value) object[key] = nullptr;
     else if (integer_counts && key.rfind("n_", 0) == 0) object[key] = static_cast<long long>(*value);
@@ -83,12 +83,12 @@ MetricValues meanMetricValues(const std::vector<MetricValues>& rows) {
 std::string shapeJson(const ShapeMetrics& metrics) { return toJson(metricValues(metrics), true).dump(2); }
 
 std::string folderJson(const std::vector<NamedShapeMetrics>& shapes) {
-  nlohmann::json out;
-  out["shapes"] = nlohmann::json::array();
+  nlohmann::ordered_json out;
+  out["shapes"] = nlohmann::ordered_json::array();
   std::vector<MetricValues> rows;
   for (const auto& shape : shapes) {
     rows.push_back(metricValues(shape.metrics));
-    nlohmann::json row = toJson(rows.back(), true);
+    nlohmann::ordered_json row = toJson(rows.back(), true);
     row["name"] = shape.name;
     out["shapes"].push_back(row);
   }

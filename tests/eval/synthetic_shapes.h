@@ -5,6 +5,9 @@
 // so every expected number in the tests follows from the construction alone.
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -43,6 +46,63 @@ inline EvaluationLayout separatedPatches(int patches = 4, int per_side = 31) {
     layout.ev.emplace_back(k, 2 * k);
     layout.ev.emplace_back(k, 2 * k + 1);
   }
+  std::sort(layout.fe.begin(), layout.fe.end());
+  std::sort(layout.ev.begin(), layout.ev.end());
+  return layout;
+}
+
+// A cube of side 0.9 (diagonal ~1.56, like the test frame) whose faces are split into n x n
+// square patches: 6n^2 surfaces sampled uniformly at random with `density` points per unit
+// area, the patch edges as curves (1000 samples per unit length) and the grid corners as
+// vertices, with the FE/EV links of that subdivision. Used for timing large shapes.
+inline EvaluationLayout subdividedCube(int n, double density, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  const float side = 0.9f, step = side / n;
+  EvaluationLayout layout;
+  std::map<std::array<int, 3>, int> vertex_ids;             // grid coordinates (0..n) -> id
+  std::map<std::pair<int, int>, int> curve_ids;              // (vertex a < vertex b) -> id
+  auto gridVertex = [&](const std::array<int, 3>& g) {
+    auto [it, added] = vertex_ids.emplace(g, int(layout.vertices.size()));
+    if (added) layout.vertices.push_back(Vec3f(g[0], g[1], g[2]) * step - Vec3f::Constant(side / 2));
+    return it->second;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int high = 0; high < 2; ++high)
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const int ua = (axis + 1) % 3, va = (axis + 2) % 3;
+          auto corner = [&](int di, int dj) {
+            std::array<int, 3> g{};
+            g[axis] = high * n;
+            g[ua] = i + di;
+            g[va] = j + dj;
+            return g;
+          };
+          const int surface = int(layout.surfaces.size());
+          layout.surfaces.emplace_back();
+          const int count = std::max(1, int(std::ceil(density * step * step)));
+          const Vec3f origin = layout.vertices[gridVertex(corner(0, 0))];
+          for (int k = 0; k < count; ++k) {
+            Vec3f p = origin;
+            p[ua] += step * unit(rng);
+            p[va] += step * unit(rng);
+            layout.surfaces.back().push_back(p);
+          }
+          const int quad[4] = {gridVertex(corner(0, 0)), gridVertex(corner(1, 0)), gridVertex(corner(1, 1)),
+                               gridVertex(corner(0, 1))};
+          for (int e = 0; e < 4; ++e) {
+            const int a = std::min(quad[e], quad[(e + 1) % 4]), b = std::max(quad[e], quad[(e + 1) % 4]);
+            auto [it, added] = curve_ids.emplace(std::make_pair(a, b), int(layout.curves.size()));
+            if (added) {
+              layout.curves.push_back(sampledSegment(layout.vertices[a], layout.vertices[b],
+                                                     int(std::ceil(1000 * step)) + 1));
+              layout.ev.emplace_back(it->second, a);
+              layout.ev.emplace_back(it->second, b);
+            }
+            layout.fe.emplace_back(surface, it->second);
+          }
+        }
   std::sort(layout.fe.begin(), layout.fe.end());
   std::sort(layout.ev.begin(), layout.ev.end());
   return layout;

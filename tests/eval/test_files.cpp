@@ -2,11 +2,16 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include "core/error.h"
 #include "eval/evaluate_directories.h"
+#include "eval/hungarian.h"
+#include "eval/primitive_matching.h"
 #include "io/ply.h"
 #include "synthetic_shapes.h"
 
@@ -109,6 +114,47 @@ TEST_F(EvalFiles, BadInputIsOneLineError) {
   negative.int_props["primitive_index"][5] = -2;
   io::writePlyPoints(path("negative/surfaces.ply"), negative);
   expectError([&] { readEvaluationLayout(path("negative")); }, "negative");
+}
+
+}  // namespace
+}  // namespace nvd::eval
+
+namespace nvd::eval {
+namespace {
+
+// Timing, not a check: run with --gtest_also_run_disabled_tests. Writes a large GT/prediction
+// pair to $NVD_EVAL_TIMING_DIR (default /tmp/nvd_eval_timing) for timing `nvd eval` too.
+TEST(EvalTiming, DISABLED_LargeShape) {
+  const char* env = std::getenv("NVD_EVAL_TIMING_DIR");
+  const std::string dir = env ? env : "/tmp/nvd_eval_timing";
+  const EvaluationLayout gt = testing::subdividedCube(6, 30000, 1);
+  EvaluationLayout pred = testing::permuted(testing::subdividedCube(6, 30000, 2), 5);
+  for (Vec3f& p : pred.surfaces[0]) p.x() += 0.02f;
+  writeEvaluationLayout(dir + "/gt", gt);
+  writeEvaluationLayout(dir + "/pred", pred);
+  const auto start = std::chrono::steady_clock::now();
+  const ShapeMetrics m = evaluateShape(pred, gt);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("surfaces %zu (%zu pts) vs %zu (%zu pts), curves %zu, vertices %zu: evaluateShape %.2f s\n",
+              pred.surfaces.size(), pointCount(pred.surfaces), gt.surfaces.size(), pointCount(gt.surfaces),
+              gt.curves.size(), gt.vertices.size(), seconds);
+  std::printf("%s\n", shapeTable(m).c_str());
+
+  // The lazy matching against the full exact cost matrix on the same surfaces.
+  auto t0 = std::chrono::steady_clock::now();
+  const PrimitiveMatching lazy = matchPrimitives(removeEmptyPrimitives(pred).surfaces, gt.surfaces);
+  auto t1 = std::chrono::steady_clock::now();
+  const auto full = primitiveCostMatrix(removeEmptyPrimitives(pred).surfaces, gt.surfaces);
+  const std::vector<int> best = solveAssignment(full);
+  auto t2 = std::chrono::steady_clock::now();
+  double lazy_total = 0, full_total = 0;
+  for (size_t i = 0; i < best.size(); ++i) {
+    if (best[i] >= 0) full_total += full[i][best[i]];
+    if (lazy.match[i] >= 0) lazy_total += full[i][lazy.match[i]];
+  }
+  std::printf("surface matching: lazy %.2f s (%zu of %zu pair costs, %d solves), full matrix %.2f s; totals %.9f vs %.9f\n",
+              std::chrono::duration<double>(t1 - t0).count(), lazy.exact_pairs, full.size() * full[0].size(),
+              lazy.rounds, std::chrono::duration<double>(t2 - t1).count(), lazy_total, full_total);
 }
 
 }  // namespace

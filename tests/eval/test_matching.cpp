@@ -10,6 +10,7 @@
 #include "eval/chamfer.h"
 #include "eval/hungarian.h"
 #include "eval/kdtree.h"
+#include "eval/primitive_matching.h"
 
 namespace nvd::eval {
 namespace {
@@ -100,6 +101,61 @@ TEST(EvalChamfer, SumOfOneWayMeans) {
   EXPECT_FALSE(chamferDistance(p, {}));
   EXPECT_DOUBLE_EQ(*chamferDistance({}, g), 1.0);
   EXPECT_DOUBLE_EQ(vertexCostMatrix({Vec3f(3, 4, 0)}, {Vec3f::Zero()})[0][0], 5.0);
+}
+
+// Blobs of points; `related` predictions are jittered copies of GT blobs, the others are
+// independent (far, unmatched-looking), which forces the lazy matching through several rounds.
+PointGroups randomBlobs(std::mt19937& rng, int count, float extent, const PointGroups* near = nullptr) {
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  PointGroups groups;
+  for (int g = 0; g < count; ++g) {
+    Vec3f centre(extent * u(rng), extent * u(rng), extent * u(rng));
+    if (near && g < int(near->size()) && u(rng) < 0.6f) centre = (*near)[g][0] + Vec3f::Constant(0.03f * u(rng));
+    std::vector<Vec3f> points(10 + int(40 * u(rng)));
+    for (auto& p : points) p = centre + 0.05f * Vec3f(u(rng), u(rng), u(rng));
+    groups.push_back(points);
+  }
+  return groups;
+}
+
+TEST(EvalPrimitiveMatching, LazyMatchingIsAnExactOptimum) {
+  std::mt19937 rng(9);
+  int multi_round = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const float extent = (trial % 2) ? 3.0f : 0.5f;
+    const PointGroups truth = randomBlobs(rng, 2 + trial % 9, extent);
+    const PointGroups predicted = randomBlobs(rng, 2 + (trial / 3) % 9, extent, &truth);
+    const auto full = primitiveCostMatrix(predicted, truth);
+    const std::vector<int> reference = solveAssignment(full);
+    double reference_total = 0;
+    for (size_t i = 0; i < reference.size(); ++i)
+      if (reference[i] >= 0) reference_total += full[i][reference[i]];
+
+    for (bool integer : {false, true}) {
+      const PrimitiveMatching lazy = matchPrimitives(predicted, truth, integer);
+      double total = 0;
+      int matched = 0;
+      for (size_t i = 0; i < lazy.match.size(); ++i) {
+        if (lazy.match[i] < 0) continue;
+        ++matched;
+        EXPECT_NEAR(lazy.matched_cost[i], full[i][lazy.match[i]], 1e-12);
+        total += integer ? std::trunc(1e4 * full[i][lazy.match[i]]) : full[i][lazy.match[i]];
+      }
+      EXPECT_EQ(matched, int(std::min(predicted.size(), truth.size())));
+      if (integer) {
+        const auto truncated = truncatedReferenceCosts(full);
+        const std::vector<int> best = solveAssignment(truncated);
+        double best_total = 0;
+        for (size_t i = 0; i < best.size(); ++i)
+          if (best[i] >= 0) best_total += truncated[i][best[i]];
+        EXPECT_NEAR(total, best_total, 1e-9) << "trial " << trial;
+      } else {
+        EXPECT_NEAR(total, reference_total, 1e-9) << "trial " << trial;
+        if (lazy.rounds > 1) ++multi_round;
+      }
+    }
+  }
+  EXPECT_GT(multi_round, 0);  // the re-solve path was exercised
 }
 
 }  // namespace
