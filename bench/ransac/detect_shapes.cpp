@@ -132,6 +132,8 @@ RansacResult detectShapes(const std::vector<Vec3d>& points, const std::vector<Ve
   result.detect_seconds = secondsSince(detect_start);
 
   for (const auto& shape : ransac.shapes()) result.shapes.push_back(copyShape(*shape));
+  result.points.reserve(range.size());
+  for (const PointWithNormal& p : range) result.points.push_back(toEigen(p.first));
   result.unassigned = ransac.number_of_unassigned_points();
   return result;
 }

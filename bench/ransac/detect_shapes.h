@@ -20,6 +20,9 @@ namespace nvd::ransac {
 struct RansacResult {
   std::string method;               // "CGAL <version> Efficient RANSAC"
   std::vector<RansacShape> shapes;  // in CGAL's detection order, canonical frame
+  // The input points in the order CGAL left them: set_input()'s range is reordered in
+  // place by preprocess()/detect(), and RansacShape::assigned indexes this order.
+  std::vector<Vec3d> points;
   size_t unassigned = 0;
   ResolvedParameters parameters;
   double mean_spacing = 0.0;        // mean distance to the 6 nearest neighbours

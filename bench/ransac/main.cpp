@@ -39,16 +39,15 @@ void run(const Arguments& args) {
   } catch (const nvd::Error& e) {
     throw nvd::Error(args.input + ": " + e.what());
   }
-  std::vector<nvd::Vec3d> user_points, canonical_points, normals;
-  for (const nvd::Vec3f& p : ply.points) {
-    user_points.push_back(p.cast<double>());
-    canonical_points.push_back(frame.toCanonical(user_points.back()));
-  }
+  std::vector<nvd::Vec3d> canonical_points, normals;
+  for (const nvd::Vec3f& p : ply.points) canonical_points.push_back(frame.toCanonical(p.cast<double>()));
   if (!args.estimate_normals)
     for (const nvd::Vec3f& n : ply.normals) normals.push_back(n.cast<double>());
 
   const nvd::ransac::RansacResult result =
       nvd::ransac::detectShapes(canonical_points, normals, settings, args.seed, args.input);
+  std::vector<nvd::Vec3d> user_points;  // in CGAL's order, which the shapes' indices refer to
+  for (const nvd::Vec3d& p : result.points) user_points.push_back(frame.toUser(p));
   std::vector<nvd::ransac::RansacShape> user_shapes;
   for (const auto& shape : result.shapes) user_shapes.push_back(nvd::ransac::shapeToUser(shape, frame));
 

@@ -11,6 +11,7 @@
 // On an axis (e undefined) any perpendicular direction is as close as any other.
 #include "bench/ransac/ransac_shape.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 

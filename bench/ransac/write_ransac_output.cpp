@@ -52,11 +52,23 @@ nlohmann::json shapeJson(const RansacShape& s) {
 void writeRansacOutput(const std::string& dir, const RunDescription& run, const RansacResult& result,
                        const std::vector<RansacShape>& user_shapes, const std::vector<Vec3d>& user_points,
                        const CanonicalFrame& frame) {
+  // CGAL assigns a point when its own distance is <= epsilon. For cones whose three sample
+  // normals were almost parallel, the apex lands ~1e15 away with a zero angle and CGAL's
+  // distance |cos(a) l - sin(a) b| loses every digit to cancellation, so it "assigns" points
+  // the shape does not pass near. Projecting those would move them far off the part; they
+  // are kept where they are instead (still labelled with CGAL's shape) and counted.
+  const double trusted_distance = frame.lengthToUser(kTrustedProjectionEpsilons * result.parameters.epsilon);
   eval::EvaluationLayout layout;
   layout.surfaces.resize(user_shapes.size());
+  std::vector<size_t> unprojected(user_shapes.size(), 0);
   for (size_t s = 0; s < user_shapes.size(); ++s)
-    for (size_t i : user_shapes[s].assigned)
-      layout.surfaces[s].push_back(projectOntoShape(user_shapes[s], user_points[i]).cast<float>());
+    for (size_t i : user_shapes[s].assigned) {
+      const Vec3d& p = user_points[i];
+      const Vec3d q = projectOntoShape(user_shapes[s], p);
+      const bool trusted = q.allFinite() && (q - p).norm() <= trusted_distance;
+      layout.surfaces[s].push_back((trusted ? q : p).cast<float>());
+      if (!trusted) ++unprojected[s];
+    }
   eval::writeEvaluationLayout(dir, layout);
 
   std::map<std::string, int> counts;
@@ -82,7 +94,13 @@ void writeRansacOutput(const std::string& dir, const RunDescription& run, const 
   j["normal_seconds"] = result.normal_seconds;
   j["detect_seconds"] = result.detect_seconds;
   j["shapes"] = nlohmann::json::array();
-  for (const RansacShape& s : user_shapes) j["shapes"].push_back(shapeJson(s));
+  size_t total_unprojected = 0;
+  for (size_t s = 0; s < user_shapes.size(); ++s) {
+    j["shapes"].push_back(shapeJson(user_shapes[s]));
+    j["shapes"].back()["unprojected_points"] = unprojected[s];
+    total_unprojected += unprojected[s];
+  }
+  j["unprojected_points"] = total_unprojected;
 
   const std::string path = (std::filesystem::path(dir) / "shapes.json").string();
   std::ofstream out(path, std::ios::binary);
