@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -36,6 +37,8 @@ struct UNetBenchOptions {
 
 struct Timing {
   double seconds = 0.0;
+  double process_cpu_seconds = 0.0;  // all threads of this process; on a shared, loaded machine
+                                     // it shows how much of the wall time the run really got
   std::vector<float> logits;
 };
 
@@ -46,12 +49,14 @@ Timing timeBackend(net::UNetBackend& backend, const std::vector<float>& inputs, 
   if (backend.maxBatch() > 0) batch = std::min(batch, backend.maxBatch());
   Timing t;
   t.logits.assign(size_t(patches) * out_floats, 0.f);
+  const std::clock_t cpu_start = std::clock();
   const auto start = std::chrono::steady_clock::now();
   for (int first = 0; first < patches; first += batch) {
     const int count = std::min(batch, patches - first);
     backend.forward(inputs.data() + size_t(first) * in_floats, count, t.logits.data() + size_t(first) * out_floats);
   }
   t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  t.process_cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return t;
 }
 
@@ -122,6 +127,7 @@ void runUNetBench(const UNetBenchOptions& o) {
   out["patches"] = o.patches;
   out["batch"] = o.batch;
   out["cpu_ref_seconds"] = ref.seconds;
+  out["cpu_ref_process_cpu_seconds"] = ref.process_cpu_seconds;
   out["cpu_ref_patches_per_s"] = o.patches / ref.seconds;
   out["cpu_ref_max_abs_logit"] = max_abs_logit;
 
@@ -133,6 +139,7 @@ void runUNetBench(const UNetBenchOptions& o) {
   for (const std::string& key : keys) {
     out[key + "_device"] = nullptr;
     out[key + "_seconds"] = nullptr;
+    out[key + "_process_cpu_seconds"] = nullptr;
     out[key + "_patches_per_s"] = nullptr;
     out["max_abs_err_" + key + "_vs_cpu_ref"] = nullptr;
     auto it = std::find_if(unetRunnerRegistry().begin(), unetRunnerRegistry().end(),
@@ -151,6 +158,7 @@ void runUNetBench(const UNetBenchOptions& o) {
     const Timing t = timeBackend(*backend, inputs, o.patches, o.batch);
     out[key + "_device"] = backend->device();
     out[key + "_seconds"] = t.seconds;
+    out[key + "_process_cpu_seconds"] = t.process_cpu_seconds;
     out[key + "_patches_per_s"] = patches_per_s[key] = o.patches / t.seconds;
     out["max_abs_err_" + key + "_vs_cpu_ref"] = maxAbsDifference(t.logits, ref.logits);
   }
