@@ -72,6 +72,15 @@ class BodyReader {
         }
         return float(ply::decodeScalar(base + p.offset, p.type, swap));
       };
+      const bool packed_xyz = record == sizeof(Vec3f) && sizeof(Vec3f) == 12 && !swap && ints.empty() &&
+                              px.type == Type::Float32 && py.type == Type::Float32 && pz.type == Type::Float32 &&
+                              px.offset == 0 && py.offset == 4 && pz.offset == 8;
+      if (packed_xyz) {
+        // The file's records are exactly Vec3f: read them straight into the output vector.
+        const size_t got = file_.read(out.points.data(), size_t(count) * record);
+        if (got != size_t(count) * record) truncated(element, got / record);
+        return;
+      }
       uint64_t done = 0;
       while (done < count) {
         const size_t n = size_t(std::min<uint64_t>(per_chunk, count - done));
