@@ -1,0 +1,40 @@
+#pragma once
+// Small helpers every grid op uses on the engine: pipeline lookup for storage-buffer-only
+// shaders, 1-D dispatches spread over 2-D workgroup grids (65535 per dimension), and an
+// exclusive prefix sum on the device.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/context.h"
+#include "engine/memory.h"
+#include "engine/pipeline.h"
+#include "engine/recorder.h"
+
+namespace nvd::grid {
+
+constexpr uint32_t kWorkgroupSize = 64;
+
+const gpu::Pipeline& storagePipeline(gpu::Context& context, const std::string& shader, std::vector<uint32_t> spec,
+                                     size_t bindings, uint32_t push_bytes);
+
+// Dispatches ceil(invocations / workgroup_size) workgroups (shaders use
+// linearInvocationIndex() from shaders/cells_dispatch.glsl and bound-check themselves).
+void dispatchLinear(gpu::Recorder& recorder, const gpu::Pipeline& pipeline, const std::vector<gpu::Binding>& bindings,
+                    const void* push, uint32_t push_bytes, uint64_t invocations, const char* label,
+                    uint32_t workgroup_size = kWorkgroupSize);
+
+// prefix[i] = sum of values[0..i) for i <= count (count + 1 entries). `scratch` receives the
+// chunk sums; the recorder inserts the barriers between the three passes.
+void recordExclusiveScan(gpu::Context& context, gpu::Recorder& recorder, gpu::Arena& scratch,
+                         const gpu::BufferRange& values, const gpu::BufferRange& prefix, uint32_t count);
+
+// Bytes of a binding holding n elements of `element_bytes`, refused with one line naming
+// `what` when it exceeds the device's maxStorageBufferRange.
+// Submits and, when the context profiles and NVD_GRID_PROFILE is set, prints per-op GPU
+// times to stderr (how the grid benchmarks are broken down).
+void submitAndReport(gpu::Recorder& recorder, const gpu::Context& context);
+
+uint64_t checkedBindingBytes(const gpu::Context& context, uint64_t n, uint64_t element_bytes, const std::string& what);
+
+}  // namespace nvd::grid

@@ -1,0 +1,248 @@
+// GPU UDF: counting-sort binning, kNN tangent disks, jump-flooded cell seeds, per-node scan.
+// See grid/udf.h for the definitions and shaders/udf_*.comp for the passes.
+#include "grid/udf.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "grid/gpu_util.h"
+
+namespace nvd::grid {
+
+namespace {
+
+using gpu::Access;
+
+struct CellGrid {
+  int cells = 0;
+  int cell_nodes = 0;
+  float cell_size = 0.f;
+  float spacing = 0.f;
+};
+
+CellGrid cellGrid(int resolution, int cell_nodes) {
+  CellGrid g;
+  g.cell_nodes = std::max(1, cell_nodes);
+  g.cells = (resolution - 1) / g.cell_nodes + 1;
+  g.spacing = float(gridSpacing(resolution));
+  g.cell_size = float(g.cell_nodes) * g.spacing;
+  return g;
+}
+
+void checkResolution(int resolution) {
+  if (resolution < 2 || resolution > 1024)
+    throw Error("udf: resolution " + std::to_string(resolution) + " is outside 2..1024");
+}
+
+// Primitives of one kind sorted into cells: offsets (cells^3 + 1) and entries.
+struct Binned {
+  const gpu::Buffer* offsets = nullptr;
+  const gpu::Buffer* entries = nullptr;
+  uint32_t entry_count = 0;
+};
+
+Binned binPrimitives(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& prims, uint32_t count, int kind,
+                     const CellGrid& cg) {
+  const uint64_t cells = uint64_t(cg.cells) * cg.cells * cg.cells;
+  const gpu::Buffer& counts = arena.allocate(checkedBindingBytes(ctx, cells, 4, "udf cell grid"));
+  const gpu::Buffer& cursor = arena.allocate(cells * 4);
+  Binned b;
+  b.offsets = &arena.allocate((cells + 1) * 4);
+  struct Push {
+    uint32_t primitives;
+    int32_t cells;
+    float cell_size;
+  } push{count, cg.cells, cg.cell_size};
+  gpu::Recorder rec(ctx);
+  rec.fill(counts, 0);
+  rec.fill(cursor, 0);
+  dispatchLinear(rec, storagePipeline(ctx, "udf_bin_count", {kWorkgroupSize, uint32_t(kind)}, 2, sizeof push),
+                 {{prims, Access::Read}, {counts, Access::ReadWrite}}, &push, sizeof push, count, "udf_bin_count");
+  recordExclusiveScan(ctx, rec, arena, counts, *b.offsets, uint32_t(cells));
+  submitAndReport(rec, ctx);
+  gpu::download(ctx, *b.offsets, &b.entry_count, 4, cells * 4);
+  b.entries = &arena.allocate(checkedBindingBytes(ctx, b.entry_count, 4, "udf cell entries"));
+  dispatchLinear(rec, storagePipeline(ctx, "udf_bin_fill", {kWorkgroupSize, uint32_t(kind)}, 4, sizeof push),
+                 {{prims, Access::Read}, {*b.offsets, Access::Read}, {cursor, Access::ReadWrite},
+                  {*b.entries, Access::Write}},
+                 &push, sizeof push, count, "udf_bin_fill");
+  submitAndReport(rec, ctx);
+  return b;
+}
+
+std::vector<float> packPointsAsDisks(const PointCloud& cloud) {
+  std::vector<float> v(cloud.size() * 8, 0.f);
+  for (size_t i = 0; i < cloud.size(); ++i)
+    for (int a = 0; a < 3; ++a) v[8 * i + a] = cloud.points[i][a];
+  return v;
+}
+
+void checkFinite(const std::vector<Vec3f>& points, const char* what) {
+  for (const auto& p : points)
+    if (!p.allFinite()) throw Error(std::string("udf: the ") + what + " has a non-finite coordinate");
+}
+
+// Runs the kNN disk pass; returns the disk buffer (2 vec4 per point).
+const gpu::Buffer& pointDisksOnDevice(gpu::Context& ctx, gpu::Arena& arena, const PointCloud& cloud,
+                                      const CellGrid& cg, const UdfOptions& o, const gpu::Buffer& centres) {
+  const uint32_t n = uint32_t(cloud.size());
+  Binned centre_bins = binPrimitives(ctx, arena, centres, n, 0, cg);
+  const bool with_normals = o.use_input_normals && cloud.hasNormals();
+  const gpu::Buffer& normals = arena.allocate(with_normals ? uint64_t(n) * 16 : 16);
+  if (with_normals) {
+    std::vector<float> nv(size_t(n) * 4, 0.f);
+    for (size_t i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a) nv[4 * i + a] = cloud.normals[i][a];
+    gpu::upload(ctx, normals, nv.data(), nv.size() * 4);
+  }
+  const gpu::Buffer& disks = arena.allocate(uint64_t(n) * 32);
+  const int k = std::clamp(o.neighbours, 1, 32);
+  struct Push {
+    uint32_t count;
+    int32_t cells;
+    float cell_size;
+    float radius_scale;
+    int32_t max_ring;
+  } push{n, cg.cells, cg.cell_size, o.disk_radius_scale, std::min(cg.cells, 8)};
+  gpu::Recorder rec(ctx);
+  if (!with_normals) rec.fill(normals, 0);
+  dispatchLinear(rec,
+                 storagePipeline(ctx, "udf_point_frames", {kWorkgroupSize, uint32_t(k), with_normals ? 1u : 0u}, 5,
+                                 sizeof push),
+                 {{centres, Access::Read}, {*centre_bins.offsets, Access::Read}, {*centre_bins.entries, Access::Read},
+                  {normals, Access::Read}, {disks, Access::Write}},
+                 &push, sizeof push, n, "udf_point_frames");
+  submitAndReport(rec, ctx);
+  return disks;
+}
+
+// Seeds, then every node in slabs of x-slices.
+UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& prims, uint32_t count, int kind,
+                      const CellGrid& cg, int resolution, float band, float blend_end, float exact_limit) {
+  Binned bins = binPrimitives(ctx, arena, prims, count, kind, cg);
+  const uint64_t cells = uint64_t(cg.cells) * cg.cells * cg.cells;
+  const gpu::Buffer* seeds[2] = {&arena.allocate(cells * 4), &arena.allocate(cells * 4)};
+  struct SeedPush {
+    int32_t cells;
+    float cell_size;
+    int32_t step;
+  } sp{cg.cells, cg.cell_size, 0};
+  gpu::Recorder rec(ctx);
+  dispatchLinear(rec, storagePipeline(ctx, "udf_seed_init", {kWorkgroupSize, uint32_t(kind)}, 4, 8),
+                 {{prims, Access::Read}, {*bins.offsets, Access::Read}, {*bins.entries, Access::Read},
+                  {*seeds[0], Access::Write}},
+                 &sp, 8, cells, "udf_seed_init");
+  std::vector<int> steps;
+  int step = 1;
+  while (step * 2 < cg.cells) step *= 2;
+  for (; step >= 1; step /= 2) steps.push_back(step);
+  steps.push_back(1);
+  const auto& jump = storagePipeline(ctx, "udf_seed_jump", {kWorkgroupSize, uint32_t(kind)}, 3, sizeof sp);
+  int current = 0;
+  for (int s : steps) {
+    sp.step = s;
+    dispatchLinear(rec, jump, {{prims, Access::Read}, {*seeds[current], Access::Read}, {*seeds[1 - current], Access::Write}},
+                   &sp, sizeof sp, cells, "udf_seed_jump");
+    current = 1 - current;
+  }
+
+  const uint64_t R = uint64_t(resolution);
+  const uint64_t slice_bytes = R * R * 16;
+  const uint64_t limit = ctx.info().max_storage_buffer_range;
+  const uint64_t align = std::max<uint64_t>(ctx.info().min_storage_buffer_offset_alignment, 1);
+  if (slice_bytes > limit) throw Error("udf: one grid slice exceeds the device's maxStorageBufferRange");
+  // Slab offsets must stay aligned: a multiple of `quantum` slices always is.
+  uint64_t quantum = 1;
+  while ((quantum * slice_bytes) % align != 0) ++quantum;
+  uint64_t slab = std::max<uint64_t>(quantum, (limit / slice_bytes) / quantum * quantum);
+  if (slab * slice_bytes > limit) throw Error("udf: no aligned slab fits the device's maxStorageBufferRange");
+  slab = std::min<uint64_t>(slab, std::max<uint64_t>(quantum, (R / 4 + quantum - 1) / quantum * quantum));
+  const gpu::Buffer& out = arena.allocate(R * slice_bytes);
+  struct NodePush {
+    int32_t resolution, first_x, count_x, cells;
+    float cell_size;
+    int32_t cell_nodes;
+    float spacing, band, blend_end, exact_limit;
+  } np{int32_t(R), 0, 0, cg.cells, cg.cell_size, cg.cell_nodes, cg.spacing, band, blend_end, exact_limit};
+  const auto& nodes = storagePipeline(ctx, "udf_nodes", {kWorkgroupSize, uint32_t(kind)}, 5, sizeof np);
+  for (uint64_t first = 0; first < R; first += slab) {
+    const uint64_t n = std::min<uint64_t>(slab, R - first);
+    np.first_x = int32_t(first);
+    np.count_x = int32_t(n);
+    dispatchLinear(rec, nodes,
+                   {{prims, Access::Read}, {*bins.offsets, Access::Read}, {*bins.entries, Access::Read},
+                    {*seeds[current], Access::Read}, {gpu::BufferRange(out, first * slice_bytes, n * slice_bytes), Access::Write}},
+                   &np, sizeof np, n * R * R, "udf_nodes");
+  }
+  submitAndReport(rec, ctx);
+  UdfGrid grid(resolution, 4);
+  gpu::download(ctx, out, grid.data.data(), grid.data.size() * 4);
+  return grid;
+}
+
+}  // namespace
+
+std::vector<PointDisk> computePointDisks(gpu::Context& context, const PointCloud& canonical, int resolution,
+                                         const UdfOptions& options) {
+  checkResolution(resolution);
+  if (canonical.size() == 0) throw Error("udf: the point cloud is empty");
+  checkFinite(canonical.points, "point cloud");
+  const CellGrid cg = cellGrid(resolution, options.cell_nodes);
+  gpu::Arena arena(context, gpu::MemoryClass::Activations);
+  const auto packed = packPointsAsDisks(canonical);
+  const gpu::Buffer& centres = arena.allocate(packed.size() * 4);
+  gpu::upload(context, centres, packed.data(), packed.size() * 4);
+  const gpu::Buffer& disks = pointDisksOnDevice(context, arena, canonical, cg, options, centres);
+  std::vector<float> raw(canonical.size() * 8);
+  gpu::download(context, disks, raw.data(), raw.size() * 4);
+  std::vector<PointDisk> out(canonical.size());
+  for (size_t i = 0; i < out.size(); ++i) {
+    out[i].centre = Vec3f(raw[8 * i], raw[8 * i + 1], raw[8 * i + 2]);
+    out[i].radius = raw[8 * i + 3];
+    out[i].normal = Vec3f(raw[8 * i + 4], raw[8 * i + 5], raw[8 * i + 6]);
+  }
+  return out;
+}
+
+UdfGrid computePointUdf(gpu::Context& context, const PointCloud& canonical, int resolution, const UdfOptions& options) {
+  checkResolution(resolution);
+  if (canonical.size() == 0) throw Error("udf: the point cloud is empty");
+  checkFinite(canonical.points, "point cloud");
+  const CellGrid cg = cellGrid(resolution, options.cell_nodes);
+  gpu::Arena arena(context, gpu::MemoryClass::Activations);
+  const auto packed = packPointsAsDisks(canonical);
+  const gpu::Buffer& centres = arena.allocate(checkedBindingBytes(context, canonical.size(), 32, "udf point cloud"));
+  gpu::upload(context, centres, packed.data(), packed.size() * 4);
+  const uint32_t n = uint32_t(canonical.size());
+  if (!options.surface_aware)  // raw nearest-point distance: exact up to far_field
+    return evaluateNodes(context, arena, centres, n, 0, cg, resolution, -1.f, -1.f,
+                         std::max(options.far_field, options.band));
+  const gpu::Buffer& disks = pointDisksOnDevice(context, arena, canonical, cg, options, centres);
+  const float blend_end = std::max(options.blend_end, options.band);
+  return evaluateNodes(context, arena, disks, n, 0, cg, resolution, options.band, blend_end,
+                       std::max(options.far_field, blend_end));
+}
+
+UdfGrid computeMeshUdf(gpu::Context& context, const TriangleMesh& canonical, int resolution, const UdfOptions& options) {
+  checkResolution(resolution);
+  if (canonical.triangles.empty()) throw Error("udf: the mesh has no triangles");
+  checkFinite(canonical.vertices, "mesh");
+  std::vector<float> packed(canonical.triangles.size() * 12, 0.f);
+  for (size_t t = 0; t < canonical.triangles.size(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      const int v = canonical.triangles[t][c];
+      if (v < 0 || size_t(v) >= canonical.vertices.size())
+        throw Error("udf: triangle " + std::to_string(t) + " has a vertex index out of range");
+      for (int a = 0; a < 3; ++a) packed[12 * t + 4 * c + a] = canonical.vertices[v][a];
+    }
+  const CellGrid cg = cellGrid(resolution, options.cell_nodes);
+  gpu::Arena arena(context, gpu::MemoryClass::Activations);
+  const gpu::Buffer& tris = arena.allocate(checkedBindingBytes(context, canonical.triangles.size(), 48, "udf mesh"));
+  gpu::upload(context, tris, packed.data(), packed.size() * 4);
+  return evaluateNodes(context, arena, tris, uint32_t(canonical.triangles.size()), 1, cg, resolution, -1.f, -1.f,
+                       options.far_field);
+}
+
+}  // namespace nvd::grid

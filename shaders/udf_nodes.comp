@@ -1,0 +1,128 @@
+#version 450
+// The UDF and direction of every node of one slab of x-slices (the output binding covers
+// only the slab, so a 256^3 x 4 float grid never needs a binding over the device limit).
+//   1. d0 = distance to the best seed of the 27 cells around the node: an upper bound on the
+//      reference-point distance, exact in practice far from the surface.
+//   2. If d0 <= exactLimit, every cell within d0 is scanned: the exact reference distance
+//      d_ref and (disks) the exact distance d_disk to the union of the tangent disks.
+//   3. Disks: d = d_disk up to `band`, d_ref beyond `blendEnd`, linear blend between (the
+//      disks are only trusted near the samples). Triangles: d = exact triangle distance.
+// g = unit vector from the node to the closest point (the disk normal, or the triangle normal,
+// when the node lies on the surface).
+#extension GL_GOOGLE_include_directive : require
+layout(local_size_x_id = 0) in;
+layout(constant_id = 1) const int kind = 0;
+#include "cells_dispatch.glsl"
+#include "udf_geometry.glsl"
+
+layout(std430, binding = 0) readonly buffer Prims { vec4 prims[]; };
+layout(std430, binding = 1) readonly buffer Offsets { uint offsets[]; };
+layout(std430, binding = 2) readonly buffer Entries { uint entries[]; };
+layout(std430, binding = 3) readonly buffer Seeds { uint seeds[]; };
+layout(std430, binding = 4) writeonly buffer Out { vec4 udf[]; };
+layout(push_constant) uniform Push {
+  int resolution;
+  int firstX;
+  int countX;
+  int cells;
+  float cellSize;
+  int cellNodes;
+  float spacing;
+  float band;
+  float blendEnd;
+  float exactLimit;
+} pc;
+#include "udf_primitive.glsl"
+
+vec3 surfaceNormal(uint i) {
+  if (kind == 0) return prims[2 * i + 1].xyz;
+  vec3 a = prims[3 * i].xyz, b = prims[3 * i + 1].xyz, c = prims[3 * i + 2].xyz;
+  vec3 n = cross(b - a, c - a);
+  float len = length(n);
+  return len > 0.0 ? n / len : vec3(0.0, 0.0, 1.0);
+}
+
+vec3 towards(vec3 q, vec3 x, float d, uint i) { return d > 0.0 ? (q - x) / d : -surfaceNormal(i); }
+
+void main() {
+  uint n = linearInvocationIndex();
+  uint R = uint(pc.resolution);
+  if (n >= uint(pc.countX) * R * R) return;
+  ivec3 node = ivec3(pc.firstX + int(n / (R * R)), int((n / R) % R), int(n % R));
+  vec3 x = vec3(-1.0) + vec3(node) * pc.spacing;
+  ivec3 home = node / pc.cellNodes;
+
+  float refD2 = 1e30;
+  uint refI = 0xffffffffu;
+  vec3 refQ = x;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        ivec3 c = home + ivec3(dx, dy, dz);
+        if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(pc.cells)))) continue;
+        uint s = seeds[(c.x * pc.cells + c.y) * pc.cells + c.z];
+        if (s == 0xffffffffu) continue;
+        vec3 q = referencePoint(s, x);
+        vec3 v = q - x;
+        keepCloser(refD2, refI, refQ, dot(v, v), s, q);
+      }
+  if (refI == 0xffffffffu) {  // no primitive at all: the host never dispatches this
+    udf[n] = vec4(0.0);
+    return;
+  }
+  float d0 = sqrt(refD2);
+  if (d0 > pc.exactLimit) {
+    udf[n] = vec4(d0, towards(refQ, x, d0, refI));
+    return;
+  }
+
+  float diskD2 = 1e30;
+  uint diskI = 0xffffffffu;
+  vec3 diskQ = x;
+  float r = d0 * 1.00001 + 1e-6;
+  ivec3 lo = ivec3(cellOfCoordinate(x.x - r, pc.cellSize, pc.cells), cellOfCoordinate(x.y - r, pc.cellSize, pc.cells),
+                   cellOfCoordinate(x.z - r, pc.cellSize, pc.cells));
+  ivec3 hi = ivec3(cellOfCoordinate(x.x + r, pc.cellSize, pc.cells), cellOfCoordinate(x.y + r, pc.cellSize, pc.cells),
+                   cellOfCoordinate(x.z + r, pc.cellSize, pc.cells));
+  for (int cx = lo.x; cx <= hi.x; ++cx) {
+    float gx = axisGap(x.x, cx, pc.cellSize, pc.cells);
+    for (int cy = lo.y; cy <= hi.y; ++cy) {
+      float gy = axisGap(x.y, cy, pc.cellSize, pc.cells);
+      if (gx * gx + gy * gy > r * r) continue;
+      for (int cz = lo.z; cz <= hi.z; ++cz) {
+        float gz = axisGap(x.z, cz, pc.cellSize, pc.cells);
+        if (gx * gx + gy * gy + gz * gz > r * r) continue;
+        uint cell = uint((cx * pc.cells + cy) * pc.cells + cz);
+        uint e1 = offsets[cell + 1];
+        for (uint e = offsets[cell]; e < e1; ++e) {
+          uint i = entries[e];
+          vec3 q = referencePoint(i, x);
+          vec3 v = q - x;
+          float v2 = dot(v, v);
+          keepCloser(refD2, refI, refQ, v2, i, q);
+          if (kind == 0) {
+            // The disk is no closer than its centre minus its radius: skip hopeless ones.
+            float radius = prims[2 * i].w;
+            float lower = sqrt(v2) - radius;
+            if (lower > 0.0 && lower * lower > diskD2) continue;
+            vec3 qd = closestOnDisk(x, q, prims[2 * i + 1].xyz, radius);
+            vec3 w = qd - x;
+            keepCloser(diskD2, diskI, diskQ, dot(w, w), i, qd);
+          }
+        }
+      }
+    }
+  }
+  float dRef = sqrt(refD2);
+  vec3 gRef = towards(refQ, x, dRef, refI);
+  if (kind != 0) {
+    udf[n] = vec4(dRef, gRef);
+    return;
+  }
+  float dDisk = sqrt(diskD2);
+  vec3 gDisk = towards(diskQ, x, dDisk, diskI);
+  float w = clamp((dRef - pc.band) / max(pc.blendEnd - pc.band, 1e-12), 0.0, 1.0);
+  vec3 g = mix(gDisk, gRef, w);
+  float len = length(g);
+  udf[n] = vec4(mix(dDisk, dRef, w), len > 0.0 ? g / len : gRef);
+}
