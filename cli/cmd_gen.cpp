@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <time.h>
 #include <vector>
 
 #include "cli/command.h"
@@ -37,6 +38,13 @@ struct GenOptions {
   bool noStep = false;
 };
 
+// CPU time of the calling thread: the wall clock says little on a shared machine.
+double threadCpuMilliseconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
+
 nlohmann::json describe(const GeneratedPart& part) {
   nlohmann::json histogram = nlohmann::json::object();
   for (int k = 0; k < kFaceKindCount; ++k) histogram[faceKindName(FaceKind(k))] = part.summary.faceKinds[size_t(k)];
@@ -50,6 +58,8 @@ nlohmann::json describe(const GeneratedPart& part) {
           {"solids", part.summary.solids},
           {"volume", part.summary.volume},
           {"attempts", part.attempts},
+          {"features_kept", part.keptFeatures},
+          {"features_dropped", part.droppedFeatures},
           {"brep", stem + ".brep"},
           {"step", stem + ".step"}};
 }
@@ -78,10 +88,10 @@ void runGen(const GenOptions& o) {
   auto worker = [&] {
     for (uint64_t i = next++; i < o.count; i = next++) {
       const uint64_t seed = o.seed + i;
-      const auto start = std::chrono::steady_clock::now();
+      const double start = threadCpuMilliseconds();
       try {
         const GeneratedPart part = generatePart(seed);
-        milliseconds[i] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        milliseconds[i] = threadCpuMilliseconds() - start;
         const fs::path stem = fs::path(o.output) / std::to_string(seed);
         writeBrep(part.shape, stem.string() + ".brep");
         if (!o.noStep) writeStepAP214(part.shape, stem.string() + ".step");
@@ -134,7 +144,7 @@ void runGen(const GenOptions& o) {
     generationMs += milliseconds[i];
   }
   const uint64_t good = o.count - failed;
-  std::printf("nvd gen: %llu parts (%llu failed) in %s; %.1f s wall, %.1f ms generation per part; faces %d..%d, mean %.1f\n",
+  std::printf("nvd gen: %llu parts (%llu failed) in %s; %.1f s wall, %.1f ms CPU per part to generate; faces %d..%d, mean %.1f\n",
               (unsigned long long)good, (unsigned long long)failed, o.output.c_str(), wall,
               good ? generationMs / double(good) : 0.0, good ? minFaces : 0, maxFaces, good ? faceSum / double(good) : 0.0);
 }

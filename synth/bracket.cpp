@@ -22,7 +22,7 @@ const gp_Dir kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
 bool near(double a, double b) { return std::abs(a - b) < 1e-4; }
 }  // namespace
 
-TopoDS_Shape buildBracket(SeededRandom& rng) {
+BuiltPart buildBracket(SeededRandom& rng) {
   const double baseLength = rng.uniform(35, 120);   // along X
   const double height = rng.uniform(30, 110);       // along Z
   const double width = rng.uniform(20, 100);        // along Y
@@ -117,7 +117,7 @@ TopoDS_Shape buildBracket(SeededRandom& rng) {
       drillHoles(part, mouths, kX, hole);
     }
   }
-  return part.shape();
+  return part.result();
 }
 
 }  // namespace nvd::synth

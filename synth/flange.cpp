@@ -30,7 +30,7 @@ std::function<bool(const gp_Pnt&)> atHeightAndRadius(double z, double radius) {
 }
 }  // namespace
 
-TopoDS_Shape buildFlange(SeededRandom& rng) {
+BuiltPart buildFlange(SeededRandom& rng) {
   const double radius = rng.uniform(25, 100);
   const double thickness = rng.uniform(0.08, 0.25) * radius;
   const bool hasHub = rng.chance(0.75);
@@ -108,7 +108,7 @@ TopoDS_Shape buildFlange(SeededRandom& rng) {
                                  top - bottom + 5.0)
                  .Shape());
   }
-  return part.shape();
+  return part.result();
 }
 
 }  // namespace nvd::synth

@@ -12,7 +12,7 @@ namespace {
 // Stream id for the family draw, distinct from the attempt streams 0..kMaxAttempts-1.
 constexpr uint64_t kFamilyStream = 0xFA3111E5ull;
 
-TopoDS_Shape buildFamily(PartFamily family, SeededRandom& rng) {
+BuiltPart buildFamily(PartFamily family, SeededRandom& rng) {
   switch (family) {
     case PartFamily::Plate: return buildPlate(rng);
     case PartFamily::Bracket: return buildBracket(rng);
@@ -46,9 +46,9 @@ GeneratedPart generatePart(uint64_t seed, PartFamily family) {
   std::string lastReason = "no attempt made";
   for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
     SeededRandom rng(deriveSeed(seed, uint64_t(attempt)));
-    TopoDS_Shape shape;
+    BuiltPart built;
     try {
-      shape = buildFamily(family, rng);
+      built = buildFamily(family, rng);
     } catch (const GenerationFailed& failure) {
       lastReason = failure.what();
       continue;
@@ -56,13 +56,15 @@ GeneratedPart generatePart(uint64_t seed, PartFamily family) {
       lastReason = std::string("OpenCASCADE: ") + failure.GetMessageString();
       continue;
     }
-    PartSummary summary = summarizePart(shape);
+    PartSummary summary = summarizePart(built.shape);
     if (!summary.acceptable()) {
       lastReason = summary.rejectionReason();
       continue;
     }
     GeneratedPart part;
-    part.shape = shape;
+    part.shape = built.shape;
+    part.keptFeatures = built.keptFeatures;
+    part.droppedFeatures = built.droppedFeatures;
     part.family = familyName(family);
     part.seed = seed;
     part.attempts = attempt + 1;

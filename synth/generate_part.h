@@ -27,6 +27,8 @@ struct GeneratedPart {
   uint64_t seed = 0;
   int attempts = 1;      // 1 = the seed's first attempt was accepted
   PartSummary summary;   // of `shape`; acceptable() holds
+  int keptFeatures = 0;   // optional features of the accepted attempt that were built
+  int droppedFeatures = 0;  // and those skipped because OCC failed or validity broke
 };
 
 constexpr int kMaxAttempts = 24;

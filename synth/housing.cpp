@@ -20,7 +20,7 @@ namespace {
 const gp_Dir kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
 }  // namespace
 
-TopoDS_Shape buildHousing(SeededRandom& rng) {
+BuiltPart buildHousing(SeededRandom& rng) {
   const double length = rng.uniform(50, 150);
   const double width = length * rng.uniform(0.5, 1.0);
   const double height = std::max(20.0, width * rng.uniform(0.3, 0.8));
@@ -124,7 +124,7 @@ TopoDS_Shape buildHousing(SeededRandom& rng) {
     HoleSpec hole = randomHole(rng, rng.uniform(0.05, 0.12) * innerWidth, floor, 0.2 * innerWidth, false);
     drillHoles(part, {gp_Pnt(0, 0, floor)}, kZ.Reversed(), hole);
   }
-  return part.shape();
+  return part.result();
 }
 
 }  // namespace nvd::synth

@@ -31,7 +31,7 @@ void addCentralFeature(SolidBuilder& part, SeededRandom& rng, const Region& r, d
   const double top = thickness;
   const double small = std::min(r.hx, r.hy);
   const double u = rng.unit();
-  if (u < 0.25) {  // pocket, sometimes a through window
+  if (u < 0.23) {  // pocket, sometimes a through window
     const double length = rng.uniform(0.8, 1.6) * r.hx;
     const double width = rng.uniform(0.8, 1.6) * r.hy;
     const bool window = rng.chance(0.2);
@@ -51,7 +51,7 @@ void addCentralFeature(SolidBuilder& part, SeededRandom& rng, const Region& r, d
         part.round(floorEdges, rng.uniform(0.15, 0.4) * depth);
       }
     }
-  } else if (u < 0.45) {  // parallel slots
+  } else if (u < 0.42) {  // parallel slots
     const int count = rng.integer(1, 3);
     const double width = std::min(rng.uniform(0.12, 0.3) * r.hy * 2.0 / count, 0.45 * r.hy);
     const double length = rng.uniform(1.0, 1.8) * r.hx;
@@ -63,14 +63,14 @@ void addCentralFeature(SolidBuilder& part, SeededRandom& rng, const Region& r, d
       tools.push_back(makeSlotTool(topFrame(r.cx, y, top), length, width, depth));
     }
     part.cut(tools);
-  } else if (u < 0.6) {  // large bore
+  } else if (u < 0.57) {  // large bore
     const double radius = rng.uniform(0.35, 0.75) * small;
     HoleSpec hole = randomHole(rng, radius, thickness, 0.95 * small);
     drillHoles(part, {gp_Pnt(r.cx, r.cy, top)}, kDown, hole);
     if (hole.kind == HoleKind::Through)
       finishEdges(part, rng, circularEdgesAround(part.shape(), gp_Ax1(gp_Pnt(r.cx, r.cy, 0), kUp)),
                   std::min(0.3 * thickness, 0.3 * radius), 0.3, 0.4);
-  } else if (u < 0.82) {  // bosses
+  } else if (u < 0.8) {  // bosses
     const int count = rng.integer(1, 2);
     const double radius = rng.uniform(0.25, 0.5) * (count == 1 ? small : std::min(r.hy, 0.5 * r.hx));
     const double height = rng.uniform(0.6, 2.0) * thickness;
@@ -78,7 +78,7 @@ void addCentralFeature(SolidBuilder& part, SeededRandom& rng, const Region& r, d
       const double x = r.cx + (count == 1 ? 0.0 : (i == 0 ? -0.5 : 0.5) * r.hx);
       addBoss(part, rng, topFrame(x, r.cy, top), radius, height, thickness);
     }
-  } else if (u < 0.92) {  // spherical seats
+  } else if (u < 0.95) {  // spherical seats
     const int count = rng.integer(1, 3);
     const double mouth = rng.uniform(0.3, 0.7) * std::min(r.hy, r.hx / count);
     const double depth = std::min(rng.uniform(0.2, 0.6) * mouth, 0.6 * thickness);
@@ -93,7 +93,7 @@ void addCentralFeature(SolidBuilder& part, SeededRandom& rng, const Region& r, d
 
 }  // namespace
 
-TopoDS_Shape buildPlate(SeededRandom& rng) {
+BuiltPart buildPlate(SeededRandom& rng) {
   const double length = rng.uniform(40, 160);
   const double width = length * rng.uniform(0.4, 1.0);
   const double thickness = std::clamp(rng.uniform(0.05, 0.18) * width, 3.0, 25.0);
@@ -140,7 +140,7 @@ TopoDS_Shape buildPlate(SeededRandom& rng) {
       addCentralFeature(part, rng, {0, 0, 0.5 * length - margin, hy}, thickness);
     }
   }
-  return part.shape();
+  return part.result();
 }
 
 }  // namespace nvd::synth

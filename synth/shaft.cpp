@@ -76,7 +76,7 @@ struct Section {
 
 }  // namespace
 
-TopoDS_Shape buildShaft(SeededRandom& rng) {
+BuiltPart buildShaft(SeededRandom& rng) {
   const int count = rng.integer(2, 5);
   std::vector<Section> sections;
   double z = 0;
@@ -106,8 +106,8 @@ TopoDS_Shape buildShaft(SeededRandom& rng) {
     const double u = rng.unit();
     if (u < 0.3) return EndStyle::Chamfer;
     if (u < 0.45) return EndStyle::Round;
-    if (u < 0.6 && !hollow && capHeight(s.radius, domeRatio) < 0.3 * s.length) return EndStyle::Dome;
-    if (u < 0.75 && !hollow) return EndStyle::CentreDrill;
+    if (u < 0.65 && !hollow && capHeight(s.radius, domeRatio) < 0.3 * s.length) return EndStyle::Dome;
+    if (u < 0.8 && !hollow) return EndStyle::CentreDrill;
     return EndStyle::Plain;
   };
   const EndStyle bottomStyle = endStyle(sections.front(), bottomDome);
@@ -269,7 +269,7 @@ TopoDS_Shape buildShaft(SeededRandom& rng) {
                                 2 * s.radius + 2, depth));
     }
   }
-  return part.shape();
+  return part.result();
 }
 
 }  // namespace nvd::synth

@@ -17,6 +17,14 @@ struct GenerationFailed : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What a family builder hands back: the solid and how many optional features it kept or
+// dropped (dropped ones failed in OCC or broke validity, see SolidBuilder).
+struct BuiltPart {
+  TopoDS_Shape shape;
+  int keptFeatures = 0;
+  int droppedFeatures = 0;
+};
+
 class SolidBuilder {
  public:
   // The base body must already be acceptable, otherwise GenerationFailed.
@@ -36,6 +44,7 @@ class SolidBuilder {
   // Keeps `candidate` when it is one valid solid with analytic faces within the face limit.
   bool offer(const TopoDS_Shape& candidate);
 
+  BuiltPart result() const { return {shape_, kept_, dropped_}; }
   int keptFeatures() const { return kept_; }
   int droppedFeatures() const { return dropped_; }
 
