@@ -22,8 +22,10 @@ struct CellGrid {
   float spacing = 0.f;
 };
 
+// Cells of about 0.03 (4 nodes at R = 256) unless the caller fixes the size.
 CellGrid cellGrid(int resolution, int cell_nodes) {
   CellGrid g;
+  if (cell_nodes <= 0) cell_nodes = int(std::lround(0.0314 / gridSpacing(resolution)));
   g.cell_nodes = std::max(1, cell_nodes);
   g.cells = (resolution - 1) / g.cell_nodes + 1;
   g.spacing = float(gridSpacing(resolution));

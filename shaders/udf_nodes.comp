@@ -3,7 +3,7 @@
 // only the slab, so a 256^3 x 4 float grid never needs a binding over the device limit).
 //   1. d0 = distance to the best seed of the 27 cells around the node: an upper bound on the
 //      reference-point distance, exact in practice far from the surface.
-//   2. If d0 <= exactLimit, every cell within d0 is scanned: the exact reference distance
+//   2. If d0 - cell diagonal <= exactLimit, every cell within d0 is scanned: the exact reference distance
 //      d_ref and (disks) the exact distance d_disk to the union of the tangent disks.
 //   3. Disks: d = d_disk up to `band`, d_ref beyond `blendEnd`, linear blend between (the
 //      disks are only trusted near the samples). Triangles: d = exact triangle distance.
@@ -70,8 +70,10 @@ void main() {
     udf[n] = vec4(0.0);
     return;
   }
+  // The seed of a cell is the nearest primitive to its centre, so d0 <= d + cell diagonal:
+  // only nodes that cannot be within exactLimit skip the exact scan.
   float d0 = sqrt(refD2);
-  if (d0 > pc.exactLimit) {
+  if (d0 - 1.7320508 * pc.cellSize > pc.exactLimit) {
     udf[n] = vec4(d0, towards(refQ, x, d0, refI));
     return;
   }

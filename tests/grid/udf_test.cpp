@@ -45,20 +45,24 @@ TEST_F(GridUdf, PointUdfMatchesReference) {
     const int R = 37;  // odd, not a multiple of the cell size
     const UdfGrid gpu_udf = computePointUdf(context(), cloud, R, o);
     const UdfGrid cpu_udf = computePointUdfReference(cloud, R, o);
-    const double voxel = gridSpacing(R);
-    size_t near = 0;
+    const double voxel = gridSpacing(R), cell = voxel * std::max(1L, std::lround(0.0314 / voxel));
+    size_t near = 0, far = 0;
+    double far_error = 0;
     for (size_t n = 0; n < gpu_udf.nodeCount(); ++n) {
       const float d = cpu_udf.data[4 * n];
-      if (d <= o.far_field - 0.1 * o.cell_nodes * voxel) {
+      if (d <= o.far_field - 0.1 * cell) {
         ++near;
         ASSERT_NEAR(gpu_udf.data[4 * n], d, 1e-5f) << n;
         ASSERT_LT(angleDegrees(direction(gpu_udf, n), direction(cpu_udf, n)), 0.5) << n;
-      } else {  // seed distance: an upper bound, within a fraction of a cell of exact
+      } else {  // seed distance: an upper bound, provably within one cell diagonal of exact
         ASSERT_GE(gpu_udf.data[4 * n], d - 1e-5f) << n;
-        ASSERT_LE(gpu_udf.data[4 * n], d + 0.25 * o.cell_nodes * voxel) << n;
+        ASSERT_LE(gpu_udf.data[4 * n], d + std::sqrt(3.0) * cell) << n;
+        far_error += gpu_udf.data[4 * n] - d;
+        ++far;
       }
     }
     EXPECT_GT(near, 1000u);
+    EXPECT_LT(far_error / double(far), 0.05 * cell) << "mean far-field excess";
   }
 }
 
