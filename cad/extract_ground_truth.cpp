@@ -1,6 +1,7 @@
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepGProp.hxx>
+#include <BRepLib.hxx>
 #include <BRep_Tool.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
 #include <GProp_GProps.hxx>
@@ -175,6 +176,9 @@ GroundTruth extract(const TopoDS_Shape& user_shape) {
   gt.frame = canonicalFrameOfShape(user_shape);
   gt.shape = transformShapeToCanonical(user_shape, gt.frame);
 
+  // Stores each edge's continuity between its faces (angular tolerance ~0.5 degree), read
+  // back below to flag tangent edges.
+  BRepLib::EncodeRegularity(gt.shape, 1e-2);
   TopTools_IndexedMapOfShape face_map, edge_map, vertex_map;
   TopExp::MapShapes(gt.shape, TopAbs_FACE, face_map);
   TopExp::MapShapes(gt.shape, TopAbs_EDGE, edge_map);
@@ -203,7 +207,13 @@ GroundTruth extract(const TopoDS_Shape& user_shape) {
     const int curve = int(gt.curves.size());
     gt.curves.push_back(describeEdge(edge));
     curve_of_edge[i] = curve;
-    for (const TopoDS_Shape& f : faces) gt.surface_curves[face_map.FindIndex(f) - 1].push_back(curve);
+    for (const TopoDS_Shape& f : faces) {
+      gt.surface_curves[face_map.FindIndex(f) - 1].push_back(curve);
+      gt.curves.back().surfaces.push_back(face_map.FindIndex(f) - 1);
+    }
+    if (faces.Extent() == 2)
+      gt.curves.back().smooth =
+          BRep_Tool::Continuity(edge, TopoDS::Face(faces.First()), TopoDS::Face(faces.Last())) >= GeomAbs_G1;
   }
 
   gt.curve_corners.resize(gt.curves.size());

@@ -43,8 +43,8 @@ FeatureMesh buildFeatureMesh(const GroundTruth& gt) {
       const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
       const int curve = curve_edges.FindIndex(edge) - 1;
       if (curve < 0) continue;
-      TopLoc_Location edge_loc;
-      const Handle(Poly_PolygonOnTriangulation) poly = BRep_Tool::PolygonOnTriangulation(edge, tri, edge_loc);
+      // The location argument is the triangulation's (the face's), not the edge's own.
+      const Handle(Poly_PolygonOnTriangulation) poly = BRep_Tool::PolygonOnTriangulation(edge, tri, loc);
       if (poly.IsNull()) continue;
       const TColStd_Array1OfInteger& nodes = poly->Nodes();
       const int id = gt.curveId(curve);

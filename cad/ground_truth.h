@@ -53,6 +53,10 @@ struct GtCurve {
   Vec3d start = Vec3d::Zero(), end = Vec3d::Zero();
   double length = 0.0;
   bool closed = false;
+  // Tangent-continuous (G1 or better) between its two faces, e.g. a fillet boundary: still
+  // a curve of the B-Rep, but its exact Voronoi cell is empty (no point has its foot there).
+  bool smooth = false;
+  std::vector<int> surfaces;  // adjacent surface indices (1 for a free boundary, 2 usually)
   TopoDS_Edge edge;
 };
 

@@ -47,7 +47,8 @@ nlohmann::json surfaceJson(const GtSurface& s, int index, int id) {
 nlohmann::json curveJson(const GtCurve& c, int index) {
   nlohmann::json j{{"index", index},   {"id", index},        {"type", curveTypeName(c.type)},
                    {"kind", c.kind},   {"range", {c.first, c.last}}, {"start", vec(c.start)},
-                   {"end", vec(c.end)}, {"length", c.length}, {"closed", c.closed}};
+                   {"end", vec(c.end)}, {"length", c.length}, {"closed", c.closed},
+                   {"smooth", c.smooth},  {"surfaces", c.surfaces}};
   switch (c.type) {
     case CurveType::Line:
       j["point"] = vec(c.location);

@@ -7,6 +7,11 @@
 // curve cells are the wedges of points whose foot lies on a convex crease, and concave
 // creases get no cell, as in the reference.
 //
+// Tangent (smooth) curves: the exact rule gives them an empty cell, but a faceted mesh has
+// a small crease there whose wedge would take nodes. A foot on a smooth curve therefore goes
+// to the adjacent face on whose side of the crease the node lies (the sign of (p - foot)
+// against the triangle's in-plane direction away from the crease).
+//
 // Accuracy: the mesh deviates from the B-Rep by at most the triangulation deflection
 // (kTriangulationDeflection = 5e-4 canonical), so labels differ from the exact B-Rep rule
 // only within about that distance of a cell boundary; tests/cad measure the agreement
@@ -27,7 +32,10 @@ class MeshNearestPrimitive {
     int triangle = -1;    // pass back as the hint of the next, nearby query
   };
 
+  // Uses the shape's current triangulation.
   explicit MeshNearestPrimitive(const GroundTruth& gt);
+  // Uses a mesh built earlier (e.g. from a coarser triangulation).
+  MeshNearestPrimitive(const GroundTruth& gt, FeatureMesh mesh);
   Result query(const Vec3d& p, int hint_triangle = -1) const;
   const FeatureMesh& mesh() const { return mesh_; }
 

@@ -3,7 +3,10 @@
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 
+#include <atomic>
+
 #include "cad/nearest_primitive_mesh.h"
+#include "cad/triangulate_shape.h"
 #include "core/error.h"
 
 namespace nvd::cad {
@@ -40,23 +43,41 @@ BoundaryMask boundaryOfLabels(const LabelGrid& nearest) {
 
 VoronoiLabels computeVoronoiLabels(const GroundTruth& gt, int resolution) {
   if (resolution < 2 || resolution > 1024) throw Error("--resolution must be in [2, 1024]");
-  const MeshNearestPrimitive query(gt);
-  if (query.mesh().triangles.empty()) throw Error("shape has no triangulated faces to label the grid with");
+  // The coarse mesh is built from a temporary coarse triangulation; the shape gets its fine
+  // one back before the fine mesh is built, so callers see the shape as it was.
+  triangulateShape(gt.shape, kFarFieldDeflection, kFarFieldAngle);
+  const MeshNearestPrimitive coarse(gt, buildFeatureMesh(gt));
+  triangulateShape(gt.shape, kTriangulationDeflection, kTriangulationAngle);
+  const MeshNearestPrimitive fine(gt);
+  if (fine.mesh().triangles.empty() || coarse.mesh().triangles.empty())
+    throw Error("shape has no triangulated faces to label the grid with");
+  const double far_threshold = kExactBand + kFarFieldDeflection;
+  std::atomic<size_t> far_nodes{0};
   VoronoiLabels labels;
   labels.nearest = LabelGrid(resolution, 1, -1);
   labels.distance = UdfGrid(resolution, 1, 0.0f);
   tbb::parallel_for(tbb::blocked_range2d<int>(0, resolution, 0, resolution), [&](const tbb::blocked_range2d<int>& range) {
     for (int i = range.rows().begin(); i < range.rows().end(); ++i)
       for (int j = range.cols().begin(); j < range.cols().end(); ++j) {
-        int hint = -1;
+        int coarse_hint = -1, fine_hint = -1;
+        size_t row_far = 0;
         for (int k = 0; k < resolution; ++k) {
-          const MeshNearestPrimitive::Result r = query.query(labels.nearest.position(i, j, k), hint);
-          hint = r.triangle;
+          const Vec3d p = labels.nearest.position(i, j, k);
+          MeshNearestPrimitive::Result r = coarse.query(p, coarse_hint);
+          coarse_hint = r.triangle;
+          if (r.distance > far_threshold) {
+            ++row_far;
+          } else {
+            r = fine.query(p, fine_hint);
+            fine_hint = r.triangle;
+          }
           labels.nearest.at(i, j, k) = r.primitive;
           labels.distance.at(i, j, k) = float(r.distance);
         }
+        far_nodes += row_far;
       }
   });
+  labels.far_field_nodes = far_nodes.load();
   labels.boundary = boundaryOfLabels(labels.nearest);
   return labels;
 }

@@ -2,18 +2,32 @@
 // Ground-truth Voronoi labels on the R^3 grid of core/grid.h: for every node the nearest
 // primitive id (MeshNearestPrimitive; curves [0,Nc), surfaces [Nc,Nc+Ns), corners after)
 // and the boundary flag (1 iff any of the 26 in-range neighbours has a different id,
-// reference notes §3). The query is exact for the mesh at every node, not only in the
-// d <= 0.1 band: each row of nodes seeds its BVH search with the previous node's closest
-// triangle, which keeps far-field queries cheap. Parallel over grid rows with TBB.
+// reference notes §3). Parallel over grid rows with TBB; each row seeds its BVH search with
+// the previous node's closest triangle.
+//
+// Two meshes: a coarse one (deflection kFarFieldDeflection, angle kFarFieldAngle) is asked
+// first; where it says the node is farther than kExactBand + kFarFieldDeflection from the
+// part, its label is kept: the cheaper far-field label. Every node with d <= kExactBand is
+// answered on the fine mesh (kTriangulationDeflection), which agrees with the exact B-Rep
+// rule (tests/cad). Far-field error: a bisector sheet leaving a curved face moves by about
+// d * (facet angle), so far labels near such sheets can differ; measured on mal_vis.brep
+// (R=64), 0.6% of the far nodes differ from the fine-mesh label. The far field is where
+// cylinder axes and sphere centres sit, whose queries touch a whole ring of triangles, so
+// the coarse mesh makes it ~2x cheaper.
 #include "cad/ground_truth.h"
 #include "core/grid.h"
 
 namespace nvd::cad {
 
+constexpr double kExactBand = 0.1;
+constexpr double kFarFieldDeflection = 5e-3;
+constexpr double kFarFieldAngle = 0.2;
+
 struct VoronoiLabels {
   LabelGrid nearest;       // int32 primitive id per node
   BoundaryMask boundary;   // uint8 0/1 per node
   UdfGrid distance;        // 1 channel: unsigned distance to the surface (canonical units)
+  size_t far_field_nodes = 0;  // nodes labelled on the coarse mesh
 };
 
 VoronoiLabels computeVoronoiLabels(const GroundTruth& gt, int resolution);
