@@ -21,7 +21,8 @@ double oneWayMeanDistance(const std::vector<Vec3f>& from, const KdTree& to);
 // empty, as in the reference.
 std::optional<double> chamferDistance(const std::vector<Vec3f>& predicted, const std::vector<Vec3f>& truth);
 
-// costs[i][j] = C(predicted[i], truth[j]); groups must be non-empty. Rows run in parallel.
+// costs[i][j] = C(predicted[i], truth[j]) for every pair, exactly (pairs run in parallel); groups
+// must be non-empty. evaluateShape uses the cheaper matchPrimitives (primitive_matching.h).
 std::vector<std::vector<double>> primitiveCostMatrix(const PointGroups& predicted, const PointGroups& truth);
 std::vector<std::vector<double>> vertexCostMatrix(const std::vector<Vec3f>& predicted,
                                                   const std::vector<Vec3f>& truth);

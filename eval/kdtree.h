@@ -4,7 +4,7 @@
 // computed in double. Each node keeps the tight bounding box of its points, and a subtree is
 // skipped when that box is farther than the best distance found so far; with tight boxes a
 // query far from a sampled patch still visits only the few leaves near its foot point, which
-// is what keeps the all-pairs primitive costs of a 100k-point shape fast.
+// is what keeps the primitive pair costs of a 100k-point shape fast.
 #include <cstdint>
 #include <vector>
 

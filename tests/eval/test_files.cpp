@@ -57,6 +57,20 @@ TEST_F(EvalFiles, RoundTripKeepsEverything) {
   EXPECT_NEAR(*m.curves.f1, 1.0, 1e-6);
 }
 
+TEST_F(EvalFiles, EmptyCategoriesRoundTrip) {
+  EvaluationLayout gt = testing::separatedPatches();
+  gt.vertices.clear();
+  gt.ev.clear();
+  writeEvaluationLayout(path("novertices"), gt);
+  writeEvaluationLayout(path("nothing"), EvaluationLayout{});
+  const EvaluationLayout back = readEvaluationLayout(path("novertices"));
+  EXPECT_TRUE(back.vertices.empty());
+  EXPECT_TRUE(back.ev.empty());
+  const ShapeMetrics m = evaluateShape(readEvaluationLayout(path("nothing")), back);
+  EXPECT_FALSE(m.vertices.f1);
+  EXPECT_EQ(*m.surfaces.f1, 0.0);
+}
+
 TEST_F(EvalFiles, FolderModeScoresMissingPredictionAsEmpty) {
   const EvaluationLayout gt = testing::separatedPatches();
   writeEvaluationLayout(path("gt/a"), gt);
@@ -155,6 +169,19 @@ TEST(EvalTiming, DISABLED_LargeShape) {
   std::printf("surface matching: lazy %.2f s (%zu of %zu pair costs, %d solves), full matrix %.2f s; totals %.9f vs %.9f\n",
               std::chrono::duration<double>(t1 - t0).count(), lazy.exact_pairs, full.size() * full[0].size(),
               lazy.rounds, std::chrono::duration<double>(t2 - t1).count(), lazy_total, full_total);
+
+  // A coarser prediction (each predicted patch covers four GT patches) and a shifted one.
+  EvaluationLayout shifted = pred;
+  for (auto& surface : shifted.surfaces)
+    for (Vec3f& p : surface) p += Vec3f(0.03f, 0.02f, 0.01f);
+  for (const auto& [label, other] : {std::make_pair("coarse 3x3 prediction", testing::subdividedCube(3, 30000, 3)),
+                                     std::make_pair("prediction shifted by 0.037", shifted)}) {
+    const auto s0 = std::chrono::steady_clock::now();
+    const ShapeMetrics mo = evaluateShape(other, gt);
+    std::printf("%s: evaluateShape %.2f s, f1_s %.4f, cd_s %.4f\n", label,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count(), *mo.surfaces.f1,
+                *mo.surfaces.chamfer);
+  }
 }
 
 }  // namespace
