@@ -30,7 +30,8 @@ InputFile::InputFile(const std::string& path) : path_(path) {
     file_ = nullptr;
     fail("file is empty");
   }
-  buffer_.resize(kChunkBytes);
+  // Small files get a small buffer; it grows on demand for long lines.
+  buffer_.resize(size_t(std::min<uint64_t>(kChunkBytes, size_ + 1)));
 }
 
 InputFile::~InputFile() {
