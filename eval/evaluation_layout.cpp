@@ -41,6 +41,12 @@ bool hasAnyLayoutFile(const fs::path& dir) {
   return false;
 }
 
+// NaN or inf coordinates would break the kd-tree ordering and every mean.
+void requireFiniteCoordinates(const std::vector<Vec3f>& points, const std::string& source) {
+  for (size_t i = 0; i < points.size(); ++i)
+    if (!points[i].allFinite()) throw Error(source + ": point " + std::to_string(i) + " has a non-finite coordinate");
+}
+
 }  // namespace
 
 Adjacency parseAdjacencyMatrix(const std::string& text, const std::string& source) {
@@ -148,9 +154,11 @@ EvaluationLayout readEvaluationLayout(const std::string& dir) {
 
   EvaluationLayout layout;
   layout.vertices = io::readPlyPoints((root / "vertices.ply").string()).points;
+  requireFiniteCoordinates(layout.vertices, (root / "vertices.ply").string());
   for (const char* name : {"curves.ply", "surfaces.ply"}) {
     const std::string path = (root / name).string();
     const io::PlyPoints ply = io::readPlyPoints(path);
+    requireFiniteCoordinates(ply.points, path);
     const auto it = ply.int_props.find("primitive_index");
     PointGroups groups = groupByPrimitiveIndex(ply.points, it == ply.int_props.end() ? nullptr : &it->second, path);
     (std::string(name) == "curves.ply" ? layout.curves : layout.surfaces) = std::move(groups);

@@ -43,8 +43,8 @@ PointGroups groupByPrimitiveIndex(const std::vector<Vec3f>& points, const std::v
 // DIR itself when it holds any layout file, else DIR/eval when that does, else nullopt.
 std::optional<std::string> findLayoutDirectory(const std::string& dir);
 
-// Throws nvd::Error (one line) for a missing directory, a missing file, a PLY error,
-// a missing or negative primitive_index, or a malformed adj_matrix.txt.
+// Throws nvd::Error (one line) for a missing directory, a missing file, a PLY error, a
+// non-finite coordinate, a missing or negative primitive_index, or a malformed adj_matrix.txt.
 EvaluationLayout readEvaluationLayout(const std::string& dir);
 // Writes the four files into DIR (created if needed); vertices carry primitive_index = id.
 void writeEvaluationLayout(const std::string& dir, const EvaluationLayout& layout);

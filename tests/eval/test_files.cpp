@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "core/error.h"
 #include "eval/evaluate_directories.h"
@@ -128,6 +129,13 @@ TEST_F(EvalFiles, BadInputIsOneLineError) {
   negative.int_props["primitive_index"][5] = -2;
   io::writePlyPoints(path("negative/surfaces.ply"), negative);
   expectError([&] { readEvaluationLayout(path("negative")); }, "negative");
+
+  writeEvaluationLayout(path("nan"), gt);
+  io::PlyPoints with_nan;
+  with_nan.points = gt.vertices;
+  with_nan.points[1].y() = std::numeric_limits<float>::quiet_NaN();
+  io::writePlyPoints(path("nan/vertices.ply"), with_nan);
+  expectError([&] { readEvaluationLayout(path("nan")); }, "vertices.ply: point 1 has a non-finite coordinate");
 }
 
 }  // namespace
