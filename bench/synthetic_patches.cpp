@@ -63,7 +63,35 @@ ClosestPoint plane(Vec3d point, Vec3d normal) {
   return [=](const Vec3d& p) { return Vec3d(p - (p - point).dot(normal) * normal); };
 }
 
+// Unsigned distance to the nearest of `surfaces` and the unit direction to its foot point.
+void udfSample(const std::vector<ClosestPoint>& surfaces, const Vec3d& p, float* d, float* g, size_t g_stride) {
+  double best = std::numeric_limits<double>::infinity();
+  Vec3d foot = p;
+  for (const ClosestPoint& closest : surfaces) {
+    const Vec3d q = closest(p);
+    const double dist = (q - p).norm();
+    if (dist < best) best = dist, foot = q;
+  }
+  const Vec3d dir = best > 1e-12 ? Vec3d((foot - p) / best) : Vec3d::Zero();
+  *d = float(best);
+  for (int c = 0; c < 3; ++c) g[size_t(c) * g_stride] = float(dir[c]);
+}
+
 }  // namespace
+
+UdfGrid syntheticUdfGrid(int resolution) {
+  const std::vector<ClosestPoint> surfaces{box(Vec3d::Zero(), Vec3d(0.5, 0.35, 0.25)),
+                                           cylinder(Vec3d(0.5, 0.0, 0.0), Vec3d::UnitZ(), 0.15),
+                                           sphere(Vec3d(-0.45, 0.2, 0.1), 0.2)};
+  UdfGrid grid(resolution, 4);
+  for (int i = 0; i < resolution; ++i)
+    for (int j = 0; j < resolution; ++j)
+      for (int k = 0; k < resolution; ++k) {
+        float* node = &grid.at(i, j, k, 0);
+        udfSample(surfaces, grid.position(i, j, k), node, node + 1, 1);
+      }
+  return grid;
+}
 
 std::vector<float> syntheticUdfPatches(int count) {
   constexpr int S = net::kPatchSize;
@@ -95,17 +123,8 @@ std::vector<float> syntheticUdfPatches(int count) {
       for (int h = 0; h < S; ++h)
         for (int w = 0; w < S; ++w) {
           const Vec3d p(-half_extent + d * spacing, -half_extent + h * spacing, -half_extent + w * spacing);
-          double best = std::numeric_limits<double>::infinity();
-          Vec3d foot = p;
-          for (const ClosestPoint& closest : surfaces) {
-            const Vec3d q = closest(p);
-            const double dist = (q - p).norm();
-            if (dist < best) best = dist, foot = q;
-          }
-          const Vec3d g = best > 1e-12 ? Vec3d((foot - p) / best) : Vec3d::Zero();
           const size_t v = (size_t(d) * S + h) * S + w;
-          patch[v] = float(best);
-          for (int c = 0; c < 3; ++c) patch[size_t(c + 1) * net::kPatchVoxels + v] = float(g[c]);
+          udfSample(surfaces, p, &patch[v], &patch[net::kPatchVoxels + v], net::kPatchVoxels);
         }
   }
   return out;
