@@ -1,6 +1,9 @@
 // The generated corpus: deterministic per seed, every part acceptable (checked here with
 // OCC directly, not through PartSummary), every family and blend surface kind present.
 #include <BRepAdaptor_Surface.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <STEPControl_Reader.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepGProp.hxx>
 #include <GProp_GProps.hxx>
@@ -8,6 +11,7 @@
 #include <TopoDS.hxx>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 #include <set>
 #include <vector>
@@ -22,7 +26,7 @@ TEST(SynthCorpus, SameSeedGivesIdenticalBrepForEveryFamily) {
     const GeneratedPart a = generatePart(31, PartFamily(f));
     const GeneratedPart b = generatePart(31, PartFamily(f));
     EXPECT_EQ(a.family, familyName(PartFamily(f)));
-    EXPECT_EQ(brepText(a.shape), brepText(b.shape)) << a.family;
+    EXPECT_TRUE(brepText(a.shape) == brepText(b.shape)) << a.family;
     EXPECT_EQ(a.summary.faces, b.summary.faces);
     EXPECT_EQ(a.summary.faceKinds, b.summary.faceKinds);
     EXPECT_EQ(a.attempts, b.attempts);
@@ -32,9 +36,9 @@ TEST(SynthCorpus, SameSeedGivesIdenticalBrepForEveryFamily) {
 TEST(SynthCorpus, DifferentSeedsGiveDifferentShapes) {
   const std::string a = brepText(generatePart(5, PartFamily::Plate).shape);
   const std::string b = brepText(generatePart(6, PartFamily::Plate).shape);
-  EXPECT_NE(a, b);
+  EXPECT_TRUE(a != b);
   const GeneratedPart c = generatePart(5, PartFamily::Shaft), d = generatePart(6, PartFamily::Shaft);
-  EXPECT_NE(brepText(c.shape), brepText(d.shape));
+  EXPECT_TRUE(brepText(c.shape) != brepText(d.shape));
 }
 
 TEST(SynthCorpus, FamilyFollowsTheSeed) {
@@ -87,4 +91,32 @@ TEST(SynthCorpus, HundredSeedsAreValidAnalyticSolidsOfEveryFamily) {
   EXPECT_GT(kinds[size_t(FaceKind::Sphere)], 0);
   EXPECT_EQ(kinds[size_t(FaceKind::Other)], 0);
   EXPECT_GT(faceCounts.size(), 20u);  // a spread of sizes, not one template
+}
+
+TEST(SynthCorpus, WrittenStepAndBrepReadBackWithTheSameFaces) {
+  const GeneratedPart part = generatePart(12, PartFamily::Flange);
+  const std::string dir = ::testing::TempDir();
+  const std::string brepPath = dir + "/synth_12.brep", stepPath = dir + "/synth_12.step";
+  writeBrep(part.shape, brepPath);
+  writeStepAP214(part.shape, stepPath);
+
+  TopoDS_Shape fromBrep;
+  BRep_Builder builder;
+  ASSERT_TRUE(BRepTools::Read(fromBrep, brepPath.c_str(), builder));
+  // Shape flags (checked/modified) differ after reading, so compare what the file describes.
+  const PartSummary back = summarizePart(fromBrep);
+  EXPECT_EQ(back.faces, part.summary.faces);
+  EXPECT_EQ(back.faceKinds, part.summary.faceKinds);
+  EXPECT_TRUE(back.valid);
+  EXPECT_NEAR(back.volume, part.summary.volume, 1e-9 * part.summary.volume);
+
+  STEPControl_Reader reader;
+  ASSERT_EQ(reader.ReadFile(stepPath.c_str()), IFSelect_RetDone);
+  ASSERT_GT(reader.TransferRoots(), 0);
+  const PartSummary fromStep = summarizePart(reader.OneShape());
+  EXPECT_EQ(fromStep.faces, part.summary.faces);
+  EXPECT_EQ(fromStep.faceKinds, part.summary.faceKinds);
+  EXPECT_NEAR(fromStep.volume, part.summary.volume, 1e-6 * part.summary.volume);
+  std::remove(brepPath.c_str());
+  std::remove(stepPath.c_str());
 }
