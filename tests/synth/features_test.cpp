@@ -1,4 +1,5 @@
 // Feature tools and finishing, checked against hand-computed volumes and face kinds.
+#include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepGProp.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
@@ -133,4 +134,24 @@ TEST(SynthFeatures, AFeatureThatSplitsThePartIsDropped) {
   EXPECT_FALSE(part.cut(makeSlabTool(side, 40, 10, 80)));
   EXPECT_EQ(part.droppedFeatures(), 1);
   EXPECT_DOUBLE_EQ(volumeOf(part.shape()), before);
+}
+
+TEST(SynthFeatures, ABlendThatNeedsBSplinesIsDropped) {
+  // A round on the saddle edge where two perpendicular cylinders meet is a B-spline surface.
+  SolidBuilder part(BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -30), kUp), 10, 60).Shape());
+  ASSERT_TRUE(part.fuse(BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(1, 0, 0)), 6, 30).Shape()));
+  const auto saddle = selectEdges(part.shape(), [](const EdgeInfo& e) {
+    return !e.isLine && !e.isCircle && e.between(FaceKind::Cylinder, FaceKind::Cylinder);
+  });
+  ASSERT_FALSE(saddle.empty());
+  // OCC itself builds this round; it is the B-spline face that makes the builder refuse it.
+  BRepFilletAPI_MakeFillet raw(part.shape());
+  for (const TopoDS_Edge& e : saddle) raw.Add(2.0, e);
+  raw.Build();
+  ASSERT_TRUE(raw.IsDone());
+  EXPECT_GT(summarizePart(raw.Shape()).count(FaceKind::Other), 0);
+  const int facesBefore = part.faceCount();
+  EXPECT_FALSE(part.round(saddle, 2.0));
+  EXPECT_EQ(part.faceCount(), facesBefore);
+  EXPECT_TRUE(summarizePart(part.shape()).onlyAnalyticFaces());
 }
