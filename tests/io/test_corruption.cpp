@@ -69,7 +69,7 @@ void survivesDamage(const std::string& path, const std::function<void(const std:
   }
 }
 
-TEST(Corruption, EveryFormatFailsCleanly) {
+TEST(IoCorruption, EveryFormatFailsCleanly) {
   ScratchDir dir;
   for (PlyEncoding e : {PlyEncoding::Ascii, PlyEncoding::BinaryLittleEndian, PlyEncoding::BinaryBigEndian}) {
     const std::string name = dir.file("p" + std::to_string(int(e)) + ".ply");

@@ -58,7 +58,7 @@ void expectSameTriangles(const TriangleMesh& read, const TriangleMesh& written) 
       EXPECT_EQ(read.vertices[size_t(read.triangles[i][c])], written.vertices[size_t(written.triangles[i][c])]) << i;
 }
 
-TEST(TextClouds, XyzAndPtsRoundTripWithAndWithoutNormals) {
+TEST(IoTextClouds, XyzAndPtsRoundTripWithAndWithoutNormals) {
   ScratchDir dir;
   for (bool normals : {false, true}) {
     const PointCloud cloud = sampleCloud(150, normals);
@@ -73,7 +73,7 @@ TEST(TextClouds, XyzAndPtsRoundTripWithAndWithoutNormals) {
   }
 }
 
-TEST(TextClouds, SeparatorsCommentsAndPtsIntensityColumns) {
+TEST(IoTextClouds, SeparatorsCommentsAndPtsIntensityColumns) {
   ScratchDir dir;
   writeBytes(dir.file("a.xyz"), "# comment\n1,2,3\r\n\n  4;5;6\n7\t8\t+9e0\n");
   const PointCloud a = readXyz(dir.file("a.xyz"));
@@ -91,7 +91,7 @@ TEST(TextClouds, SeparatorsCommentsAndPtsIntensityColumns) {
   EXPECT_FALSE(b.hasNormals());
 }
 
-TEST(TextClouds, BadFiles) {
+TEST(IoTextClouds, BadFiles) {
   ScratchDir dir;
   auto read = [](const std::string& p) { return [p] { readXyz(p); }; };
   writeBytes(dir.file("cut.xyz"), "1 2 3\n4 5 6\n7 8\n");
@@ -108,7 +108,7 @@ TEST(TextClouds, BadFiles) {
   expectError(read(dir.file("binary.xyz")), dir.file("binary.xyz"), "longer than 1 MiB");
 }
 
-TEST(Obj, RoundTripAndCornerFormsNegativeIndicesPolygons) {
+TEST(IoObj, RoundTripAndCornerFormsNegativeIndicesPolygons) {
   ScratchDir dir;
   writeObj(dir.file("cube.obj"), cube());
   expectSameMesh(readObj(dir.file("cube.obj")), cube());
@@ -126,7 +126,7 @@ TEST(Obj, RoundTripAndCornerFormsNegativeIndicesPolygons) {
   EXPECT_EQ(m.vertices[4], Vec3f(0, 0, 1));
 }
 
-TEST(Obj, BadFiles) {
+TEST(IoObj, BadFiles) {
   ScratchDir dir;
   auto read = [](const std::string& p) { return [p] { readObj(p); }; };
   writeBytes(dir.file("neg.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n");
@@ -143,7 +143,7 @@ TEST(Obj, BadFiles) {
   expectError(read(dir.file("edge.obj")), dir.file("edge.obj"), "at least 3");
 }
 
-TEST(Stl, BinaryAndAsciiRoundTripsWeldSharedVertices) {
+TEST(IoStl, BinaryAndAsciiRoundTripsWeldSharedVertices) {
   ScratchDir dir;
   writeStlBinary(dir.file("b.stl"), cube());
   EXPECT_EQ(test::readBytes(dir.file("b.stl")).size(), 84u + 50u * 12u);
@@ -154,7 +154,7 @@ TEST(Stl, BinaryAndAsciiRoundTripsWeldSharedVertices) {
   expectSameTriangles(readMesh(dir.file("c.stl")), cube());
 }
 
-TEST(Stl, BinaryWhoseHeaderStartsWithSolid) {
+TEST(IoStl, BinaryWhoseHeaderStartsWithSolid) {
   ScratchDir dir;
   std::string bytes = "solid binary file from a careless exporter";
   bytes.resize(80, ' ');
@@ -172,7 +172,7 @@ TEST(Stl, BinaryWhoseHeaderStartsWithSolid) {
   expectError([&] { readStl(dir.file("solid_cut.stl")); }, dir.file("solid_cut.stl"), "truncated binary STL");
 }
 
-TEST(Stl, AsciiWithUtf8SolidName) {
+TEST(IoStl, AsciiWithUtf8SolidName) {
   ScratchDir dir;
   writeBytes(dir.file("u.stl"),
              "solid Halterung \xc3\x9f\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
@@ -180,7 +180,7 @@ TEST(Stl, AsciiWithUtf8SolidName) {
   EXPECT_EQ(readStl(dir.file("u.stl")).triangles.size(), 1u);
 }
 
-TEST(Stl, BadFiles) {
+TEST(IoStl, BadFiles) {
   ScratchDir dir;
   auto read = [](const std::string& p) { return [p] { readStl(p); }; };
   writeBytes(dir.file("tiny.stl"), std::string(40, '\0'));
@@ -197,7 +197,7 @@ TEST(Stl, BadFiles) {
   expectError(read(dir.file("word.stl")), dir.file("word.stl"), "is not a number");
 }
 
-TEST(Off, RoundTripAndVariants) {
+TEST(IoOff, RoundTripAndVariants) {
   ScratchDir dir;
   writeOff(dir.file("cube.off"), cube());
   expectSameMesh(readOff(dir.file("cube.off")), cube());
@@ -212,7 +212,7 @@ TEST(Off, RoundTripAndVariants) {
   EXPECT_EQ(m.triangles[2], Eigen::Vector3i(0, 1, 4));
 }
 
-TEST(Off, BadFiles) {
+TEST(IoOff, BadFiles) {
   ScratchDir dir;
   auto read = [](const std::string& p) { return [p] { readOff(p); }; };
   writeBytes(dir.file("magic.off"), "PLY\n3 1 0\n");
@@ -229,7 +229,7 @@ TEST(Off, BadFiles) {
   expectError(read(dir.file("huge.off")), dir.file("huge.off"), "truncated");
 }
 
-TEST(Dispatch, ExtensionsKindsAndWrongUses) {
+TEST(IoDispatch, ExtensionsKindsAndWrongUses) {
   ScratchDir dir;
   writeMesh(dir.file("m.ply"), cube());
   writePointCloud(dir.file("p.ply"), sampleCloud(10, false));

@@ -27,7 +27,7 @@ std::string npyBytes(const std::string& dict, const std::string& payload, uint8_
   return bytes + header + payload;
 }
 
-TEST(Npy, RoundTripFloatIntByte) {
+TEST(IoNpy, RoundTripFloatIntByte) {
   ScratchDir dir;
   const std::vector<size_t> shape = {2, 3, 4};
   std::vector<float> f(24);
@@ -55,7 +55,7 @@ TEST(Npy, RoundTripFloatIntByte) {
   EXPECT_NE(raw.find("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 3, 4), }"), std::string::npos);
 }
 
-TEST(Npy, OneDimensionalShapeAndScalar) {
+TEST(IoNpy, OneDimensionalShapeAndScalar) {
   ScratchDir dir;
   const float v[3] = {1, 2, 3};
   writeNpy(dir.file("v.npy"), {3}, v);
@@ -65,7 +65,7 @@ TEST(Npy, OneDimensionalShapeAndScalar) {
   EXPECT_EQ(readNpy(dir.file("s.npy")).asFloat(), (std::vector<float>{1}));
 }
 
-TEST(Npy, BigEndianAndVersion2FromConstructedBytes) {
+TEST(IoNpy, BigEndianAndVersion2FromConstructedBytes) {
   ScratchDir dir;
   std::string payload;
   test::appendBigEndian<float>(payload, 1.5f);
@@ -77,7 +77,7 @@ TEST(Npy, BigEndianAndVersion2FromConstructedBytes) {
   EXPECT_EQ(a.asFloat(), (std::vector<float>{1.5f, -2.0f}));
 }
 
-TEST(Npy, NumpyBoolReadsAsUint8Mask) {
+TEST(IoNpy, NumpyBoolReadsAsUint8Mask) {
   ScratchDir dir;
   writeBytes(dir.file("bool.npy"), npyBytes("{'descr': '|b1', 'fortran_order': False, 'shape': (2, 2, 2), }",
                                             std::string("\1\0\0\0\0\0\0\1", 8)));
@@ -88,7 +88,7 @@ TEST(Npy, NumpyBoolReadsAsUint8Mask) {
   EXPECT_EQ(mask.at(1, 0, 1), 0);
 }
 
-TEST(Npy, BadFilesNameTheFileAndTheProblem) {
+TEST(IoNpy, BadFilesNameTheFileAndTheProblem) {
   ScratchDir dir;
   auto read = [](const std::string& path) { return [path] { readNpy(path); }; };
   const std::string four_floats(16, '\0');
@@ -116,7 +116,7 @@ TEST(Npy, BadFilesNameTheFileAndTheProblem) {
   expectError(read(dir.file("header_cut.npy")), dir.file("header_cut.npy"), "truncated npy header");
 }
 
-TEST(UdfNpy, ReadsOneAndFourChannelGridsInNodeOrder) {
+TEST(IoUdfNpy, ReadsOneAndFourChannelGridsInNodeOrder) {
   ScratchDir dir;
   UdfGrid written(3, 4);
   for (int i = 0; i < 3; ++i)
@@ -147,7 +147,7 @@ TEST(UdfNpy, ReadsOneAndFourChannelGridsInNodeOrder) {
   EXPECT_EQ(readBoundaryMaskNpy(dir.file("mask.npy")).data, mask.data);
 }
 
-TEST(UdfNpy, RejectsWrongShapesDtypesAndValues) {
+TEST(IoUdfNpy, RejectsWrongShapesDtypesAndValues) {
   ScratchDir dir;
   auto udf = [](const std::string& path) { return [path] { readUdfNpy(path); }; };
   const std::vector<float> values(4 * 4 * 5 * 4, 0.5f);

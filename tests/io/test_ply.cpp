@@ -28,9 +28,9 @@ TriangleMesh sampleMesh() {
   return m;
 }
 
-class PlyRoundTrip : public ::testing::TestWithParam<PlyEncoding> {};
+class IoPlyRoundTrip : public ::testing::TestWithParam<PlyEncoding> {};
 
-TEST_P(PlyRoundTrip, PointsWithNormalsAndIntProperties) {
+TEST_P(IoPlyRoundTrip, PointsWithNormalsAndIntProperties) {
   ScratchDir dir;
   const std::string path = dir.file("points.ply");
   const PlyPoints written = samplePoints(257);
@@ -46,7 +46,7 @@ TEST_P(PlyRoundTrip, PointsWithNormalsAndIntProperties) {
   }
 }
 
-TEST_P(PlyRoundTrip, Mesh) {
+TEST_P(IoPlyRoundTrip, Mesh) {
   ScratchDir dir;
   const std::string path = dir.file("mesh.ply");
   const TriangleMesh written = sampleMesh();
@@ -62,11 +62,11 @@ TEST_P(PlyRoundTrip, Mesh) {
   EXPECT_EQ(readPlyPoints(path).points.size(), 4u);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllEncodings, PlyRoundTrip,
+INSTANTIATE_TEST_SUITE_P(AllEncodings, IoPlyRoundTrip,
                          ::testing::Values(PlyEncoding::Ascii, PlyEncoding::BinaryLittleEndian,
                                            PlyEncoding::BinaryBigEndian));
 
-TEST(PlyRead, BigEndianDoublesWithMixedPropertiesFromConstructedBytes) {
+TEST(IoPlyRead, BigEndianDoublesWithMixedPropertiesFromConstructedBytes) {
   ScratchDir dir;
   const std::string path = dir.file("be.ply");
   std::string bytes =
@@ -109,7 +109,7 @@ TEST(PlyRead, BigEndianDoublesWithMixedPropertiesFromConstructedBytes) {
   EXPECT_EQ(m.triangles[0], Eigen::Vector3i(2, 0, 1));
 }
 
-TEST(PlyRead, AsciiPolygonsAreFanTriangulatedAndPointsWithoutNormals) {
+TEST(IoPlyRead, AsciiPolygonsAreFanTriangulatedAndPointsWithoutNormals) {
   ScratchDir dir;
   const std::string path = dir.file("quad.ply");
   writeBytes(path,
@@ -132,7 +132,7 @@ const char* kTwoPointHeader =
     "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\n"
     "property float y\nproperty float z\nend_header\n";
 
-TEST(PlyErrors, EachBadFileNamesTheFileAndTheProblem) {
+TEST(IoPlyErrors, EachBadFileNamesTheFileAndTheProblem) {
   ScratchDir dir;
   auto points = [](const std::string& path) { return [path] { readPlyPoints(path); }; };
   auto mesh = [](const std::string& path) { return [path] { readPlyMesh(path); }; };

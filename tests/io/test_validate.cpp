@@ -32,7 +32,7 @@ PointCloud boxSurface(size_t n, float a, float b, float c) {
   return cloud;
 }
 
-TEST(Extent, PcaSpreadOfAKnownSet) {
+TEST(IoExtent, PcaSpreadOfAKnownSet) {
   // Eight corners of a 2x4x6 box: the principal standard deviations are 3, 2, 1.
   std::vector<Vec3f> corners;
   for (int i = 0; i < 8; ++i) corners.emplace_back(2.0f * float(i & 1), 4.0f * float((i >> 1) & 1), 6.0f * float(i >> 2));
@@ -44,7 +44,7 @@ TEST(Extent, PcaSpreadOfAKnownSet) {
   EXPECT_NEAR(e.diagonal(), std::sqrt(4.0 + 16.0 + 36.0), 1e-9);
 }
 
-TEST(Canonical, PointCloudGoesToDiagonal16AtOriginAndBack) {
+TEST(IoCanonical, PointCloudGoesToDiagonal16AtOriginAndBack) {
   ScratchDir dir;
   const PointCloud user = boxSurface(600, 30.0f, 40.0f, 120.0f);
   const std::string path = dir.file("box.ply");
@@ -64,7 +64,7 @@ TEST(Canonical, PointCloudGoesToDiagonal16AtOriginAndBack) {
   EXPECT_EQ(canonical.normals[1], Vec3f(1, 0, 0));  // (2,0,0) rescaled to unit length
 }
 
-TEST(Canonical, MeshFrame) {
+TEST(IoCanonical, MeshFrame) {
   ScratchDir dir;
   TriangleMesh tetra;
   tetra.vertices = {{10, 10, 10}, {14, 10, 10}, {10, 13, 10}, {10, 10, 22}};
@@ -76,7 +76,7 @@ TEST(Canonical, MeshFrame) {
   EXPECT_NEAR((m.vertices[3] - Vec3f(-0.8f * 4 / 13, -0.8f * 3 / 13, 0.8f * 12 / 13)).norm(), 0.0, 1e-6);
 }
 
-TEST(Canonical, AllZeroNormalsAreDroppedMixedZeroIsAnError) {
+TEST(IoCanonical, AllZeroNormalsAreDroppedMixedZeroIsAnError) {
   ScratchDir dir;
   PointCloud c = boxSurface(200, 1, 2, 3);
   for (auto& n : c.normals) n.setZero();
@@ -88,7 +88,7 @@ TEST(Canonical, AllZeroNormalsAreDroppedMixedZeroIsAnError) {
               "normal 1 has zero length");
 }
 
-TEST(Validate, EachBadInputClass) {
+TEST(IoValidate, EachBadInputClass) {
   ScratchDir dir;
   auto load = [](const std::string& p) { return [p] { loadPointCloudCanonical(p, nullptr); }; };
 
