@@ -9,6 +9,15 @@
 
 namespace nvd::net {
 
+namespace {
+// row[w] += weight * source[w + shift] wherever w + shift lies inside the row (zero padding).
+// `__restrict` tells the compiler the two rows never overlap, so the loop vectorises cleanly.
+void accumulateShiftedRow(float* __restrict row, const float* __restrict source, float weight, int shift, int width) {
+  const int w_begin = std::max(0, -shift), w_end = std::min(width, width - shift);
+  for (int w = w_begin; w < w_end; ++w) row[w] += weight * source[w + shift];
+}
+}  // namespace
+
 Volume conv3d(const Volume& input, const ConvLayer& layer, Activation activation, const Volume* residual) {
   if (input.channels != layer.in_channels)
     throw Error("conv " + layer.name + ": input has " + std::to_string(input.channels) + " channels, layer expects " +
@@ -36,12 +45,8 @@ Volume conv3d(const Volume& input, const ConvLayer& layer, Activation activation
               const int sh = h + kh - pad;
               if (sh < 0 || sh >= H) continue;
               const float* source = input.channel(i) + (size_t(sd) * H + sh) * W;
-              for (int kw = 0; kw < k; ++kw) {
-                const float weight = kernel[(kd * k + kh) * k + kw];
-                const int shift = kw - pad;  // out[w] reads source[w + shift]
-                const int w_begin = std::max(0, -shift), w_end = std::min(W, W - shift);
-                for (int w = w_begin; w < w_end; ++w) row[size_t(w)] += weight * source[w + shift];
-              }
+              for (int kw = 0; kw < k; ++kw)
+                accumulateShiftedRow(row.data(), source, kernel[(kd * k + kh) * k + kw], kw - pad, W);
             }
           }
         }
