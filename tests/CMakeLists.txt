@@ -29,3 +29,13 @@ foreach(d ${test_dirs})
     add_subdirectory(${d})
   endif()
 endforeach()
+# The Vulkan U-Net tests live apart from tests/engine because they also need net/.
+if(TARGET nvd_engine_unet AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vkunet/CMakeLists.txt)
+  add_subdirectory(vkunet)
+endif()
+
+# The CGAL RANSAC baseline is a bench executable (bench/ransac), not a module; its smoke
+# test is added whenever that target was configured.
+if(TARGET nvd-ransac AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ransac/CMakeLists.txt AND NOT "ransac" IN_LIST NVD_MODULES)
+  add_subdirectory(ransac)
+endif()
