@@ -225,9 +225,11 @@ void writeUNetWeights(const std::string& path, const UNetWeights& weights) {
 
 UNetWeights readUNetWeights(const std::string& path) {
   const std::string context = "weights '" + path + "'";
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw Error(context + ": cannot open file");
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<char> bytes(size_t(in.tellg()));
+  in.seekg(0);
+  if (!in.read(bytes.data(), std::streamsize(bytes.size()))) throw Error(context + ": read failed");
 
   if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
     throw Error(context + ": bad magic, not an nvd network weight file");
