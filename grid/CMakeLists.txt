@@ -7,5 +7,18 @@ add_library(nvd_grid STATIC
   udf_reference.cpp
   analytic_shapes.cpp
   udf_accuracy.cpp
+  boundary.cpp
+  boundary_network.cpp
+  hole_filling.cpp
+  hole_filling_reference.cpp
+  ccl.cpp
+  ccl_reference.cpp
+  cell_graph.cpp
+  cells.cpp
 )
 target_link_libraries(nvd_grid PUBLIC nvd_engine nvd_io nvd_core nvd_options TBB::tbb)
+# The NVD-Net boundary source needs the network and its Vulkan backend.
+if(TARGET nvd_net AND TARGET nvd_engine_unet)
+  target_link_libraries(nvd_grid PUBLIC nvd_engine_unet nvd_net)
+  target_compile_definitions(nvd_grid PRIVATE NVD_GRID_HAVE_NETWORK=1)
+endif()

@@ -29,11 +29,15 @@ void dispatchLinear(gpu::Recorder& recorder, const gpu::Pipeline& pipeline, cons
   recorder.dispatch(pipeline, bindings, push, push_bytes, uint32_t(gx), uint32_t(gy), 1, label);
 }
 
+uint32_t scanChunkLength(uint64_t count) {
+  return uint32_t(std::max<uint64_t>(256, (count + 32767) / 32768));
+}
+
 void recordExclusiveScan(gpu::Context& context, gpu::Recorder& recorder, gpu::Arena& scratch,
                          const gpu::BufferRange& values, const gpu::BufferRange& prefix, uint32_t count) {
   struct Push {
     uint32_t count, chunk, chunks;
-  } push{count, 256, 0};
+  } push{count, scanChunkLength(count), 0};
   push.chunks = std::max<uint32_t>(1, (count + push.chunk - 1) / push.chunk);
   const gpu::Buffer& sums = scratch.allocate(uint64_t(push.chunks + 1) * 4);
   const auto& reduce = storagePipeline(context, "cells_scan_reduce", {kWorkgroupSize}, 2, sizeof(Push));

@@ -26,6 +26,10 @@ void dispatchLinear(gpu::Recorder& recorder, const gpu::Pipeline& pipeline, cons
 
 // prefix[i] = sum of values[0..i) for i <= count (count + 1 entries). `scratch` receives the
 // chunk sums; the recorder inserts the barriers between the three passes.
+// Chunk length for chunked passes over `count` items: at least 256, and few enough chunks
+// (<= 32768) for the serial top-level scan (lavapipe ends loops after 65535 iterations).
+uint32_t scanChunkLength(uint64_t count);
+
 void recordExclusiveScan(gpu::Context& context, gpu::Recorder& recorder, gpu::Arena& scratch,
                          const gpu::BufferRange& values, const gpu::BufferRange& prefix, uint32_t count);
 

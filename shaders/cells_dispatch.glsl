@@ -3,3 +3,19 @@
 uint linearInvocationIndex() {
   return gl_GlobalInvocationID.x + gl_GlobalInvocationID.y * (gl_NumWorkGroups.x * gl_WorkGroupSize.x);
 }
+
+// a / b, exact for any uint. Integer division on lavapipe (Mesa 22.3) gave wrong quotients
+// above 2^24 (found on 256^3 grids), so the quotient is estimated in float and corrected
+// with integer multiplies (written so that no compiler can fold the correction away).
+uint divExact(uint a, uint b) {
+  uint q = uint(max(floor(float(a) / float(b)), 0.0));
+  while (q > 0u && q * b > a) --q;
+  while ((q + 1u) * b <= a) ++q;
+  return q;
+}
+// Grid coordinates (i, j, k) of C-order index v in an R^3 grid.
+ivec3 gridCoordinates(uint v, uint R) {
+  uint ij = divExact(v, R);
+  uint i = divExact(ij, R);
+  return ivec3(int(i), int(ij - i * R), int(v - ij * R));
+}

@@ -1,7 +1,8 @@
 #version 450
 // Exclusive scan, pass 2 of 3: one invocation scans the chunk sums in place and appends the
-// total. Chunk counts stay small (<= 2^16 for a 256^3 grid), so a serial loop is cheaper
-// than another level of dispatches on a CPU driver and fine on a GPU.
+// total. The host keeps the chunk count <= 32768, so a serial loop is cheaper than another
+// level of dispatches on a CPU driver and fine on a GPU. (lavapipe silently stops any loop
+// after 65535 iterations, the gallivm loop limit, so no shader loop may be longer.)
 layout(local_size_x = 1) in;
 layout(std430, binding = 0) buffer Sums { uint sums[]; };
 layout(push_constant) uniform Push { uint chunks; } pc;

@@ -48,7 +48,7 @@ void main() {
   uint n = linearInvocationIndex();
   uint R = uint(pc.resolution);
   if (n >= uint(pc.countX) * R * R) return;
-  ivec3 node = ivec3(pc.firstX + int(n / (R * R)), int((n / R) % R), int(n % R));
+  ivec3 node = gridCoordinates(n, R) + ivec3(pc.firstX, 0, 0);
   vec3 x = vec3(-1.0) + vec3(node) * pc.spacing;
   ivec3 home = node / pc.cellNodes;
 

@@ -19,7 +19,7 @@ void main() {
   uint cell = linearInvocationIndex();
   uint total = uint(pc.cells * pc.cells * pc.cells);
   if (cell >= total) return;
-  ivec3 c = ivec3(int(cell) / (pc.cells * pc.cells), (int(cell) / pc.cells) % pc.cells, int(cell) % pc.cells);
+  ivec3 c = gridCoordinates(cell, uint(pc.cells));
   vec3 x = cellCentre(c, pc.cellSize);
   float bestD2 = 1e30;
   uint bestI = 0xffffffffu;
