@@ -13,6 +13,7 @@
 #include "io/npy.h"
 #include "io/ply.h"
 #include "io/readers.h"
+#include "io/stl.h"
 #include "io/validate.h"
 
 namespace {
@@ -36,14 +37,7 @@ std::string formatName(const std::string& path) {
   if (ext == ".obj") return "Wavefront OBJ";
   if (ext == ".off") return "OFF";
   if (ext == ".npy") return "NumPy npy";
-  if (ext == ".stl") {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    char head[6] = {};
-    const size_t n = f ? std::fread(head, 1, 5, f) : 0;
-    if (f) std::fclose(f);
-    // readStl decides by size; this label only reflects the file's first bytes.
-    return n == 5 && std::string(head) == "solid" ? "STL (starts with 'solid')" : "STL binary";
-  }
+  if (ext == ".stl") return io::stlIsAscii(path) ? "STL ascii" : "STL binary";
   return ext;
 }
 

@@ -151,34 +151,59 @@ void checkIndices(const std::string& path, const TriangleMesh& mesh) {
 
 }  // namespace
 
-TriangleMesh readStl(const std::string& path) {
-  InputFile file(path);
-  const uint64_t size = file.size();
+namespace {
+
+struct StlPreamble {
+  uint64_t size = 0;
+  size_t got = 0;          // bytes of the 84-byte binary preamble present
+  uint32_t triangles = 0;  // binary count field (valid when got == 84)
+  bool binary_size = false, starts_solid = false;
+};
+
+StlPreamble readPreamble(InputFile& file) {
+  StlPreamble p;
+  p.size = file.size();
   uint8_t header[84] = {};
-  const size_t got = file.read(header, std::min<uint64_t>(size, 84));
-  uint32_t triangles = 0;
-  if (got == 84) {
-    triangles = uint32_t(header[80]) | uint32_t(header[81]) << 8 | uint32_t(header[82]) << 16 |
-                uint32_t(header[83]) << 24;
-    if (size == 84 + 50 * uint64_t(triangles)) {
-      if (triangles == 0) file.fail("binary STL has no triangles");
-      return readBinary(file, triangles);
-    }
+  p.got = file.read(header, size_t(std::min<uint64_t>(p.size, 84)));
+  if (p.got == 84) {
+    p.triangles = uint32_t(header[80]) | uint32_t(header[81]) << 8 | uint32_t(header[82]) << 16 |
+                  uint32_t(header[83]) << 24;
+    p.binary_size = p.size == 84 + 50 * uint64_t(p.triangles);
   }
   size_t lead = 0;
-  while (lead < got && (header[lead] == ' ' || header[lead] == '\t' || header[lead] == '\r' || header[lead] == '\n')) ++lead;
-  const bool starts_solid = got - lead >= 5 && std::memcmp(header + lead, "solid", 5) == 0;
-  if (starts_solid && looksLikeText(path)) {
+  while (lead < p.got && (header[lead] == ' ' || header[lead] == '\t' || header[lead] == '\r' || header[lead] == '\n'))
+    ++lead;
+  p.starts_solid = p.got - lead >= 5 && std::memcmp(header + lead, "solid", 5) == 0;
+  return p;
+}
+
+}  // namespace
+
+bool stlIsAscii(const std::string& path) {
+  InputFile file(path);
+  const StlPreamble p = readPreamble(file);
+  return !p.binary_size && p.starts_solid && looksLikeText(path);
+}
+
+TriangleMesh readStl(const std::string& path) {
+  InputFile file(path);
+  const StlPreamble p = readPreamble(file);
+  if (p.binary_size) {
+    if (p.triangles == 0) file.fail("binary STL has no triangles");
+    return readBinary(file, p.triangles);
+  }
+  if (p.starts_solid && looksLikeText(path)) {
     InputFile text(path);
     return readAscii(text);
   }
-  if (got < 84) file.fail("truncated binary STL: " + std::to_string(size) + " bytes, less than the 84-byte header");
-  const uint64_t expected = 84 + 50 * uint64_t(triangles);
-  if (size < expected)
-    file.fail("truncated binary STL: header declares " + std::to_string(triangles) + " triangles (" +
-              std::to_string(expected) + " bytes) but the file has " + std::to_string(size) + " bytes");
-  file.fail("header/count mismatch: binary STL header declares " + std::to_string(triangles) +
-            " triangles (" + std::to_string(expected) + " bytes) but the file has " + std::to_string(size) + " bytes");
+  if (p.got < 84)
+    file.fail("truncated binary STL: " + std::to_string(p.size) + " bytes, less than the 84-byte header");
+  const uint64_t expected = 84 + 50 * uint64_t(p.triangles);
+  if (p.size < expected)
+    file.fail("truncated binary STL: header declares " + std::to_string(p.triangles) + " triangles (" +
+              std::to_string(expected) + " bytes) but the file has " + std::to_string(p.size) + " bytes");
+  file.fail("header/count mismatch: binary STL header declares " + std::to_string(p.triangles) + " triangles (" +
+            std::to_string(expected) + " bytes) but the file has " + std::to_string(p.size) + " bytes");
 }
 
 void writeStlBinary(const std::string& path, const TriangleMesh& mesh) {

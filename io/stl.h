@@ -9,6 +9,8 @@
 namespace nvd::io {
 
 TriangleMesh readStl(const std::string& path);
+// The decision readStl makes: true for text STL, false for binary (also damaged binary).
+bool stlIsAscii(const std::string& path);
 void writeStlBinary(const std::string& path, const TriangleMesh& mesh);
 void writeStlAscii(const std::string& path, const TriangleMesh& mesh);
 

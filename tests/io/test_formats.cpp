@@ -149,6 +149,8 @@ TEST(IoStl, BinaryAndAsciiRoundTripsWeldSharedVertices) {
   EXPECT_EQ(test::readBytes(dir.file("b.stl")).size(), 84u + 50u * 12u);
   expectSameTriangles(readStl(dir.file("b.stl")), cube());
   writeStlAscii(dir.file("a.stl"), cube());
+  EXPECT_TRUE(stlIsAscii(dir.file("a.stl")));
+  EXPECT_FALSE(stlIsAscii(dir.file("b.stl")));
   expectSameTriangles(readStl(dir.file("a.stl")), cube());
   writeMesh(dir.file("c.stl"), cube());
   expectSameTriangles(readMesh(dir.file("c.stl")), cube());
@@ -163,6 +165,7 @@ TEST(IoStl, BinaryWhoseHeaderStartsWithSolid) {
   for (float f : record) test::appendLittleEndian<float>(bytes, f);
   test::appendLittleEndian<uint16_t>(bytes, 0);
   writeBytes(dir.file("solid.stl"), bytes);
+  EXPECT_FALSE(stlIsAscii(dir.file("solid.stl")));
   const TriangleMesh m = readStl(dir.file("solid.stl"));
   ASSERT_EQ(m.triangles.size(), 1u);
   ASSERT_EQ(m.vertices.size(), 3u);
