@@ -6,3 +6,6 @@ add_library(nvd_engine STATIC
   recorder.cpp
 )
 target_link_libraries(nvd_engine PUBLIC nvd_core nvd_options Vulkan::Vulkan PRIVATE nvd_shaders)
+if("net" IN_LIST NVD_MODULES)
+  add_subdirectory(ops)
+endif()

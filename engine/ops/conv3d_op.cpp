@@ -1,0 +1,160 @@
+#include "engine/ops/conv3d_op.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "core/error.h"
+#include "engine/context.h"
+#include "engine/pipeline.h"
+#include "engine/recorder.h"
+
+namespace nvd::gpu::ops {
+
+namespace {
+
+constexpr VkDeviceSize kUniformWeightBytes = 65536;  // the shader's uniform block: vec4[4096]
+
+VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
+  return alignment ? (value + alignment - 1) / alignment * alignment : value;
+}
+
+int largestDivisorAtMost(int value, int limit) {
+  for (int d = std::min(value, limit); d > 1; --d)
+    if (value % d == 0) return d;
+  return 1;
+}
+
+}  // namespace
+
+Conv3dOp::Conv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& layer, const Conv3dSpec& spec)
+    : ctx_(context), spec_(spec), kernel_(layer.kernel), in_channels_(layer.in_channels),
+      out_channels_(layer.out_channels) {
+  const std::string what = "conv " + layer.name;
+  if (kernel_ != 1 && kernel_ != 3) throw Error(what + ": kernel " + std::to_string(kernel_) + " is not 1 or 3");
+  if (spec.depth < 1 || spec.height < 1 || spec.width < 1)
+    throw Error(what + ": empty output size");
+  if (spec.a_channels < 1 || spec.b_channels < 0 || spec.a_channels + spec.b_channels != in_channels_)
+    throw Error(what + ": inputs with " + std::to_string(spec.a_channels) + "+" + std::to_string(spec.b_channels) +
+                " channels do not match the layer's " + std::to_string(in_channels_));
+  if (spec.a_upsampled && (spec.depth % 2 || spec.height % 2 || spec.width % 2))
+    throw Error(what + ": an upsampled input needs even output edges");
+  if (layer.weight.size() != size_t(out_channels_) * in_channels_ * kernel_ * kernel_ * kernel_ ||
+      layer.bias.size() != size_t(out_channels_))
+    throw Error(what + ": weight or bias size does not match its shape");
+
+  const int a_packs = (spec.a_channels + 3) / 4, b_packs = (spec.b_channels + 3) / 4;
+  const int in_packs = a_packs + b_packs, out_packs = (out_channels_ + 3) / 4;
+  const int taps = kernel_ * kernel_ * kernel_;
+  voxels_per_lane_ = spec.voxels_per_lane > 0 ? spec.voxels_per_lane : std::min(4, spec.width);
+  packs_per_lane_ = largestDivisorAtMost(out_packs, spec.packs_per_lane > 0 ? spec.packs_per_lane : 2);
+  const int groups = out_packs / packs_per_lane_;
+
+  // Weights of output group g: [input pack][tap][pack in group][input lane j] vec4 over the
+  // 4 output channels, i.e. one mat4 (columns j) per (input pack, tap, output pack).
+  const DeviceInfo& info = ctx_.info();
+  const VkDeviceSize alignment =
+      std::max<VkDeviceSize>({16, info.min_uniform_buffer_offset_alignment, info.min_storage_buffer_offset_alignment});
+  const VkDeviceSize group_bytes = VkDeviceSize(in_packs) * taps * packs_per_lane_ * 64;
+  const VkDeviceSize stride_bytes = alignUp(group_bytes, alignment);
+  const size_t stride_floats = size_t(stride_bytes / 4);
+  std::vector<float> packed(stride_floats * size_t(groups), 0.f);
+  for (int o = 0; o < out_channels_; ++o) {
+    const int g = (o / 4) / packs_per_lane_, p = (o / 4) % packs_per_lane_, r = o % 4;
+    for (int i = 0; i < in_channels_; ++i) {
+      const bool from_a = i < spec.a_channels;
+      const int c = from_a ? i / 4 : a_packs + (i - spec.a_channels) / 4;
+      const int j = from_a ? i % 4 : (i - spec.a_channels) % 4;
+      for (int t = 0; t < taps; ++t) {
+        const size_t vec = ((size_t(c) * taps + t) * packs_per_lane_ + p) * 4 + j;
+        packed[size_t(g) * stride_floats + vec * 4 + r] =
+            layer.weight[(size_t(o) * in_channels_ + i) * taps + t];
+      }
+    }
+  }
+  uniform_weights_ = info.max_uniform_buffer_range >= kUniformWeightBytes && stride_bytes <= kUniformWeightBytes;
+  // The uniform block is declared 64 KiB, so every binding gets that much behind it.
+  const VkDeviceSize weight_bytes = stride_bytes * groups + (uniform_weights_ ? kUniformWeightBytes : 0);
+  const Buffer& weights = weight_arena.allocate(weight_bytes);
+  upload(ctx_, weights, packed.data(), packed.size() * sizeof(float));
+  if (uniform_weights_) {
+    const uint32_t per_binding = uint32_t(kUniformWeightBytes / stride_bytes);
+    for (uint32_t g = 0; g < uint32_t(groups); g += per_binding)
+      parts_.push_back({g, std::min<uint32_t>(per_binding, uint32_t(groups) - g),
+                        BufferRange(weights, g * stride_bytes, kUniformWeightBytes)});
+  } else {
+    if (weight_bytes > info.max_storage_buffer_range) throw Error(what + ": weights exceed the storage buffer range");
+    parts_.push_back({0, uint32_t(groups), BufferRange(weights)});
+  }
+
+  std::vector<float> bias(size_t(out_packs) * 4, 0.f);
+  std::copy(layer.bias.begin(), layer.bias.end(), bias.begin());
+  bias_ = &weight_arena.allocate(bias.size() * sizeof(float));
+  upload(ctx_, *bias_, bias.data(), bias.size() * sizeof(float));
+  dummy_ = &weight_arena.allocate(16);
+
+  const uint32_t tiles_w = uint32_t((spec.width + voxels_per_lane_ - 1) / voxels_per_lane_);
+  const uint32_t lanes = uint32_t(spec.depth) * uint32_t(spec.height) * tiles_w;
+  local_size_ = std::min<uint32_t>(64, (lanes + 7) / 8 * 8);
+  groups_x_ = (lanes + local_size_ - 1) / local_size_;
+
+  PipelineDesc desc;
+  desc.shader = uniform_weights_ ? "unet_conv3d_ubo" : "unet_conv3d_ssbo";
+  const uint32_t activation = spec.activation == Epilogue::ReLU ? 1 : spec.activation == Epilogue::Sigmoid ? 2 : 0;
+  desc.spec = {local_size_,
+               uint32_t(spec.depth),
+               uint32_t(spec.height),
+               uint32_t(spec.width),
+               uint32_t(kernel_),
+               uint32_t(a_packs),
+               uint32_t(b_packs),
+               spec.a_upsampled ? 1u : 0u,
+               uint32_t(out_packs),
+               uint32_t(packs_per_lane_),
+               uint32_t(voxels_per_lane_),
+               activation,
+               spec.residual ? 1u : 0u,
+               uint32_t(stride_bytes / 16)};
+  const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  desc.bindings = {storage, storage, uniform_weights_ ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : storage,
+                   storage, storage, storage};
+  desc.push_constant_bytes = 4;
+  pipeline_ = &ctx_.pipeline(desc);
+}
+
+PackedShape Conv3dOp::aShape() const {
+  const int s = spec_.a_upsampled ? 2 : 1;
+  return {spec_.a_channels, spec_.depth / s, spec_.height / s, spec_.width / s};
+}
+PackedShape Conv3dOp::bShape() const { return {spec_.b_channels, spec_.depth, spec_.height, spec_.width}; }
+PackedShape Conv3dOp::outputShape() const { return {out_channels_, spec_.depth, spec_.height, spec_.width}; }
+
+double Conv3dOp::flopPerSample() const {
+  return 2.0 * in_channels_ * out_channels_ * kernel_ * kernel_ * kernel_ * double(outputShape().voxels());
+}
+
+void Conv3dOp::record(Recorder& recorder, const Conv3dIo& io, uint32_t batch, const std::string& label) const {
+  auto check = [&](const BufferRange& r, const PackedShape& shape, const char* name) {
+    if (!r.buffer) throw Error("conv " + label + ": no " + name + " buffer");
+    const VkDeviceSize range = r.range == VK_WHOLE_SIZE ? r.buffer->size - r.offset : r.range;
+    if (range < shape.bytesPerSample() * batch)
+      throw Error("conv " + label + ": " + name + " buffer is smaller than " + std::to_string(batch) + " samples");
+  };
+  check(io.a, aShape(), "input");
+  if (spec_.b_channels) check(io.b, bShape(), "second input");
+  if (spec_.residual) check(io.residual, outputShape(), "residual");
+  check(io.output, outputShape(), "output");
+  const BufferRange b = spec_.b_channels ? io.b : BufferRange(*dummy_);
+  const BufferRange residual = spec_.residual ? io.residual : BufferRange(*dummy_);
+  for (const Part& part : parts_) {
+    recorder.dispatch(*pipeline_,
+                      {{io.a, Access::Read},
+                       {b, Access::Read},
+                       {part.weights, Access::Read},
+                       {*bias_, Access::Read},
+                       {residual, Access::Read},
+                       {io.output, Access::Write}},
+                      &part.group_base, 4, groups_x_, part.groups, batch, label.c_str());
+  }
+}
+
+}  // namespace nvd::gpu::ops

@@ -1,0 +1,181 @@
+#include "engine/unet_vulkan.h"
+
+#include <algorithm>
+#include <map>
+
+#include "core/error.h"
+
+namespace nvd::gpu {
+
+namespace {
+constexpr int kEdge = net::kPatchSize;
+}
+
+VulkanUNetBackend::VulkanUNetBackend(const net::FoldedUNet& net, Context& context, const VulkanUNetOptions& options)
+    : ctx_(context), arch_(net.architecture), options_(options), weights_(context, MemoryClass::Weights),
+      activations_(context, MemoryClass::Activations), recorder_(context) {
+  arch_.validate("vulkan backend");
+  if (int(net.encoder.size()) != arch_.depth || int(net.up.size()) != arch_.depth ||
+      int(net.decoder.size()) != arch_.depth)
+    throw Error("vulkan backend: the folded network has fewer levels than its architecture (" + arch_.describe() + ")");
+  if (options.max_batch < 1) throw Error("vulkan backend: max_batch must be >= 1");
+
+  auto spec = [&](int edge, int a_channels, ops::Epilogue act) {
+    ops::Conv3dSpec s;
+    s.depth = s.height = s.width = edge;
+    s.a_channels = a_channels;
+    s.activation = act;
+    s.voxels_per_lane = options.voxels_per_lane;
+    s.packs_per_lane = options.packs_per_lane;
+    return s;
+  };
+  const ops::Epilogue relu = ops::Epilogue::ReLU;
+
+  input_ = addTensor({arch_.input_channels, kEdge, kEdge, kEdge});
+  std::vector<int> skips;  // skips[0]: stem output; skips[i+1]: pooled output of encoder block i
+  skips.push_back(addTensor({arch_.levelChannels(0), kEdge, kEdge, kEdge}));
+  addConv("stem", net.stem, spec(kEdge, arch_.input_channels, relu), input_, -1, -1);
+  steps_.back().output = skips.front();
+  for (int i = 0; i < arch_.depth; ++i) {
+    const int edge = kEdge >> i, out = arch_.levelChannels(i + 1);
+    const std::string level = "enc" + std::to_string(i);
+    const int first = addTensor({out, edge, edge, edge});
+    addConv(level + ".conv1", net.encoder[size_t(i)].first, spec(edge, arch_.levelChannels(i), relu), skips.back(),
+            -1, -1);
+    steps_.back().output = first;
+    const int second = addTensor({out, edge, edge, edge});
+    ops::Conv3dSpec s2 = spec(edge, out, relu);
+    s2.residual = true;
+    addConv(level + ".conv2", net.encoder[size_t(i)].second, s2, first, -1, first);
+    steps_.back().output = second;
+    pools_.push_back(std::make_unique<ops::MaxPoolOp>(ctx_, tensors_[size_t(second)].shape));
+    const int pooled = addTensor(pools_.back()->outputShape());
+    steps_.push_back({level + ".pool", nullptr, pools_.back().get(), second, -1, -1, pooled});
+    skips.push_back(pooled);
+  }
+
+  int x = skips.back();
+  for (int i = arch_.depth - 1; i >= 0; --i) {
+    const int edge = kEdge >> i, channels = arch_.levelChannels(i);
+    const std::string level = "dec" + std::to_string(i);
+    ops::Conv3dSpec up = spec(edge, arch_.levelChannels(i + 1), relu);
+    up.a_upsampled = true;
+    const int up_out = addTensor({channels, edge, edge, edge});
+    addConv(level + ".up", net.up[size_t(i)], up, x, -1, -1);
+    steps_.back().output = up_out;
+    ops::Conv3dSpec c1 = spec(edge, channels, relu);
+    c1.b_channels = tensors_[size_t(skips[size_t(i)])].shape.channels;
+    const int first = addTensor({channels, edge, edge, edge});
+    addConv(level + ".conv1", net.decoder[size_t(i)].first, c1, up_out, skips[size_t(i)], -1);
+    steps_.back().output = first;
+    ops::Conv3dSpec c2 = spec(edge, channels, relu);
+    c2.residual = true;
+    const int second = addTensor({channels, edge, edge, edge});
+    addConv(level + ".conv2", net.decoder[size_t(i)].second, c2, first, -1, first);
+    steps_.back().output = second;
+    x = second;
+  }
+  logits_ = addTensor({arch_.output_channels, kEdge, kEdge, kEdge});
+  addConv("head", net.head, spec(kEdge, arch_.levelChannels(0), ops::Epilogue::None), x, -1, -1);
+  steps_.back().output = logits_;
+
+  // Chunk size: every tensor binding within maxStorageBufferRange, all activations within
+  // the budget.
+  VkDeviceSize largest = 0, total = 0;
+  for (const Tensor& t : tensors_) {
+    largest = std::max(largest, t.shape.bytesPerSample());
+    total += t.shape.bytesPerSample() + 256;
+  }
+  const VkDeviceSize by_range = ctx_.info().max_storage_buffer_range / largest;
+  const VkDeviceSize by_budget = std::max<VkDeviceSize>(1, options.activation_budget / total);
+  chunk_ = int(std::max<VkDeviceSize>(1, std::min<VkDeviceSize>({by_range, by_budget, VkDeviceSize(options.max_batch)})));
+  if (by_range < 1) throw Error("vulkan backend: one patch's activations exceed the device's storage buffer range");
+}
+
+VulkanUNetBackend::~VulkanUNetBackend() = default;
+
+std::string VulkanUNetBackend::device() const {
+  const DeviceInfo& info = ctx_.info();
+  return info.name + " (" + info.type + ", " + info.driver + ")";
+}
+
+int VulkanUNetBackend::addTensor(const ops::PackedShape& shape) {
+  tensors_.push_back({shape, nullptr});
+  return int(tensors_.size()) - 1;
+}
+
+void VulkanUNetBackend::addConv(const std::string& label, const net::ConvLayer& layer, const ops::Conv3dSpec& spec,
+                                int a, int b, int residual) {
+  convs_.push_back(std::make_unique<ops::Conv3dOp>(ctx_, weights_, layer, spec));
+  steps_.push_back({label, convs_.back().get(), nullptr, a, b, residual, -1});
+}
+
+void VulkanUNetBackend::allocateActivations(int batch) {
+  if (batch <= allocated_batch_) return;
+  activations_.reset();
+  for (Tensor& t : tensors_) t.buffer = &activations_.allocate(t.shape.bytesPerSample() * VkDeviceSize(batch));
+  allocated_batch_ = batch;
+}
+
+void VulkanUNetBackend::forward(const float* patches, int count, float* logits) {
+  if (count < 0) throw Error("vulkan backend: negative patch count");
+  if (count > 0 && (!patches || !logits)) throw Error("vulkan backend: null patch or logit pointer");
+  profile_.clear();
+  const size_t in_floats = size_t(arch_.input_channels) * net::kPatchVoxels;
+  const size_t out_floats = size_t(arch_.output_channels) * net::kPatchVoxels;
+  for (int first = 0; first < count; first += chunk_) {
+    const int n = std::min(chunk_, count - first);
+    runChunk(patches + size_t(first) * in_floats, n, logits + size_t(first) * out_floats);
+  }
+}
+
+void VulkanUNetBackend::runChunk(const float* patches, int count, float* logits) {
+  allocateActivations(count);
+  const Tensor& input = tensors_[size_t(input_)];
+  const Tensor& output = tensors_[size_t(logits_)];
+  const size_t in_packed = input.shape.floatsPerSample(), out_packed = output.shape.floatsPerSample();
+  const size_t in_floats = size_t(arch_.input_channels) * net::kPatchVoxels;
+  const size_t out_floats = size_t(arch_.output_channels) * net::kPatchVoxels;
+
+  staging_.resize(std::max(in_packed, out_packed) * size_t(count));
+  for (int n = 0; n < count; ++n)
+    ops::packNcdhw(patches + size_t(n) * in_floats, input.shape, staging_.data() + size_t(n) * in_packed);
+  upload(ctx_, *input.buffer, staging_.data(), in_packed * count * sizeof(float));
+
+  const uint32_t batch = uint32_t(count);
+  auto range = [&](int tensor) {
+    const Tensor& t = tensors_[size_t(tensor)];
+    return BufferRange(*t.buffer, 0, t.shape.bytesPerSample() * batch);
+  };
+  for (const Step& s : steps_) {
+    if (s.conv) {
+      ops::Conv3dIo io;
+      io.a = range(s.a);
+      if (s.b >= 0) io.b = range(s.b);
+      if (s.residual >= 0) io.residual = range(s.residual);
+      io.output = range(s.output);
+      s.conv->record(recorder_, io, batch, s.label);
+    } else {
+      s.pool->record(recorder_, range(s.a), range(s.output), batch, s.label);
+    }
+  }
+  recorder_.submitAndWait();
+
+  download(ctx_, *output.buffer, staging_.data(), out_packed * count * sizeof(float));
+  for (int n = 0; n < count; ++n)
+    ops::unpackNcdhw(staging_.data() + size_t(n) * out_packed, output.shape, logits + size_t(n) * out_floats);
+
+  // Accumulate GPU time per step label (a conv may be several dispatches).
+  if (profile_.empty())
+    for (const Step& s : steps_) profile_.push_back({s.label, s.conv ? s.conv->flopPerSample() : 0.0, 0.0});
+  std::map<std::string, double> ms;
+  for (const OpTiming& t : recorder_.timings()) ms[t.label] += t.milliseconds;
+  for (UNetLayerProfile& p : profile_) p.milliseconds += ms[p.label];
+}
+
+std::vector<UNetLayerProfile> VulkanUNetBackend::layerProfile() const {
+  if (!ctx_.profiling()) return {};
+  return profile_;
+}
+
+}  // namespace nvd::gpu

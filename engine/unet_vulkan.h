@@ -1,0 +1,83 @@
+#pragma once
+// The NVD-Net U-Net on the Vulkan engine: net::UNetBackend over the ops in engine/ops/.
+// Built once from a FoldedUNet (pipelines created and weights uploaded in the constructor);
+// forward() packs NCDHW patches to pack4, records the whole network into one command buffer
+// per chunk of patches, and unpacks the logits. Chunks are sized so that no activation
+// binding exceeds maxStorageBufferRange and the activations stay within a memory budget.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/context.h"
+#include "engine/memory.h"
+#include "engine/ops/conv3d_op.h"
+#include "engine/ops/maxpool_op.h"
+#include "engine/recorder.h"
+#include "net/backend.h"
+
+namespace nvd::gpu {
+
+struct VulkanUNetOptions {
+  int max_batch = 16;                                // patches per submission at most
+  VkDeviceSize activation_budget = VkDeviceSize(1) << 30;  // bytes of activations per submission
+  int voxels_per_lane = 0;                           // conv register tile (0 = op default)
+  int packs_per_lane = 0;
+};
+
+struct UNetLayerProfile {
+  std::string label;
+  double flop_per_patch = 0.0;  // 0 for max-pool
+  double milliseconds = 0.0;    // GPU time of the last forward() (profiling contexts only)
+};
+
+class VulkanUNetBackend : public net::UNetBackend {
+ public:
+  VulkanUNetBackend(const net::FoldedUNet& net, Context& context, const VulkanUNetOptions& options = {});
+  ~VulkanUNetBackend() override;
+
+  std::string name() const override { return "vulkan"; }
+  std::string device() const override;
+  const net::UNetArchitecture& architecture() const override { return arch_; }
+  int maxBatch() const override { return chunk_; }
+  // Any count >= 0: larger counts run in chunks of maxBatch().
+  void forward(const float* patches, int count, float* logits) override;
+
+  // Per-layer GPU times summed over the chunks of the last forward(); empty without
+  // ContextOptions::profiling.
+  std::vector<UNetLayerProfile> layerProfile() const;
+
+ private:
+  struct Tensor {
+    ops::PackedShape shape;
+    const Buffer* buffer = nullptr;
+  };
+  struct Step {  // one op of the network in execution order
+    std::string label;
+    const ops::Conv3dOp* conv = nullptr;
+    const ops::MaxPoolOp* pool = nullptr;
+    int a = -1, b = -1, residual = -1, output = -1;  // tensor indices
+  };
+  int addTensor(const ops::PackedShape& shape);
+  void addConv(const std::string& label, const net::ConvLayer& layer, const ops::Conv3dSpec& spec, int a, int b,
+               int residual);
+  void allocateActivations(int batch);
+  void runChunk(const float* patches, int count, float* logits);
+
+  Context& ctx_;
+  net::UNetArchitecture arch_;
+  VulkanUNetOptions options_;
+  Arena weights_;
+  Arena activations_;
+  Recorder recorder_;
+  std::vector<std::unique_ptr<ops::Conv3dOp>> convs_;
+  std::vector<std::unique_ptr<ops::MaxPoolOp>> pools_;
+  std::vector<Tensor> tensors_;
+  std::vector<Step> steps_;
+  int input_ = -1, logits_ = -1;
+  int chunk_ = 1;
+  int allocated_batch_ = 0;
+  std::vector<float> staging_;
+  std::vector<UNetLayerProfile> profile_;
+};
+
+}  // namespace nvd::gpu

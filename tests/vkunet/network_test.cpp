@@ -1,0 +1,78 @@
+// The whole U-Net on the Vulkan backend against the CPU reference (net::unetForward) with
+// random folded weights from net's initialiser: NMSE <= 1e-7 over the logits.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.h"
+#include "engine/unet_vulkan.h"
+#include "net/cpu_ops.h"
+#include "tests/support/gpu_test.h"
+#include "tests/vkunet/compare.h"
+
+using namespace nvd;
+
+namespace {
+
+constexpr double kMaxNmse = 1e-7;
+
+class VkUNetNetwork : public nvd::testing::GpuTest {
+ protected:
+  // Runs `count` random patches through both backends; returns the NMSE.
+  double networkNmse(const net::UNetArchitecture& arch, int count, const gpu::VulkanUNetOptions& options,
+                     int* max_batch = nullptr) {
+    const net::FoldedUNet folded = net::foldBatchNorm(net::randomUNetWeights(arch, 11));
+    const size_t in_floats = size_t(arch.input_channels) * net::kPatchVoxels;
+    const size_t out_floats = size_t(arch.output_channels) * net::kPatchVoxels;
+    std::vector<float> patches(in_floats * count), expected;
+    nvd::testing::fillRandom(patches, 12);
+    for (int n = 0; n < count; ++n) {
+      net::Volume input(arch.input_channels, net::kPatchSize, net::kPatchSize, net::kPatchSize);
+      std::copy_n(patches.begin() + std::ptrdiff_t(n * in_floats), in_floats, input.data.begin());
+      const net::Volume out = net::unetForward(folded, input);
+      expected.insert(expected.end(), out.data.begin(), out.data.end());
+    }
+    gpu::VulkanUNetBackend backend(folded, context(), options);
+    if (max_batch) *max_batch = backend.maxBatch();
+    EXPECT_EQ(backend.architecture(), arch);
+    std::vector<float> logits(out_floats * count, std::nanf(""));
+    backend.forward(patches.data(), count, logits.data());
+    const double error = nvd::testing::nmse(logits, expected);
+    std::printf("  %s, %d patches: NMSE %.3g\n", arch.describe().c_str(), count, error);
+    return error;
+  }
+};
+
+}  // namespace
+
+TEST_F(VkUNetNetwork, MatchesCpuReferenceDepth4) {
+  net::UNetArchitecture arch;
+  arch.base_width = 4;
+  arch.depth = 4;
+  EXPECT_LE(networkNmse(arch, 2, {}), kMaxNmse);
+}
+
+// max_batch 2 with 3 patches: two submissions, the second one a partial chunk.
+TEST_F(VkUNetNetwork, SplitsBatchesIntoChunks) {
+  net::UNetArchitecture arch;
+  arch.base_width = 2;
+  arch.depth = 3;
+  arch.input_channels = 3;
+  arch.output_channels = 2;
+  gpu::VulkanUNetOptions options;
+  options.max_batch = 2;
+  int max_batch = 0;
+  EXPECT_LE(networkNmse(arch, 3, options, &max_batch), kMaxNmse);
+  EXPECT_EQ(max_batch, 2);
+}
+
+TEST_F(VkUNetNetwork, RejectsBadOptions) {
+  net::UNetArchitecture arch;
+  arch.base_width = 2;
+  arch.depth = 1;
+  const net::FoldedUNet folded = net::foldBatchNorm(net::randomUNetWeights(arch, 1));
+  gpu::VulkanUNetOptions options;
+  options.max_batch = 0;
+  EXPECT_THROW(gpu::VulkanUNetBackend backend(folded, context(), options), nvd::Error);
+}
