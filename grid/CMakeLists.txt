@@ -15,8 +15,10 @@ add_library(nvd_grid STATIC
   ccl_reference.cpp
   cell_graph.cpp
   cells.cpp
+  cell_graph_json.cpp
+  udf_input.cpp
 )
-target_link_libraries(nvd_grid PUBLIC nvd_engine nvd_io nvd_core nvd_options TBB::tbb)
+target_link_libraries(nvd_grid PUBLIC nvd_engine nvd_io nvd_core nvd_options TBB::tbb PRIVATE nlohmann_json::nlohmann_json)
 # The NVD-Net boundary source needs the network and its Vulkan backend.
 if(TARGET nvd_net AND TARGET nvd_engine_unet)
   target_link_libraries(nvd_grid PUBLIC nvd_engine_unet nvd_net)

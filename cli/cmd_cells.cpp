@@ -1,0 +1,72 @@
+// nvd cells INPUT [--boundary nvd|analytic|FILE.npy] -o DIR: DIR/labels.npy (int32 (R,R,R),
+// -1 = no cell), DIR/boundary.npy (the mask after band/border marking and hole filling),
+// DIR/graph.json (cells, dropped tiny cells, contact counts).
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "cli/command.h"
+#include "core/error.h"
+#include "engine/context.h"
+#include "grid/boundary.h"
+#include "grid/cell_graph_json.h"
+#include "grid/cells.h"
+#include "grid/udf_input.h"
+#include "io/grid_npy.h"
+#include "io/output_file.h"
+
+namespace {
+
+struct CellsArguments {
+  std::string input, output, source = "analytic", weights;
+  int resolution = 256;
+  bool no_fill = false;
+  int min_cell_voxels = 10;
+  int max_growth = 3;
+};
+
+nvd::cli::Registrar registrar([](CLI::App& app) {
+  auto args = std::make_shared<CellsArguments>();
+  auto* cmd = app.add_subcommand("cells", "Cells (26-connected non-boundary band voxels) and their contact graph");
+  cmd->add_option("INPUT", args->input, "point cloud, mesh, or (R,R,R,4) UDF .npy from `nvd udf`")->required();
+  cmd->add_option("--boundary", args->source, "nvd (network, needs --weights), analytic, or a (R,R,R) .npy")
+      ->capture_default_str();
+  cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd");
+  cmd->add_option("-o,--output", args->output, "output folder")->required();
+  cmd->add_option("--resolution", args->resolution, "grid nodes per axis (ignored for a .npy INPUT)")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 1024));
+  cmd->add_flag("--no-fill-holes", args->no_fill, "skip hole filling along the direction field");
+  cmd->add_option("--min-cell-voxels", args->min_cell_voxels, "smaller cells are dropped")->capture_default_str();
+  cmd->add_option("--max-growth", args->max_growth, "growth layers into the boundary for contacts")->capture_default_str();
+  cmd->callback([args] {
+    auto context = nvd::gpu::Context::create();
+    nvd::grid::BoundaryOptions boundary_options = nvd::grid::boundaryOptionsFromFlag(args->source);
+    if (boundary_options.source == nvd::grid::BoundarySource::Network) boundary_options.path = args->weights;
+    const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution);
+    const nvd::BoundaryMask boundary = nvd::grid::computeBoundary(*context, in.udf, boundary_options);
+    nvd::grid::CellsOptions options;
+    options.fill_holes = !args->no_fill;
+    options.graph.min_cell_voxels = args->min_cell_voxels;
+    options.graph.max_growth = args->max_growth;
+    const nvd::grid::CellsResult cells = nvd::grid::extractCells(*context, in.udf, boundary, options);
+    std::error_code ec;
+    std::filesystem::create_directories(args->output, ec);
+    if (ec) throw nvd::Error(args->output + ": cannot create the output folder: " + ec.message());
+    const std::string dir = args->output + "/";
+    nvd::io::writeGridNpy(dir + "labels.npy", cells.labels);
+    nvd::io::writeGridNpy(dir + "boundary.npy", cells.boundary);
+    nvd::io::OutputFile graph(dir + "graph.json");
+    graph.text(nvd::grid::cellGraphJson(cells, options));
+    graph.close();
+    std::fprintf(stderr,
+                 "nvd cells: %d^3, %zu cells (%zu tiny dropped), %zu edges; udf %.2f s, holes %.2f s, ccl %.2f s, "
+                 "graph %.2f s\n",
+                 cells.labels.resolution, cells.graph.cell_voxels.size(), cells.graph.dropped.size(),
+                 cells.graph.edges.size(), in.seconds, cells.seconds_fill_holes, cells.seconds_components,
+                 cells.seconds_graph);
+  });
+});
+
+}  // namespace

@@ -1,0 +1,26 @@
+#pragma once
+// What the udf/boundary/cells commands accept as INPUT: a point cloud or a mesh (any format
+// io/readers.h knows; moved into the canonical frame) whose UDF is computed on the GPU, or an
+// (R,R,R,4) float32 .npy UDF grid written by `nvd udf`.
+#include <string>
+
+#include "core/grid.h"
+#include "grid/udf.h"
+
+namespace nvd::gpu {
+class Context;
+}
+
+namespace nvd::grid {
+
+struct UdfInput {
+  UdfGrid udf;
+  std::string kind;  // "point cloud", "mesh" or "udf grid"
+  size_t elements = 0;  // points or triangles (0 for a grid)
+  double seconds = 0;   // UDF computation time
+};
+
+UdfInput loadOrComputeUdf(gpu::Context& context, const std::string& path, int resolution,
+                          const UdfOptions& options = {});
+
+}  // namespace nvd::grid
