@@ -64,11 +64,12 @@ TopoDS_Shape readShape(const std::string& path) {
       shape = readWithTranslator<IGESControl_Reader>(path, "IGES");
     } else if (ext == ".brep" || ext == ".brp") {
       BRep_Builder builder;
-      std::ifstream probe(path);
-      std::string first_line;
-      std::getline(probe, first_line);
-      if (first_line.find("CASCADE") == std::string::npos && first_line.find("DBRep") == std::string::npos)
-        throw Error(path + ": not an OpenCASCADE .brep file");
+      // BRepTools::Read accepts garbage silently or loops on it; look for the header first.
+      std::ifstream probe(path, std::ios::binary);
+      std::string head(512, '\0');
+      probe.read(&head[0], std::streamsize(head.size()));
+      head.resize(size_t(probe.gcount()));
+      if (head.find("CASCADE Topology") == std::string::npos) throw Error(path + ": not an OpenCASCADE .brep file");
       if (!BRepTools::Read(shape, path.c_str(), builder)) throw Error(path + ": not a readable .brep file");
     } else {
       throw Error(path + ": unknown CAD extension '" + ext + "' (expected .step .stp .iges .igs .brep)");
