@@ -7,7 +7,7 @@
 # Methods: CGAL Efficient RANSAC with CGAL's defaults and with the paper's tuned set
 # (BUILD_DIR/nvd-ransac), and nvd itself once `nvd reconstruct INPUT -o DIR` exists (found
 # with `nvd --help`). Inputs, all through `nvd gt CAD -o DIR --points N [--noise s]`:
-#   synth        synthetic test parts, `nvd gen --seed 110000 --count 10`
+#   synth        synthetic test parts, `nvd gen --seed 110000 --count 10` (their .step files)
 #   synth_noise  the same parts with Gaussian noise sigma = 1% of the bbox diagonal
 #   occt         Debian occt-misc parts under /usr/share/opencascade/data whose faces are all
 #                analytic (candidates below; one whose gt.json lists a non-analytic surface
@@ -18,7 +18,7 @@
 # Knobs (environment): NVD_COMPARE_SEED (110000), NVD_COMPARE_COUNT (10), NVD_COMPARE_POINTS
 # (10000), NVD_COMPARE_NOISE (0.01), NVD_COMPARE_RANSAC_SEED (1), NVD_COMPARE_OCCT_DIR
 # (/usr/share/opencascade/data), NVD_COMPARE_OCCT_PARTS (list below, or "all"),
-# NVD_COMPARE_SETS ("synth synth_noise occt"),
+# NVD_COMPARE_SETS ("synth synth_noise occt"), NVD_COMPARE_SYNTH_FORMAT (step, or brep),
 # NVD_COMPARE_WORK (BUILD_DIR/compare), NVD_COMPARE_RESULT (bench/results/compare.md).
 set -euo pipefail
 
@@ -32,6 +32,8 @@ COUNT=${NVD_COMPARE_COUNT:-10}
 POINTS=${NVD_COMPARE_POINTS:-10000}
 NOISE=${NVD_COMPARE_NOISE:-0.01}
 RANSAC_SEED=${NVD_COMPARE_RANSAC_SEED:-1}
+# nvd gen writes <seed>.step and <seed>.brep; the ground truth is read from this one.
+SYNTH_FORMAT=${NVD_COMPARE_SYNTH_FORMAT:-step}
 OCCT_DIR=${NVD_COMPARE_OCCT_DIR:-/usr/share/opencascade/data}
 SETS=${NVD_COMPARE_SETS:-"synth synth_noise occt"}
 WORK=${NVD_COMPARE_WORK:-"$BUILD_DIR/compare"}
@@ -102,17 +104,18 @@ EOF
 SKIPPED="$WORK/skipped.txt"
 : > "$SKIPPED"
 start_all=$(date +%s.%N)
+LOAD_AT_START=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)
 
 if [[ " $SETS " == *" synth "* || " $SETS " == *" synth_noise "* ]]; then
   note_command "nvd gen --seed $FIRST_SEED --count $COUNT -o \$WORK/cad/synth"
   last_seed=$((FIRST_SEED + COUNT - 1))
-  if [[ ! -s "$WORK/cad/synth/$last_seed.brep" ]]; then
+  if [[ ! -s "$WORK/cad/synth/$last_seed.$SYNTH_FORMAT" ]]; then
     "$NVD" gen --seed "$FIRST_SEED" --count "$COUNT" -o "$WORK/cad/synth" > "$WORK/logs/gen.log" 2>&1 ||
       die "nvd gen failed, see $WORK/logs/gen.log"
   fi
   for ((seed = FIRST_SEED; seed <= last_seed; ++seed)); do
-    cad="$WORK/cad/synth/$seed.brep"
-    [[ -s "$cad" ]] || { echo "synth $seed: nvd gen wrote no $seed.brep" >> "$SKIPPED"; continue; }
+    cad="$WORK/cad/synth/$seed.$SYNTH_FORMAT"
+    [[ -s "$cad" ]] || { echo "synth $seed: nvd gen wrote no $seed.$SYNTH_FORMAT" >> "$SKIPPED"; continue; }
     if [[ " $SETS " == *" synth "* ]]; then
       gt_part synth "$seed" "$cad" || echo "synth $seed: nvd gt failed (logs/gt_synth_$seed.log)" >> "$SKIPPED"
     fi
@@ -121,8 +124,8 @@ if [[ " $SETS " == *" synth "* || " $SETS " == *" synth_noise "* ]]; then
         echo "synth_noise $seed: nvd gt failed (logs/gt_synth_noise_$seed.log)" >> "$SKIPPED"
     fi
   done
-  note_command "nvd gt \$WORK/cad/synth/<seed>.brep -o \$WORK/gt/synth/<seed> --points $POINTS"
-  note_command "nvd gt \$WORK/cad/synth/<seed>.brep -o \$WORK/gt/synth_noise/<seed> --points $POINTS --noise $NOISE"
+  note_command "nvd gt \$WORK/cad/synth/<seed>.$SYNTH_FORMAT -o \$WORK/gt/synth/<seed> --points $POINTS"
+  note_command "nvd gt \$WORK/cad/synth/<seed>.$SYNTH_FORMAT -o \$WORK/gt/synth_noise/<seed> --points $POINTS --noise $NOISE"
 fi
 
 if [[ " $SETS " == *" occt "* ]]; then
@@ -153,7 +156,7 @@ if [[ " $SETS " == *" occt "* ]]; then
   if [[ "$OCCT_PARTS" == all ]]; then
     note_command "nvd gt $OCCT_DIR/{occ/*.brep,step/*.step} -o \$WORK/gt/occt/<name> --points $POINTS   (parts whose gt.json lists a non-analytic surface are dropped)"
   else
-    note_command "nvd gt $OCCT_DIR/<part> -o \$WORK/gt/occt/<name> --points $POINTS   for <part> in: $OCCT_PARTS   (parts whose gt.json lists a non-analytic surface are dropped)"
+    note_command "nvd gt $OCCT_DIR/<part> -o \$WORK/gt/occt/<name> --points $POINTS   for <part> in: $(echo $OCCT_PARTS)   (parts whose gt.json lists a non-analytic surface are dropped)"
   fi
 fi
 
@@ -205,10 +208,10 @@ mkdir -p "$(dirname "$RESULT")"
 CPU_MODEL=$(grep -m1 "model name" /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//' || echo unknown)
 python3 - "$WORK" "$RESULT" "$SETS" "$METHODS" "$HAVE_NVD_RECONSTRUCT" "$(nproc)" "$CPU_MODEL" \
   "$(git -C "$REPO" rev-parse --short HEAD 2>/dev/null || echo unknown)" "$total_seconds" \
-  "$POINTS" "$NOISE" "$RANSAC_SEED" <<'EOF'
+  "$POINTS" "$NOISE" "$RANSAC_SEED" "$LOAD_AT_START" <<'EOF'
 import datetime, json, os, sys
 (work, result_path, sets, methods, have_nvd, nproc, cpu, rev, total_seconds,
- points, noise, ransac_seed) = sys.argv[1:]
+ points, noise, ransac_seed, load_average) = sys.argv[1:]
 sets, methods = sets.split(), methods.split()
 set_titles = {"synth": "synthetic test parts", "synth_noise": f"synthetic, noise {noise}",
               "occt": "occt-misc analytic parts"}
@@ -244,7 +247,7 @@ def row_values(score, method, s):
                   for c in "vcs"],
         "gt": "/".join(f"{mean.get(f'n_gt_{c}') or 0:.1f}" for c in "vcs"),
         "time": fmt(sum(part_times) / len(part_times), 2) if part_times else "-",
-        "parts": str(len(shapes)),
+        "parts": str(len(shapes)) + (f" ({empty} empty)" if (empty := sum(1 for sh in shapes if not sh.get("n_pred_s"))) else ""),
         "failed": failed,
     }
     return cols
@@ -282,7 +285,9 @@ commands = open(os.path.join(work, "commands.txt")).read().rstrip()
 skipped = open(os.path.join(work, "skipped.txt")).read().rstrip()
 now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
 legend = (f"`{NP}`: the method predicts no primitive of that category (RANSAC has no curves, vertices "
-          "or topology; `nvd eval` still scores such a category as CD 1, F1 0). CD is the sum of the two "
+          "or topology; `nvd eval` still scores such a category as CD 1, F1 0). \"(k empty)\" after the part "
+          "count: k parts got no surface at all, and each enters the means with CD S = 1, F1 S = 0 (the "
+          "reference evaluation's convention). CD is the sum of the two "
           "one-way mean distances on pooled samples (lower is better); F1/P/R are averaged over the "
           "thresholds 0.005..0.1; good = predicted primitives matched with cost < 0.01; counts are means "
           "per part. Canonical frame (bbox diagonal 1.6). s/part = wall time of the method's process "
@@ -300,7 +305,7 @@ if have_nvd == "0":
     notes.append("nvd rows are absent: `nvd --help` lists no `reconstruct` sub-command yet; they appear "
                  "automatically once it exists.")
 
-machine = f"{nproc} cores, {cpu}"
+machine = f"{nproc} cores, {cpu}, load average at start {load_average}"
 doc = [f"# nvd vs CGAL Efficient RANSAC (paper Tables 1 and 3, our data)", "",
        f"Date: {now}. Machine: {machine}. Commit: {rev}. Total run time: {float(total_seconds):.0f} s.", "",
        "Commands (`$BUILD` = build folder, `$WORK` = $BUILD/compare):", "", "```", commands, "```", "",

@@ -11,6 +11,7 @@ base_packages=(
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
   libocct-data-exchange-dev occt-misc
   libcgal-dev
+  python3
 )
 bench_packages=(libtorch-dev)
 
