@@ -2,6 +2,7 @@
 # simulated input scans and Voronoi labels.
 add_library(nvd_cad STATIC
   read_shape.cpp
+  sew_faces.cpp
   canonical_shape.cpp
   extract_ground_truth.cpp
   sample_surface.cpp

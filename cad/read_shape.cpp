@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cad/sew_faces.h"
 #include "core/error.h"
 
 namespace nvd::cad {
@@ -61,7 +62,7 @@ TopoDS_Shape readShape(const std::string& path) {
     if (ext == ".step" || ext == ".stp") {
       shape = readWithTranslator<STEPControl_Reader>(path, "STEP");
     } else if (ext == ".iges" || ext == ".igs") {
-      shape = readWithTranslator<IGESControl_Reader>(path, "IGES");
+      shape = sewFacesIfUnconnected(readWithTranslator<IGESControl_Reader>(path, "IGES"));
     } else if (ext == ".brep" || ext == ".brp") {
       BRep_Builder builder;
       // BRepTools::Read accepts garbage silently or loops on it; look for the header first.

@@ -264,3 +264,29 @@ TEST(CadReadShape, RoundTripsBrepAndRejectsBadFiles) {
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
   }
 }
+
+// Debian's occt-misc samples, when installed; their surface census is in
+// shared/notes/peers-and-data.md §3.2.
+TEST(CadRealFiles, OcctMiscSamplesWhenInstalled) {
+  const std::string data = "/usr/share/opencascade/data";
+  if (!std::filesystem::exists(data + "/step/screw.step")) GTEST_SKIP() << "occt-misc not installed";
+  const GroundTruth screw = extractGroundTruth(readShape(data + "/step/screw.step"));
+  auto types = surfaceTypes(screw);
+  EXPECT_EQ(types["plane"], 4);
+  EXPECT_EQ(types["cylinder"], 1);
+  EXPECT_EQ(types["cone"], 2);
+  EXPECT_EQ(types["torus"], 3);
+  const GroundTruth room = extractGroundTruth(readShape(data + "/occ/Room.brep"));
+  EXPECT_EQ(room.surfaces.size(), 5u);  // an open box
+  EXPECT_EQ(room.curves.size(), 12u);
+  EXPECT_EQ(room.corners.size(), 8u);
+  EXPECT_EQ(room.feCount(), 20u);       // the 4 rim edges touch one face each
+  // The IGES hammer is sewn into the same topology as the .brep hammer.
+  const GroundTruth hammer_brep = extractGroundTruth(readShape(data + "/occ/hammer.brep"));
+  const GroundTruth hammer_iges = extractGroundTruth(readShape(data + "/iges/hammer.iges"));
+  EXPECT_EQ(hammer_iges.surfaces.size(), hammer_brep.surfaces.size());
+  EXPECT_EQ(hammer_iges.curves.size(), hammer_brep.curves.size());
+  EXPECT_EQ(hammer_iges.corners.size(), hammer_brep.corners.size());
+  EXPECT_EQ(types["other"], 0);
+  EXPECT_EQ(surfaceTypes(hammer_brep)["other"], int(hammer_brep.surfaces.size()));  // B-spline, reported as such
+}
