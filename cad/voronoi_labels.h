@@ -11,7 +11,10 @@
 // answered on the fine mesh (kTriangulationDeflection), which agrees with the exact B-Rep
 // rule (tests/cad). Far-field error: a bisector sheet leaving a curved face moves by about
 // d * (facet angle), so far labels near such sheets can differ; measured on mal_vis.brep
-// (R=64), 0.6% of the far nodes differ from the fine-mesh label. The far field is where
+// (R=64), 0.6% of the far nodes differ from the fine-mesh label. Against the exact
+// BRepExtrema rule at random R=64 nodes (300 in the band, 100 beyond): band agreement
+// 1.000 on mal_vis, screw.step, MODERN_Table_1 and 0.990 on Pump_Nut; far field 0.92-1.00
+// (Pump_Nut's far misses are mostly near-ties that flip with the exact query's tolerance). The far field is where
 // cylinder axes and sphere centres sit, whose queries touch a whole ring of triangles, so
 // the coarse mesh makes it ~2x cheaper.
 #include "cad/ground_truth.h"
