@@ -4,7 +4,9 @@
 // exact surface: they are drawn in the parameter plane of the face's triangulation
 // (triangles chosen by 3D area, barycentric uniform inside) and evaluated with the
 // surface equation, so they are on the surface to machine precision and uniform up to
-// the area distortion inside one fine triangle. Faces BRepMesh could not mesh fall back
+// the area distortion inside one fine triangle. Near a curved trimming edge a sample can
+// fall just outside the face, by at most the triangulation deflection (measured on the
+// occt-misc bottle.brep: 2.7e-4 from its face; 1e-14 on Motor-c, screw, Pump_Nut, bearing). Faces BRepMesh could not mesh fall back
 // to rejection sampling in their UV bounds (area element |Su x Sv|, inside test by
 // BRepClass_FaceClassifier). Deterministic for a given seed. The shape must have been
 // triangulated (triangulateShape) or faces take the slow fallback.
