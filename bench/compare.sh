@@ -310,6 +310,20 @@ doc = [f"# nvd vs CGAL Efficient RANSAC (paper Tables 1 and 3, our data)", "",
        f"Date: {now}. Machine: {machine}. Commit: {rev}. Total run time: {float(total_seconds):.0f} s.", "",
        "Commands (`$BUILD` = build folder, `$WORK` = $BUILD/compare):", "", "```", commands, "```", "",
        markdown(header, rows), "", legend, ""]
+# The paper's own rows (split-and-fit.tex Tables 1, 2 and 3: ABC test set, the authors'
+# evaluation), for orientation only; they are not produced by this run.
+published_header = ["published (ABC)", "CD V", "CD C", "CD S", "F1 V", "F1 C", "F1 S", "P V", "P C", "P S",
+                    "R V", "R C", "R S", "FE", "EV", "# V", "# C", "# S"]
+published = [
+    ["RANSAC Default", "-", "-", "0.0205", "-", "-", "0.485", "-", "-", "0.612", "-", "-", "0.462", "-", "-",
+     "-", "-", "4.6/10"],
+    ["RANSAC Tuned", "-", "-", "0.0162", "-", "-", "0.722", "-", "-", "0.836", "-", "-", "0.681", "-", "-",
+     "-", "-", "10.4/12.6"],
+    ["NVD-Net (Ours)", "0.0327", "0.0144", "0.0093", "0.785", "0.790", "0.821", "0.810", "0.850", "0.902",
+     "0.802", "0.766", "0.781", "0.778", "0.753", "29.6/38.5", "33.8/41.6", "14.2/15.8"],
+]
+doc += ["For orientation, the paper's published rows (ABC test set, the authors' evaluation; not produced "
+        "by this run, and on different data):", "", markdown(published_header, published), ""]
 doc += ["Notes:", ""] + [f"- {n}" for n in notes] + [""]
 if failures:
     doc += ["Runs that failed (scored as empty predictions):", ""] + [f"- {f}" for f in failures] + [""]
