@@ -4,8 +4,9 @@
 // a corner, the label is the corner; if it is a node or a mesh edge on a curve, the curve;
 // otherwise the surface of the closest triangle. "On" is decided by the exact
 // Voronoi-region test of the closest-point computation (closestPointOnTriangle), so the
-// curve cells are the wedges of points whose foot lies on a convex crease, and concave
-// creases get no cell, as in the reference.
+// curve cells are the wedges of points whose foot lies on a crease: a concave crease gets
+// no cell on its open side (the bisector is the boundary, as in the reference) but owns
+// the wedge on the material side, where it is convex (the grid is unsigned).
 //
 // Tangent (smooth) curves: the exact rule gives them an empty cell, but a faceted mesh has
 // a small crease there whose wedge would take nodes. A foot on a smooth curve therefore goes

@@ -9,6 +9,8 @@
 #include "cad/nearest_primitive_exact.h"
 #include "cad/nearest_primitive_mesh.h"
 #include "cad/voronoi_labels.h"
+#include <BRepAlgoAPI_Cut.hxx>
+
 #include "cad_test_shapes.h"
 
 using namespace nvd;
@@ -90,6 +92,39 @@ TEST(CadVoronoiLabels, TangentEdgesOfFilletedBoxHaveNoCell) {
   for (size_t n = 0; n < labels.nearest.data.size(); ++n)
     curve_nodes += labels.nearest.data[n] < gt.surfaceId(0);
   EXPECT_EQ(curve_nodes, 0u);
+}
+
+TEST(CadVoronoiLabels, ConcaveEdgeOwnsOnlyTheMaterialSideWedge) {
+  // An L-shaped block: a 2x2x1 box minus its 1x1x1 quarter leaves one concave edge. Seen
+  // from the notch (outside) it has no cell: the bisector of its two faces is the boundary
+  // instead (reference notes §3). From inside the material the same edge is convex, and the
+  // nodes of the quadrant x<1, y<1 next to it have their foot on it.
+  const TopoDS_Shape block = test::makeBox(2, 2, 1);
+  const TopoDS_Shape notch = BRepPrimAPI_MakeBox(gp_Pnt(1, 1, -1), gp_Pnt(3, 3, 2)).Shape();
+  const GroundTruth gt = extractGroundTruth(BRepAlgoAPI_Cut(block, notch).Shape());
+  ASSERT_EQ(gt.surfaces.size(), 8u);
+  const Vec3d corner = gt.frame.toCanonical({1, 1, 0});
+  const int concave = curveWhere(gt, [&](const Vec3d& p) {
+    return std::abs(p.x() - corner.x()) < 1e-9 && std::abs(p.y() - corner.y()) < 1e-9;
+  });
+  ASSERT_GE(concave, 0);
+  const VoronoiLabels labels = computeVoronoiLabels(gt, 41);
+  size_t notch_side = 0, material_side = 0, checked = 0, exact_agrees = 0;
+  for (int i = 0; i < 41; ++i)
+    for (int j = 0; j < 41; ++j)
+      for (int k = 0; k < 41; ++k) {
+        if (labels.nearest.at(i, j, k) != gt.curveId(concave) || labels.distance.at(i, j, k) < 1e-9) continue;
+        const Vec3d p = labels.nearest.position(i, j, k);
+        if (p.x() > corner.x() && p.y() > corner.y()) ++notch_side;
+        if (p.x() < corner.x() && p.y() < corner.y()) ++material_side;
+        if (checked < 20) {
+          ++checked;
+          exact_agrees += nearestPrimitiveExact(gt, p).primitive == gt.curveId(concave);
+        }
+      }
+  EXPECT_EQ(notch_side, 0u);
+  EXPECT_GT(material_side, 0u);
+  EXPECT_EQ(exact_agrees, checked);
 }
 
 // The mesh query against the exact B-Rep query (BRepExtrema) at random points of the
