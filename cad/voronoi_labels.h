@@ -33,6 +33,9 @@ struct VoronoiLabels {
   size_t far_field_nodes = 0;  // nodes labelled on the coarse mesh
 };
 
+// Re-meshes gt.shape coarsely for the far field, then restores the standard
+// (kTriangulationDeflection) triangulation. Throws nvd::Error for a shape with no meshable
+// face (e.g. a wire-only file) or a resolution outside [2, 1024].
 VoronoiLabels computeVoronoiLabels(const GroundTruth& gt, int resolution);
 
 // The 26-neighbour boundary rule alone.
