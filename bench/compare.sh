@@ -301,6 +301,23 @@ notes = [
     "noisy set the positions are perturbed and the normals are not.",
     f"RANSAC runs are seeded (`--seed {ransac_seed}`, CGAL::get_default_random()) and repeatable.",
 ]
+unprojected = []
+for s in sets:
+    for method in methods:
+        kept = total = 0
+        folder = os.path.join(work, "pred", method, s)
+        for part in sorted(os.listdir(folder)) if os.path.isdir(folder) else []:
+            path = os.path.join(folder, part, "shapes.json")
+            if os.path.exists(path):
+                info = json.load(open(path))
+                kept += info.get("unprojected_points", 0)
+                total += info.get("points", 0)
+        if kept:
+            unprojected.append(f"{method} on {s}: {kept} of {total} points ({100.0 * kept / total:.1f}%)")
+if unprojected:
+    notes.append("Points written unprojected because CGAL assigned them to a numerically degenerate cone "
+                 "(zero angle, apex ~1e15 away; bench/ransac/README.md), still labelled as that shape: "
+                 + "; ".join(unprojected) + ".")
 if have_nvd == "0":
     notes.append("nvd rows are absent: `nvd --help` lists no `reconstruct` sub-command yet; they appear "
                  "automatically once it exists.")
