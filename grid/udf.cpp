@@ -122,7 +122,8 @@ const gpu::Buffer& pointDisksOnDevice(gpu::Context& ctx, gpu::Arena& arena, cons
 
 // Seeds, then every node in slabs of x-slices.
 UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& prims, uint32_t count, int kind,
-                      const CellGrid& cg, int resolution, float band, float blend_end, float exact_limit) {
+                      const CellGrid& cg, int resolution, float band, float blend_end, float exact_limit,
+                      float max_radius) {
   Binned bins = binPrimitives(ctx, arena, prims, count, kind, cg);
   const uint64_t cells = uint64_t(cg.cells) * cg.cells * cg.cells;
   const gpu::Buffer* seeds[2] = {&arena.allocate(cells * 4), &arena.allocate(cells * 4)};
@@ -150,6 +151,38 @@ UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& p
     current = 1 - current;
   }
 
+  // Candidate lists of the near cells (count, scan, fill). If they would not fit one binding
+  // the nodes fall back to scanning the cells around them (slower, same result).
+  struct ListPush {
+    int32_t cells;
+    float cell_size, exact_limit, max_radius;
+  } lp{cg.cells, cg.cell_size, exact_limit, max_radius};
+  const gpu::Buffer& list_counts = arena.allocate(cells * 4);
+  const gpu::Buffer& list_offsets = arena.allocate((cells + 1) * 4);
+  const std::vector<gpu::Binding> list_inputs = {{prims, Access::Read}, {*bins.offsets, Access::Read},
+                                                 {*bins.entries, Access::Read}, {*seeds[current], Access::Read}};
+  const gpu::Buffer& dummy = arena.allocate(16);
+  {
+    auto b = list_inputs;
+    b.push_back({list_counts, Access::Write});
+    b.push_back({dummy, Access::Write});
+    dispatchLinear(rec, storagePipeline(ctx, "udf_cell_lists", {kWorkgroupSize, uint32_t(kind), 0u}, 6, sizeof lp), b,
+                   &lp, sizeof lp, cells, "udf_cell_lists_count");
+  }
+  recordExclusiveScan(ctx, rec, arena, list_counts, list_offsets, uint32_t(cells));
+  submitAndReport(rec, ctx);
+  uint32_t list_total = 0;
+  gpu::download(ctx, list_offsets, &list_total, 4, cells * 4);
+  const bool use_lists = uint64_t(list_total) * 4 <= ctx.info().max_storage_buffer_range;
+  const gpu::Buffer& lists = use_lists ? arena.allocate(std::max<uint64_t>(16, uint64_t(list_total) * 4)) : dummy;
+  if (use_lists) {
+    auto b = list_inputs;
+    b.push_back({list_offsets, Access::Read});
+    b.push_back({lists, Access::Write});
+    dispatchLinear(rec, storagePipeline(ctx, "udf_cell_lists", {kWorkgroupSize, uint32_t(kind), 1u}, 6, sizeof lp), b,
+                   &lp, sizeof lp, cells, "udf_cell_lists_fill");
+  }
+
   const uint64_t R = uint64_t(resolution);
   const uint64_t slice_bytes = R * R * 16;
   const uint64_t limit = ctx.info().max_storage_buffer_range;
@@ -168,14 +201,16 @@ UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& p
     int32_t cell_nodes;
     float spacing, band, blend_end, exact_limit;
   } np{int32_t(R), 0, 0, cg.cells, cg.cell_size, cg.cell_nodes, cg.spacing, band, blend_end, exact_limit};
-  const auto& nodes = storagePipeline(ctx, "udf_nodes", {kWorkgroupSize, uint32_t(kind)}, 5, sizeof np);
+  const auto& nodes =
+      storagePipeline(ctx, "udf_nodes", {kWorkgroupSize, uint32_t(kind), use_lists ? 1u : 0u}, 7, sizeof np);
   for (uint64_t first = 0; first < R; first += slab) {
     const uint64_t n = std::min<uint64_t>(slab, R - first);
     np.first_x = int32_t(first);
     np.count_x = int32_t(n);
     dispatchLinear(rec, nodes,
                    {{prims, Access::Read}, {*bins.offsets, Access::Read}, {*bins.entries, Access::Read},
-                    {*seeds[current], Access::Read}, {gpu::BufferRange(out, first * slice_bytes, n * slice_bytes), Access::Write}},
+                    {*seeds[current], Access::Read}, {gpu::BufferRange(out, first * slice_bytes, n * slice_bytes), Access::Write},
+                    {list_offsets, Access::Read}, {lists, Access::Read}},
                    &np, sizeof np, n * R * R, "udf_nodes");
   }
   submitAndReport(rec, ctx);
@@ -220,11 +255,15 @@ UdfGrid computePointUdf(gpu::Context& context, const PointCloud& canonical, int 
   const uint32_t n = uint32_t(canonical.size());
   if (!options.surface_aware)  // raw nearest-point distance: exact up to far_field
     return evaluateNodes(context, arena, centres, n, 0, cg, resolution, -1.f, -1.f,
-                         std::max(options.far_field, options.band));
+                         std::max(options.far_field, options.band), 0.f);
   const gpu::Buffer& disks = pointDisksOnDevice(context, arena, canonical, cg, options, centres);
   const float blend_end = std::max(options.blend_end, options.band);
+  std::vector<float> raw(size_t(n) * 8);
+  gpu::download(context, disks, raw.data(), raw.size() * 4);
+  float max_radius = 0.f;
+  for (size_t i = 0; i < n; ++i) max_radius = std::max(max_radius, raw[8 * i + 3]);
   return evaluateNodes(context, arena, disks, n, 0, cg, resolution, options.band, blend_end,
-                       std::max(options.far_field, blend_end));
+                       std::max(options.far_field, blend_end), max_radius);
 }
 
 UdfGrid computeMeshUdf(gpu::Context& context, const TriangleMesh& canonical, int resolution, const UdfOptions& options) {
@@ -244,7 +283,7 @@ UdfGrid computeMeshUdf(gpu::Context& context, const TriangleMesh& canonical, int
   const gpu::Buffer& tris = arena.allocate(checkedBindingBytes(context, canonical.triangles.size(), 48, "udf mesh"));
   gpu::upload(context, tris, packed.data(), packed.size() * 4);
   return evaluateNodes(context, arena, tris, uint32_t(canonical.triangles.size()), 1, cg, resolution, -1.f, -1.f,
-                       options.far_field);
+                       options.far_field, 0.f);
 }
 
 }  // namespace nvd::grid

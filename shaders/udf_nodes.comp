@@ -3,8 +3,10 @@
 // only the slab, so a 256^3 x 4 float grid never needs a binding over the device limit).
 //   1. d0 = distance to the best seed of the 27 cells around the node: an upper bound on the
 //      reference-point distance, exact in practice far from the surface.
-//   2. If d0 - cell diagonal <= exactLimit, every cell within d0 is scanned: the exact reference distance
-//      d_ref and (disks) the exact distance d_disk to the union of the tangent disks.
+//   2. Nodes that may lie within exactLimit get exact answers: with useLists, from their
+//      cell's candidate list (udf_cell_lists.comp, which also decides which cells are near);
+//      otherwise every cell within d0 is scanned. Exact: the reference distance d_ref and
+//      (disks) the distance d_disk to the union of the tangent disks.
 //   3. Disks: d = d_disk up to `band`, d_ref beyond `blendEnd`, linear blend between (the
 //      disks are only trusted near the samples). Triangles: d = exact triangle distance.
 // g = unit vector from the node to the closest point (the disk normal, or the triangle normal,
@@ -12,6 +14,7 @@
 #extension GL_GOOGLE_include_directive : require
 layout(local_size_x_id = 0) in;
 layout(constant_id = 1) const int kind = 0;
+layout(constant_id = 2) const bool useLists = false;
 #include "cells_dispatch.glsl"
 #include "udf_geometry.glsl"
 
@@ -20,6 +23,8 @@ layout(std430, binding = 1) readonly buffer Offsets { uint offsets[]; };
 layout(std430, binding = 2) readonly buffer Entries { uint entries[]; };
 layout(std430, binding = 3) readonly buffer Seeds { uint seeds[]; };
 layout(std430, binding = 4) writeonly buffer Out { vec4 udf[]; };
+layout(std430, binding = 5) readonly buffer ListOffsets { uint listOffsets[]; };  // cells + 1
+layout(std430, binding = 6) readonly buffer Lists { uint lists[]; };
 layout(push_constant) uniform Push {
   int resolution;
   int firstX;
@@ -32,6 +37,7 @@ layout(push_constant) uniform Push {
   float blendEnd;
   float exactLimit;
 } pc;
+#define UDF_SEED_DISTANCE
 #include "udf_primitive.glsl"
 
 vec3 surfaceNormal(uint i) {
@@ -44,6 +50,23 @@ vec3 surfaceNormal(uint i) {
 
 vec3 towards(vec3 q, vec3 x, float d, uint i) { return d > 0.0 ? (q - x) / d : -surfaceNormal(i); }
 
+// One candidate: the reference point (exact point or triangle distance) and, for disks, the
+// disk itself (skipped when its centre minus its radius is already too far).
+void evaluate(uint i, vec3 x, inout float refD2, inout uint refI, inout vec3 refQ, inout float diskD2,
+              inout uint diskI, inout vec3 diskQ) {
+  vec3 q = referencePoint(i, x);
+  vec3 v = q - x;
+  float v2 = dot(v, v);
+  keepCloser(refD2, refI, refQ, v2, i, q);
+  if (kind != 0) return;
+  float radius = prims[2 * i].w;
+  float lower = sqrt(v2) - radius;
+  if (lower > 0.0 && lower * lower > diskD2) return;
+  vec3 qd = closestOnDisk(x, q, prims[2 * i + 1].xyz, radius);
+  vec3 w = qd - x;
+  keepCloser(diskD2, diskI, diskQ, dot(w, w), i, qd);
+}
+
 void main() {
   uint n = linearInvocationIndex();
   uint R = uint(pc.resolution);
@@ -55,62 +78,69 @@ void main() {
   float refD2 = 1e30;
   uint refI = 0xffffffffu;
   vec3 refQ = x;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz) {
-        ivec3 c = home + ivec3(dx, dy, dz);
-        if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(pc.cells)))) continue;
-        uint s = seeds[(c.x * pc.cells + c.y) * pc.cells + c.z];
-        if (s == 0xffffffffu) continue;
-        vec3 q = referencePoint(s, x);
-        vec3 v = q - x;
-        keepCloser(refD2, refI, refQ, dot(v, v), s, q);
-      }
-  if (refI == 0xffffffffu) {  // no primitive at all: the host never dispatches this
-    udf[n] = vec4(0.0);
-    return;
-  }
-  // The seed of a cell is the nearest primitive to its centre, so d0 <= d + cell diagonal:
-  // only nodes that cannot be within exactLimit skip the exact scan.
-  float d0 = sqrt(refD2);
-  if (d0 - 1.7320508 * pc.cellSize > pc.exactLimit) {
-    udf[n] = vec4(d0, towards(refQ, x, d0, refI));
-    return;
-  }
-
   float diskD2 = 1e30;
   uint diskI = 0xffffffffu;
   vec3 diskQ = x;
-  float r = d0 * 1.00001 + 1e-6;
-  ivec3 lo = ivec3(cellOfCoordinate(x.x - r, pc.cellSize, pc.cells), cellOfCoordinate(x.y - r, pc.cellSize, pc.cells),
-                   cellOfCoordinate(x.z - r, pc.cellSize, pc.cells));
-  ivec3 hi = ivec3(cellOfCoordinate(x.x + r, pc.cellSize, pc.cells), cellOfCoordinate(x.y + r, pc.cellSize, pc.cells),
-                   cellOfCoordinate(x.z + r, pc.cellSize, pc.cells));
-  for (int cx = lo.x; cx <= hi.x; ++cx) {
-    float gx = axisGap(x.x, cx, pc.cellSize, pc.cells);
-    for (int cy = lo.y; cy <= hi.y; ++cy) {
-      float gy = axisGap(x.y, cy, pc.cellSize, pc.cells);
-      if (gx * gx + gy * gy > r * r) continue;
-      for (int cz = lo.z; cz <= hi.z; ++cz) {
-        float gz = axisGap(x.z, cz, pc.cellSize, pc.cells);
-        if (gx * gx + gy * gy + gz * gz > r * r) continue;
-        uint cell = uint((cx * pc.cells + cy) * pc.cells + cz);
-        uint e1 = offsets[cell + 1];
-        for (uint e = offsets[cell]; e < e1; ++e) {
-          uint i = entries[e];
-          vec3 q = referencePoint(i, x);
+  bool exact = false;
+  if (useLists) {
+    uint homeCell = uint((home.x * pc.cells + home.y) * pc.cells + home.z);
+    float dc = seedDistance(home, cellCentre(home, pc.cellSize));
+    exact = dc - 2.0 * 0.8660254 * pc.cellSize <= pc.exactLimit;
+    if (exact) {
+      uint e1 = listOffsets[homeCell + 1];
+      for (uint e = listOffsets[homeCell]; e < e1; ++e) evaluate(lists[e], x, refD2, refI, refQ, diskD2, diskI, diskQ);
+      // Lists only cover what nodes within exactLimit need; the seeds keep the others sane.
+      if (refD2 > pc.exactLimit * pc.exactLimit) {
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz) {
+              ivec3 c = home + ivec3(dx, dy, dz);
+              if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(pc.cells)))) continue;
+              uint s = seeds[(c.x * pc.cells + c.y) * pc.cells + c.z];
+              if (s != 0xffffffffu) evaluate(s, x, refD2, refI, refQ, diskD2, diskI, diskQ);
+            }
+      }
+    }
+  }
+  if (!exact) {
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          ivec3 c = home + ivec3(dx, dy, dz);
+          if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(pc.cells)))) continue;
+          uint s = seeds[(c.x * pc.cells + c.y) * pc.cells + c.z];
+          if (s == 0xffffffffu) continue;
+          vec3 q = referencePoint(s, x);
           vec3 v = q - x;
-          float v2 = dot(v, v);
-          keepCloser(refD2, refI, refQ, v2, i, q);
-          if (kind == 0) {
-            // The disk is no closer than its centre minus its radius: skip hopeless ones.
-            float radius = prims[2 * i].w;
-            float lower = sqrt(v2) - radius;
-            if (lower > 0.0 && lower * lower > diskD2) continue;
-            vec3 qd = closestOnDisk(x, q, prims[2 * i + 1].xyz, radius);
-            vec3 w = qd - x;
-            keepCloser(diskD2, diskI, diskQ, dot(w, w), i, qd);
-          }
+          keepCloser(refD2, refI, refQ, dot(v, v), s, q);
+        }
+    if (refI == 0xffffffffu) {  // no primitive at all: the host never dispatches this
+      udf[n] = vec4(0.0);
+      return;
+    }
+    // The seed of a cell is the nearest primitive to its centre, so d0 <= d + cell diagonal:
+    // only nodes that cannot be within exactLimit skip the exact scan.
+    float d0 = sqrt(refD2);
+    if (useLists || d0 - 1.7320508 * pc.cellSize > pc.exactLimit) {
+      udf[n] = vec4(d0, towards(refQ, x, d0, refI));
+      return;
+    }
+    float r = d0 * 1.00001 + 1e-6;
+    ivec3 lo = ivec3(cellOfCoordinate(x.x - r, pc.cellSize, pc.cells), cellOfCoordinate(x.y - r, pc.cellSize, pc.cells),
+                     cellOfCoordinate(x.z - r, pc.cellSize, pc.cells));
+    ivec3 hi = ivec3(cellOfCoordinate(x.x + r, pc.cellSize, pc.cells), cellOfCoordinate(x.y + r, pc.cellSize, pc.cells),
+                     cellOfCoordinate(x.z + r, pc.cellSize, pc.cells));
+    for (int cx = lo.x; cx <= hi.x; ++cx) {
+      float gx = axisGap(x.x, cx, pc.cellSize, pc.cells);
+      for (int cy = lo.y; cy <= hi.y; ++cy) {
+        float gy = axisGap(x.y, cy, pc.cellSize, pc.cells);
+        if (gx * gx + gy * gy > r * r) continue;
+        for (int cz = lo.z; cz <= hi.z; ++cz) {
+          float gz = axisGap(x.z, cz, pc.cellSize, pc.cells);
+          if (gx * gx + gy * gy + gz * gz > r * r) continue;
+          uint cell = uint((cx * pc.cells + cy) * pc.cells + cz);
+          uint e1 = offsets[cell + 1];
+          for (uint e = offsets[cell]; e < e1; ++e) evaluate(entries[e], x, refD2, refI, refQ, diskD2, diskI, diskQ);
         }
       }
     }

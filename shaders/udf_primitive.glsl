@@ -16,3 +16,21 @@ void keepCloser(inout float bestD2, inout uint bestI, inout vec3 bestQ, float d2
     bestQ = q;
   }
 }
+
+#ifdef UDF_SEED_DISTANCE
+// Distance from x to the best seed of the 27 cells around cell `home` (needs Seeds, Push
+// with cells): the upper bound the near/far decisions of the UDF passes share.
+float seedDistance(ivec3 home, vec3 x) {
+  float best = 1e30;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        ivec3 c = home + ivec3(dx, dy, dz);
+        if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(pc.cells)))) continue;
+        uint s = seeds[(c.x * pc.cells + c.y) * pc.cells + c.z];
+        if (s == 0xffffffffu) continue;
+        best = min(best, length(referencePoint(s, x) - x));
+      }
+  return best;
+}
+#endif

@@ -71,6 +71,7 @@ TEST_F(GridUdf, CubeMeshMatchesAnalyticDistance) {
   const auto mesh = box.boxMesh();
   UdfOptions o;
   o.far_field = 10.f;  // exact everywhere
+  o.cell_nodes = 8;    // few cells: every cell lists every triangle
   const int R = 41;
   const UdfGrid gpu_udf = computeMeshUdf(context(), mesh, R, o);
   const UdfGrid cpu_udf = computeMeshUdfReference(mesh, R);
