@@ -162,11 +162,14 @@ UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& p
   const std::vector<gpu::Binding> list_inputs = {{prims, Access::Read}, {*bins.offsets, Access::Read},
                                                  {*bins.entries, Access::Read}, {*seeds[current], Access::Read}};
   const gpu::Buffer& dummy = arena.allocate(16);
+  const gpu::Buffer& dummy_near = arena.allocate(16);
+  const gpu::Buffer& near_cells = arena.allocate(cells * 4);
   {
     auto b = list_inputs;
     b.push_back({list_counts, Access::Write});
     b.push_back({dummy, Access::Write});
-    dispatchLinear(rec, storagePipeline(ctx, "udf_cell_lists", {kWorkgroupSize, uint32_t(kind), 0u}, 6, sizeof lp), b,
+    b.push_back({near_cells, Access::Write});
+    dispatchLinear(rec, storagePipeline(ctx, "udf_cell_lists", {kWorkgroupSize, uint32_t(kind), 0u}, 7, sizeof lp), b,
                    &lp, sizeof lp, cells, "udf_cell_lists_count");
   }
   recordExclusiveScan(ctx, rec, arena, list_counts, list_offsets, uint32_t(cells));
@@ -179,9 +182,14 @@ UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& p
     auto b = list_inputs;
     b.push_back({list_offsets, Access::Read});
     b.push_back({lists, Access::Write});
-    dispatchLinear(rec, storagePipeline(ctx, "udf_cell_lists", {kWorkgroupSize, uint32_t(kind), 1u}, 6, sizeof lp), b,
+    b.push_back({dummy_near, Access::Write});
+    dispatchLinear(rec, storagePipeline(ctx, "udf_cell_lists", {kWorkgroupSize, uint32_t(kind), 1u}, 7, sizeof lp), b,
                    &lp, sizeof lp, cells, "udf_cell_lists_fill");
   }
+
+  const gpu::Buffer& far_seeds = arena.allocate(checkedBindingBytes(ctx, cells, 28 * 4, "udf far-field seeds"));
+  dispatchLinear(rec, storagePipeline(ctx, "udf_far_seeds", {kWorkgroupSize}, 2, 4),
+                 {{*seeds[current], Access::Read}, {far_seeds, Access::Write}}, &cg.cells, 4, cells, "udf_far_seeds");
 
   const uint64_t R = uint64_t(resolution);
   const uint64_t slice_bytes = R * R * 16;
@@ -202,7 +210,7 @@ UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& p
     float spacing, band, blend_end, exact_limit;
   } np{int32_t(R), 0, 0, cg.cells, cg.cell_size, cg.cell_nodes, cg.spacing, band, blend_end, exact_limit};
   const auto& nodes =
-      storagePipeline(ctx, "udf_nodes", {kWorkgroupSize, uint32_t(kind), use_lists ? 1u : 0u}, 7, sizeof np);
+      storagePipeline(ctx, "udf_nodes", {kWorkgroupSize, uint32_t(kind), use_lists ? 1u : 0u}, 9, sizeof np);
   for (uint64_t first = 0; first < R; first += slab) {
     const uint64_t n = std::min<uint64_t>(slab, R - first);
     np.first_x = int32_t(first);
@@ -210,7 +218,8 @@ UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& p
     dispatchLinear(rec, nodes,
                    {{prims, Access::Read}, {*bins.offsets, Access::Read}, {*bins.entries, Access::Read},
                     {*seeds[current], Access::Read}, {gpu::BufferRange(out, first * slice_bytes, n * slice_bytes), Access::Write},
-                    {list_offsets, Access::Read}, {lists, Access::Read}},
+                    {list_offsets, Access::Read}, {lists, Access::Read}, {far_seeds, Access::Read},
+                    {near_cells, Access::Read}},
                    &np, sizeof np, n * R * R, "udf_nodes");
   }
   submitAndReport(rec, ctx);

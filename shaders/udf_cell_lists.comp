@@ -23,6 +23,7 @@ layout(std430, binding = 2) readonly buffer Entries { uint entries[]; };
 layout(std430, binding = 3) readonly buffer Seeds { uint seeds[]; };
 layout(std430, binding = 4) buffer ListCounts { uint listCounts[]; };  // counts, then offsets
 layout(std430, binding = 5) writeonly buffer Lists { uint lists[]; };
+layout(std430, binding = 6) writeonly buffer Near { uint nearCell[]; };  // counting pass: 1 = near
 layout(push_constant) uniform Push { int cells; float cellSize; float exactLimit; float maxRadius; } pc;
 #define UDF_SEED_DISTANCE
 #include "udf_primitive.glsl"
@@ -37,7 +38,9 @@ void main() {
   vec3 c = cellCentre(cc, pc.cellSize);
   float h = 0.8660254 * pc.cellSize;
   float dc = seedDistance(cc, c);
-  if (dc - 2.0 * h <= pc.exactLimit) {
+  bool near = dc - 2.0 * h <= pc.exactLimit;
+  if (!fillPass) nearCell[cell] = near ? 1u : 0u;
+  if (near) {
     // Nodes beyond exactLimit need no exact answer (they also get the seeds, see
     // udf_nodes.comp), so the radius can stop at what nodes within exactLimit need.
     float r = min(dc + 2.0 * h, pc.exactLimit + h) + pc.maxRadius;

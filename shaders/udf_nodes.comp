@@ -25,6 +25,8 @@ layout(std430, binding = 3) readonly buffer Seeds { uint seeds[]; };
 layout(std430, binding = 4) writeonly buffer Out { vec4 udf[]; };
 layout(std430, binding = 5) readonly buffer ListOffsets { uint listOffsets[]; };  // cells + 1
 layout(std430, binding = 6) readonly buffer Lists { uint lists[]; };
+layout(std430, binding = 7) readonly buffer FarSeeds { uint farSeeds[]; };  // udf_far_seeds.comp
+layout(std430, binding = 8) readonly buffer Near { uint nearCell[]; };        // udf_cell_lists.comp
 layout(push_constant) uniform Push {
   int resolution;
   int firstX;
@@ -37,7 +39,6 @@ layout(push_constant) uniform Push {
   float blendEnd;
   float exactLimit;
 } pc;
-#define UDF_SEED_DISTANCE
 #include "udf_primitive.glsl"
 
 vec3 surfaceNormal(uint i) {
@@ -84,36 +85,27 @@ void main() {
   bool exact = false;
   if (useLists) {
     uint homeCell = uint((home.x * pc.cells + home.y) * pc.cells + home.z);
-    float dc = seedDistance(home, cellCentre(home, pc.cellSize));
-    exact = dc - 2.0 * 0.8660254 * pc.cellSize <= pc.exactLimit;
+    exact = nearCell[homeCell] != 0u;
     if (exact) {
       uint e1 = listOffsets[homeCell + 1];
       for (uint e = listOffsets[homeCell]; e < e1; ++e) evaluate(lists[e], x, refD2, refI, refQ, diskD2, diskI, diskQ);
       // Lists only cover what nodes within exactLimit need; the seeds keep the others sane.
       if (refD2 > pc.exactLimit * pc.exactLimit) {
-        for (int dx = -1; dx <= 1; ++dx)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dz = -1; dz <= 1; ++dz) {
-              ivec3 c = home + ivec3(dx, dy, dz);
-              if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(pc.cells)))) continue;
-              uint s = seeds[(c.x * pc.cells + c.y) * pc.cells + c.z];
-              if (s != 0xffffffffu) evaluate(s, x, refD2, refI, refQ, diskD2, diskI, diskQ);
-            }
+        uint far = 28u * homeCell;
+        uint farCount = farSeeds[far];
+        for (uint m = 1; m <= farCount; ++m) evaluate(farSeeds[far + m], x, refD2, refI, refQ, diskD2, diskI, diskQ);
       }
     }
   }
   if (!exact) {
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          ivec3 c = home + ivec3(dx, dy, dz);
-          if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(pc.cells)))) continue;
-          uint s = seeds[(c.x * pc.cells + c.y) * pc.cells + c.z];
-          if (s == 0xffffffffu) continue;
-          vec3 q = referencePoint(s, x);
-          vec3 v = q - x;
-          keepCloser(refD2, refI, refQ, dot(v, v), s, q);
-        }
+    uint far = 28u * uint((home.x * pc.cells + home.y) * pc.cells + home.z);
+    uint farCount = farSeeds[far];
+    for (uint m = 1; m <= farCount; ++m) {
+      uint s = farSeeds[far + m];
+      vec3 q = referencePoint(s, x);
+      vec3 v = q - x;
+      keepCloser(refD2, refI, refQ, dot(v, v), s, q);
+    }
     if (refI == 0xffffffffu) {  // no primitive at all: the host never dispatches this
       udf[n] = vec4(0.0);
       return;
