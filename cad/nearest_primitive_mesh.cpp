@@ -11,10 +11,10 @@ MeshNearestPrimitive::MeshNearestPrimitive(const GroundTruth& gt, FeatureMesh me
   bvh_ = std::make_unique<TriangleBvh>(mesh_.vertices, mesh_.triangles);
 }
 
-MeshNearestPrimitive::Result MeshNearestPrimitive::query(const Vec3d& p, int hint_triangle) const {
+MeshNearestPrimitive::Result MeshNearestPrimitive::query(const Vec3d& p, int hint_triangle, double relative_slack) const {
   Result r;
   if (mesh_.triangles.empty()) return r;
-  const TriangleBvh::Hit hit = bvh_->closest(p, hint_triangle);
+  const TriangleBvh::Hit hit = bvh_->closest(p, hint_triangle, relative_slack);
   r.triangle = hit.triangle;
   r.distance = std::sqrt(hit.squared_distance);
   r.foot = hit.point;

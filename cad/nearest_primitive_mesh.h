@@ -37,7 +37,8 @@ class MeshNearestPrimitive {
   explicit MeshNearestPrimitive(const GroundTruth& gt);
   // Uses a mesh built earlier (e.g. from a coarser triangulation).
   MeshNearestPrimitive(const GroundTruth& gt, FeatureMesh mesh);
-  Result query(const Vec3d& p, int hint_triangle = -1) const;
+  // relative_slack: see TriangleBvh::closest (0 = exact on the mesh).
+  Result query(const Vec3d& p, int hint_triangle = -1, double relative_slack = 0.0) const;
   const FeatureMesh& mesh() const { return mesh_; }
 
  private:

@@ -85,7 +85,8 @@ double TriangleBvh::boxSquaredDistance(const Node& n, const Vec3d& p) const {
   return d.squaredNorm();
 }
 
-TriangleBvh::Hit TriangleBvh::closest(const Vec3d& p, int hint_triangle) const {
+TriangleBvh::Hit TriangleBvh::closest(const Vec3d& p, int hint_triangle, double relative_slack) const {
+  const double shrink = 1.0 / ((1.0 + relative_slack) * (1.0 + relative_slack));
   Hit best;
   best.squared_distance = std::numeric_limits<double>::infinity();
   auto test = [&](int t) {
@@ -101,19 +102,20 @@ TriangleBvh::Hit TriangleBvh::closest(const Vec3d& p, int hint_triangle) const {
   stack[top++] = 0;
   while (top > 0) {
     const Node& n = nodes_[stack[--top]];
-    if (boxSquaredDistance(n, p) >= best.squared_distance) continue;
+    if (boxSquaredDistance(n, p) >= best.squared_distance * shrink) continue;
     if (n.count > 0) {
       for (int i = n.first; i < n.first + n.count; ++i) test(order_[i]);
       continue;
     }
     const double dl = boxSquaredDistance(nodes_[n.left], p), dr = boxSquaredDistance(nodes_[n.right], p);
     // Push the farther child first so the nearer one is searched first.
+    const double bound = best.squared_distance * shrink;
     if (dl < dr) {
-      if (dr < best.squared_distance) stack[top++] = n.right;
-      if (dl < best.squared_distance) stack[top++] = n.left;
+      if (dr < bound) stack[top++] = n.right;
+      if (dl < bound) stack[top++] = n.left;
     } else {
-      if (dl < best.squared_distance) stack[top++] = n.left;
-      if (dr < best.squared_distance) stack[top++] = n.right;
+      if (dl < bound) stack[top++] = n.left;
+      if (dr < bound) stack[top++] = n.right;
     }
   }
   return best;

@@ -34,7 +34,10 @@ class TriangleBvh {
   };
 
   TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<Eigen::Vector3i>& triangles);
-  Hit closest(const Vec3d& p, int hint_triangle = -1) const;
+  // relative_slack > 0 gives an approximate answer: boxes are skipped unless they could
+  // hold a point closer than best / (1 + slack), so the returned distance is at most
+  // (1 + slack) times the true one. 0 is exact.
+  Hit closest(const Vec3d& p, int hint_triangle = -1, double relative_slack = 0.0) const;
   size_t triangleCount() const { return triangles_.size(); }
 
  private:

@@ -63,9 +63,9 @@ VoronoiLabels computeVoronoiLabels(const GroundTruth& gt, int resolution) {
         size_t row_far = 0;
         for (int k = 0; k < resolution; ++k) {
           const Vec3d p = labels.nearest.position(i, j, k);
-          MeshNearestPrimitive::Result r = coarse.query(p, coarse_hint);
+          MeshNearestPrimitive::Result r = coarse.query(p, coarse_hint, kFarFieldSlack);
           coarse_hint = r.triangle;
-          if (r.distance > far_threshold) {
+          if (r.distance > far_threshold * (1.0 + kFarFieldSlack)) {
             ++row_far;
           } else {
             r = fine.query(p, fine_hint);

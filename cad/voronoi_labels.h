@@ -25,6 +25,11 @@ namespace nvd::cad {
 constexpr double kExactBand = 0.1;
 constexpr double kFarFieldDeflection = 5e-3;
 constexpr double kFarFieldAngle = 0.2;
+// Far-field queries may be (1 + slack)-approximate on the coarse mesh (a node is far when
+// even d / (1 + slack) exceeds the band). Off: measured on Top.brep at R=128, slack 0.02
+// cut the time 16.4 s -> 5.7 s but speckled the far labels (boundary nodes 20.7% -> 23.3%),
+// and 0.005 gave no speed-up.
+constexpr double kFarFieldSlack = 0.0;
 
 struct VoronoiLabels {
   LabelGrid nearest;       // int32 primitive id per node
