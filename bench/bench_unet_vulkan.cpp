@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -53,6 +54,19 @@ const UNetRunnerRegistrar vulkan_runner({"vulkan", [](const UNetRunnerContext& c
                                            }
                                          }});
 
+double processCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double loadAverage() {
+  std::ifstream f("/proc/loadavg");
+  double v = -1.0;
+  f >> v;
+  return v;
+}
+
 struct LayerBenchOptions {
   int width = 16;
   int depth = 4;
@@ -84,10 +98,12 @@ void runLayerBench(const LayerBenchOptions& o) {
 
   // Best of `repeats` per layer: the machine is shared, the minimum is the least disturbed.
   std::vector<gpu::UNetLayerProfile> best;
-  double best_wall = 1e300;
+  double best_wall = 1e300, best_cpu = 1e300;
   for (int r = 0; r < o.repeats; ++r) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_before = processCpuSeconds();
     owner.forward(inputs.data(), o.batch, logits.data());
+    best_cpu = std::min(best_cpu, processCpuSeconds() - cpu_before);
     best_wall = std::min(best_wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     const auto profile = owner.backend().layerProfile();
     if (best.empty()) best = profile;
@@ -101,6 +117,10 @@ void runLayerBench(const LayerBenchOptions& o) {
   out["batch"] = o.batch;
   out["pipeline_build_seconds"] = build_seconds;
   out["wall_seconds_per_patch"] = best_wall / o.batch;
+  // CPU seconds of the whole process (lavapipe's threads included) per patch: on a shared
+  // machine this tracks the work better than wall time; / 2 estimates a quiet 2-core run.
+  out["cpu_seconds_per_patch"] = best_cpu / o.batch;
+  out["load_average_1m"] = loadAverage();
   double total_ms = 0.0, total_flop = 0.0;
   nlohmann::ordered_json layers = nlohmann::json::array();
   for (const auto& l : best) {
@@ -133,18 +153,13 @@ const Registrar layer_bench([](CLI::App& app) {
   cmd->callback([options] { runLayerBench(*options); });
 });
 
-double processCpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
 // One conv layer alone, for tuning the kernel: best-of-N GPU time from timestamps.
 struct ConvBenchOptions {
   int in = 32, out = 32, edge = 32, kernel = 3, batch = 1, repeats = 3;
   int voxels_per_lane = 0, packs_per_lane = 0;
   bool upsampled = false;
   int skip = 0;  // channels of a second (concatenated) input
+  int per_pack = -1;
 };
 
 void runConvBench(const ConvBenchOptions& o) {
@@ -166,6 +181,7 @@ void runConvBench(const ConvBenchOptions& o) {
   spec.activation = gpu::ops::Epilogue::ReLU;
   spec.voxels_per_lane = o.voxels_per_lane;
   spec.packs_per_lane = o.packs_per_lane;
+  spec.per_pack_dispatch = o.per_pack;
   gpu::Arena weights(*ctx, gpu::MemoryClass::Weights), activations(*ctx, gpu::MemoryClass::Activations);
   const auto build_start = std::chrono::steady_clock::now();
   gpu::ops::Conv3dOp op(*ctx, weights, layer, spec);
@@ -198,6 +214,7 @@ void runConvBench(const ConvBenchOptions& o) {
   j["edge"] = o.edge;
   j["batch"] = o.batch;
   j["uniform_weights"] = op.weightsInUniformBuffer();
+  j["per_pack_dispatch"] = op.perPackDispatch();
   j["pipeline_build_seconds"] = build_seconds;
   j["ms"] = best;
   j["gflop_per_s"] = op.flopPerSample() * o.batch / (best * 1e6);
@@ -220,6 +237,7 @@ const Registrar conv_bench([](CLI::App& app) {
   cmd->add_option("--voxels-per-lane", o->voxels_per_lane, "tile along W (0 = default)");
   cmd->add_option("--packs-per-lane", o->packs_per_lane, "output packs per lane (0 = default)");
   cmd->add_flag("--upsampled", o->upsampled, "input A at half resolution");
+  cmd->add_option("--per-pack", o->per_pack, "dispatch per input pack: -1 auto, 0 off, 1 on")->capture_default_str();
   cmd->callback([o] { runConvBench(*o); });
 });
 

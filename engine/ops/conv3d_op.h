@@ -30,9 +30,13 @@ struct Conv3dSpec {
   int b_channels = 0;  // 0: no second input
   Epilogue activation = Epilogue::None;
   bool residual = false;  // output += residual (same shape) after the activation
-  // Register tile of one lane; 0 picks the default (4 voxels along W, 2 output packs).
+  // Register tile of one lane; 0 picks the default (voxels along W x output packs: 8x4 in
+  // per-pack mode, 8x2 otherwise; at most the width).
   int voxels_per_lane = 0;
   int packs_per_lane = 0;
+  // Dispatch per (output group, input pack) with constant weight offsets (unet_conv3d_slice)
+  // or one dispatch over every pack (unet_conv3d_{ubo,ssbo}): -1 picks by size, 0 / 1 force.
+  int per_pack_dispatch = -1;
 };
 
 // Buffer windows holding `batch` consecutive samples each (b and residual only when used).
@@ -52,10 +56,14 @@ class Conv3dOp {
   double flopPerSample() const;  // 2 per multiply-add, padding zeros not counted
   const Conv3dSpec& spec() const { return spec_; }
   bool weightsInUniformBuffer() const { return uniform_weights_; }
+  bool perPackDispatch() const { return per_pack_; }
 
  private:
-  struct Part {  // one dispatch: the output groups whose weights one binding holds
-    uint32_t group_base = 0, groups = 0;
+  struct Part {  // one dispatch
+    const Pipeline* pipeline = nullptr;
+    bool from_b = false;                   // input B bound (per-pack mode)
+    uint32_t push[3] = {0, 0, 0};          // group base | (group, pack, flags)
+    uint32_t groups = 1;                   // workgroups along y
     BufferRange weights;
   };
   Context& ctx_;
@@ -64,7 +72,7 @@ class Conv3dOp {
   int voxels_per_lane_ = 4, packs_per_lane_ = 2;
   uint32_t local_size_ = 64, groups_x_ = 1;
   bool uniform_weights_ = false;
-  const Pipeline* pipeline_ = nullptr;
+  bool per_pack_ = false;
   const Buffer* bias_ = nullptr;
   const Buffer* dummy_ = nullptr;  // bound where an optional input is absent
   std::vector<Part> parts_;

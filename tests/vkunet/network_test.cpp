@@ -46,11 +46,20 @@ class VkUNetNetwork : public nvd::testing::GpuTest {
 
 }  // namespace
 
+// The production tiles compile slowly on lavapipe (ops_test covers them per op), so the
+// network runs a small tile; layer selection, fusions and wiring are the same.
+static gpu::VulkanUNetOptions smallTiles() {
+  gpu::VulkanUNetOptions options;
+  options.voxels_per_lane = 4;
+  options.packs_per_lane = 1;
+  return options;
+}
+
 TEST_F(VkUNetNetwork, MatchesCpuReferenceDepth4) {
   net::UNetArchitecture arch;
   arch.base_width = 4;
   arch.depth = 4;
-  EXPECT_LE(networkNmse(arch, 2, {}), kMaxNmse);
+  EXPECT_LE(networkNmse(arch, 2, smallTiles()), kMaxNmse);
 }
 
 // max_batch 2 with 3 patches: two submissions, the second one a partial chunk.
@@ -60,7 +69,7 @@ TEST_F(VkUNetNetwork, SplitsBatchesIntoChunks) {
   arch.depth = 3;
   arch.input_channels = 3;
   arch.output_channels = 2;
-  gpu::VulkanUNetOptions options;
+  gpu::VulkanUNetOptions options = smallTiles();
   options.max_batch = 2;
   int max_batch = 0;
   EXPECT_LE(networkNmse(arch, 3, options, &max_batch), kMaxNmse);

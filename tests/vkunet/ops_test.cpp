@@ -27,8 +27,11 @@ struct ConvCase {
   int depth = 11, height = 10, width = 9;  // output edges
   bool upsampled = false, residual = false;
   ops::Epilogue activation = ops::Epilogue::ReLU;
-  int voxels_per_lane = 0, packs_per_lane = 0;
+  // A small tile by default: lavapipe's JIT time grows with the unrolled tile and every
+  // shape is a new pipeline; ProductionTiles runs the backend's tiles (0 = op default).
+  int voxels_per_lane = 2, packs_per_lane = 2;
   int batch = 1;
+  int per_pack_dispatch = -1;  // -1: both shader families
 };
 
 // Packs `samples` into one buffer of consecutive pack4 samples.
@@ -53,8 +56,18 @@ std::vector<float> downloadUnpacked(Context& ctx, const Buffer& buffer, const op
 
 class VkUNetOps : public nvd::testing::GpuTest {
  protected:
-  // Runs the case on the GPU and on the CPU reference; returns the max relative error.
+  // Runs the case through both conv shader families (or the one the case names); returns
+  // the larger max relative error.
   double convError(const ConvCase& c, uint32_t seed, bool* used_uniform = nullptr) {
+    if (c.per_pack_dispatch >= 0) return convErrorOnce(c, seed, used_uniform);
+    ConvCase one = c;
+    one.per_pack_dispatch = 0;
+    const double whole = convErrorOnce(one, seed, used_uniform);
+    one.per_pack_dispatch = 1;
+    return std::max(whole, convErrorOnce(one, seed, nullptr));
+  }
+
+  double convErrorOnce(const ConvCase& c, uint32_t seed, bool* used_uniform) {
     const int in_channels = c.a_channels + c.b_channels;
     const net::ConvLayer layer = nvd::testing::randomConv(in_channels, c.out_channels, c.kernel, seed);
     const int s = c.upsampled ? 2 : 1;
@@ -91,6 +104,7 @@ class VkUNetOps : public nvd::testing::GpuTest {
     spec.residual = c.residual;
     spec.voxels_per_lane = c.voxels_per_lane;
     spec.packs_per_lane = c.packs_per_lane;
+    spec.per_pack_dispatch = c.per_pack_dispatch;
     ops::Conv3dOp op(context(), weights, layer, spec);
     if (used_uniform) *used_uniform = op.weightsInUniformBuffer();
     ops::Conv3dIo io;
@@ -126,12 +140,21 @@ TEST_F(VkUNetOps, Conv3x3EveryRegisterTile) {
   c.depth = 5;
   c.height = 4;
   c.width = 7;
-  for (auto tile : {std::array<int, 2>{1, 1}, {2, 4}, {3, 2}, {4, 2}, {5, 1}, {8, 4}}) {
+  for (auto tile : {std::array<int, 2>{1, 1}, {2, 4}, {3, 2}, {4, 2}, {5, 1}}) {
       const int v = tile[0], p = tile[1];
       c.voxels_per_lane = v;
       c.packs_per_lane = p;
       EXPECT_LE(convError(c, 3), kMaxRelativeError) << "voxels/lane " << v << " packs/lane " << p;
     }
+  // Per-pack mode with 1 or 3 input packs (one pass that is both the
+  // first and the last, or partial sums through the output buffer).
+  c.per_pack_dispatch = 1;
+  c.voxels_per_lane = 4;
+  c.packs_per_lane = 2;
+  for (int in : {3, 12}) {
+    c.a_channels = in;
+    EXPECT_LE(convError(c, 17), kMaxRelativeError) << "input channels " << in;
+  }
 }
 
 TEST_F(VkUNetOps, Conv3x3OneVoxelEdges) {
@@ -183,13 +206,26 @@ TEST_F(VkUNetOps, Conv3x3UpsampledInput) {
   c.height = 8;
   c.width = 6;
   c.upsampled = true;
-  for (int v : {0, 1, 3}) {  // the default tile (4) takes the even-width fast path, the others do not
+  for (int v : {2, 1, 3}) {  // even tiles take the coarse-row fast path, odd ones do not
     c.voxels_per_lane = v;
     EXPECT_LE(convError(c, 9), kMaxRelativeError) << "voxels/lane " << v;
   }
   c.depth = c.height = c.width = 2;
-  c.voxels_per_lane = 0;
+  c.voxels_per_lane = 2;
   EXPECT_LE(convError(c, 10), kMaxRelativeError);
+}
+
+TEST_F(VkUNetOps, ProductionTiles) {
+  ConvCase c;
+  c.voxels_per_lane = c.packs_per_lane = 0;
+  c.depth = 6;
+  c.height = 5;
+  c.width = 18;  // 8-voxel tiles: two full, one partial
+  c.a_channels = 13;
+  c.b_channels = 5;
+  c.out_channels = 16;
+  c.residual = true;
+  EXPECT_LE(convError(c, 18), kMaxRelativeError);
 }
 
 TEST_F(VkUNetOps, Conv1x1) {
@@ -227,6 +263,7 @@ TEST_F(VkUNetOps, ConvWeightPaths) {
   c.width = 5;
   c.a_channels = 80;
   c.out_channels = 8;
+  c.per_pack_dispatch = 0;
   bool uniform = true;
   EXPECT_LE(convError(c, 14, &uniform), kMaxRelativeError);
   EXPECT_FALSE(uniform);
