@@ -10,14 +10,14 @@
 #   synth        synthetic test parts, `nvd gen --seed 110000 --count 10` (their .step files)
 #   synth_noise  the same parts with Gaussian noise sigma = 1% of the bbox diagonal
 #   occt         Debian occt-misc parts under /usr/share/opencascade/data whose faces are all
-#                analytic (candidates below; one whose gt.json lists a non-analytic surface
-#                is skipped and listed)
+#                analytic: every part is run through nvd gt, and one whose gt.json lists a
+#                non-analytic surface (B-spline, ...) or that nvd gt rejects is skipped and listed
 # Output: the table on stdout and in bench/results/compare.md; raw scores, logs and layouts
 # under BUILD_DIR/compare/. Ground truth is cached there: delete it to regenerate.
 #
 # Knobs (environment): NVD_COMPARE_SEED (110000), NVD_COMPARE_COUNT (10), NVD_COMPARE_POINTS
 # (10000), NVD_COMPARE_NOISE (0.01), NVD_COMPARE_RANSAC_SEED (1), NVD_COMPARE_OCCT_DIR
-# (/usr/share/opencascade/data), NVD_COMPARE_OCCT_PARTS (list below, or "all"),
+# (/usr/share/opencascade/data), NVD_COMPARE_OCCT_PARTS ("all", or a list, see below),
 # NVD_COMPARE_SETS ("synth synth_noise occt"), NVD_COMPARE_SYNTH_FORMAT (step, or brep),
 # NVD_COMPARE_WORK (BUILD_DIR/compare), NVD_COMPARE_RESULT (bench/results/compare.md).
 set -euo pipefail
@@ -37,16 +37,11 @@ SYNTH_FORMAT=${NVD_COMPARE_SYNTH_FORMAT:-step}
 OCCT_DIR=${NVD_COMPARE_OCCT_DIR:-/usr/share/opencascade/data}
 SETS=${NVD_COMPARE_SETS:-"synth synth_noise occt"}
 WORK=${NVD_COMPARE_WORK:-"$BUILD_DIR/compare"}
-# occt-misc candidates: the parts whose surfaces a census of the .brep/.step text found all
-# analytic (shared/notes/peers-and-data.md §3.2); nvd gt's gt.json re-checks every one.
-# "all" scans every occ/*.brep and step/*.step instead; B-spline parts then cost minutes
-# each in nvd gt (MAT.brep alone takes ~6 min on 2 cores) only to be dropped.
-OCCT_PARTS=${NVD_COMPARE_OCCT_PARTS:-"occ/Room.brep occ/wedge_ok.brep occ/face.brep occ/face1.brep occ/face2.brep
-  occ/fuse.brep occ/mal_ecrou.brep occ/mal_tige.brep occ/mal_vis.brep occ/solid.brep occ/Pump_Nut.brep
-  occ/MODERN_MVCooker_1.brep occ/MODERN_MVCooker_1_opened.brep occ/MODERN_Refrigerator_1.brep
-  occ/MODERN_Refrigerator_1_opened.brep occ/MODERN_Table_1.brep occ/MODERN_Cooker_1.brep
-  occ/MODERN_Cooker_1_opened.brep occ/MODERN_Sink_1_opened.brep occ/MODERN_Chair_1.brep
-  occ/Axis_of_bearing.brep step/screw.step"}
+# occt-misc parts: "all" runs nvd gt on every occ/*.brep and step/*.step and keeps the parts
+# whose gt.json lists only analytic surfaces (22 of 39 in occt-misc 7.6.3; the scan costs
+# ~3 min on 2 cores, and the verdicts are cached in $WORK/gt/occt_skipped). A list of paths
+# relative to NVD_COMPARE_OCCT_DIR (e.g. "occ/Room.brep step/screw.step") runs just those.
+OCCT_PARTS=${NVD_COMPARE_OCCT_PARTS:-all}
 RESULT=${NVD_COMPARE_RESULT:-"$REPO/bench/results/compare.md"}
 
 die() { echo "compare.sh: error: $*" >&2; exit 1; }
@@ -141,16 +136,19 @@ if [[ " $SETS " == *" occt "* ]]; then
   for cad in "${occt_files[@]}"; do
     name=$(basename "${cad%.*}")
     [[ -f "$cad" ]] || { echo "occt $name: $cad not found" >> "$SKIPPED"; continue; }
+    verdict="$WORK/gt/occt_skipped/$name"
+    if [[ -s "$verdict" ]]; then cat "$verdict" >> "$SKIPPED"; continue; fi
     if ! gt_part occt "$name" "$cad"; then
       log="$WORK/logs/gt_occt_$name.log"
-      echo "occt $name: nvd gt failed: $(grep -m1 'error' "$log" || tail -n 1 "$log")" >> "$SKIPPED"
+      mkdir -p "$WORK/gt/occt_skipped"
+      echo "occt $name: nvd gt failed: $(grep -m1 'error' "$log" || tail -n 1 "$log")" | tee "$verdict" >> "$SKIPPED"
       continue
     fi
     kinds=$(non_analytic "$WORK/gt/occt/$name/gt.json")
     if [[ -n "$kinds" ]]; then
-      echo "occt $name: non-analytic surfaces ($kinds)" >> "$SKIPPED"
       rm -rf "$WORK/gt/occt/$name"
-      mkdir -p "$WORK/gt/occt_skipped" && touch "$WORK/gt/occt_skipped/$name"
+      mkdir -p "$WORK/gt/occt_skipped"
+      echo "occt $name: non-analytic surfaces ($kinds)" | tee "$verdict" >> "$SKIPPED"
     fi
   done
   if [[ "$OCCT_PARTS" == all ]]; then
