@@ -1,4 +1,5 @@
 add_library(nvd_core STATIC
   frame.cpp
+  kd_tree.cpp
 )
 target_link_libraries(nvd_core PUBLIC nvd_options)

@@ -1,6 +1,5 @@
 # Metrics of the reference evaluation (eval/README.md). Needs nvd_io for the PLY layout.
 add_library(nvd_eval STATIC
-  kdtree.cpp
   hungarian.cpp
   chamfer.cpp
   evaluation_layout.cpp

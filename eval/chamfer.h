@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/geometry.h"
-#include "eval/kdtree.h"
+#include "core/kd_tree.h"
 
 namespace nvd::eval {
 

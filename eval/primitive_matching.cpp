@@ -8,8 +8,8 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/kd_tree.h"
 #include "eval/hungarian.h"
-#include "eval/kdtree.h"
 
 namespace nvd::eval {
 

@@ -1,4 +1,4 @@
-// Hungarian against brute force, and the kd-tree against a linear scan.
+// Hungarian against brute force (the kd-tree's linear-scan test is in tests/core).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,7 +9,6 @@
 #include "core/error.h"
 #include "eval/chamfer.h"
 #include "eval/hungarian.h"
-#include "eval/kdtree.h"
 #include "eval/primitive_matching.h"
 
 namespace nvd::eval {
@@ -74,23 +73,6 @@ TEST(EvalHungarian, TruncatedCostsAreTheReferenceIntegers) {
   const auto t = truncatedReferenceCosts({{0.01239, 0.5}});
   EXPECT_EQ(t[0][0], 123.0);
   EXPECT_EQ(t[0][1], 5000.0);
-}
-
-TEST(EvalKdTree, NearestDistanceEqualsLinearScan) {
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<float> coord(-1.f, 1.f);
-  for (int n : {1, 5, 13, 200, 3000}) {
-    std::vector<Vec3f> points(n);
-    for (auto& p : points) p = Vec3f(coord(rng), coord(rng), 0.1f * coord(rng));  // flat-ish, like patches
-    const KdTree tree(points);
-    for (int q = 0; q < 200; ++q) {
-      const Vec3f query(2 * coord(rng), 2 * coord(rng), 2 * coord(rng));
-      double best = INFINITY;
-      for (const auto& p : points) best = std::min(best, (p.cast<double>() - query.cast<double>()).norm());
-      EXPECT_DOUBLE_EQ(tree.nearestDistance(query), best);
-    }
-  }
-  EXPECT_TRUE(std::isinf(KdTree(std::vector<Vec3f>{}).nearestDistance(Vec3f::Zero())));
 }
 
 TEST(EvalChamfer, SumOfOneWayMeans) {
