@@ -6,36 +6,6 @@
 
 namespace nvd::cad {
 
-ClosestPointOnTriangle closestPointOnTriangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
-  const Vec3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return {a, TriangleRegion::VertexA};
-  const Vec3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return {b, TriangleRegion::VertexB};
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-    const double v = d1 / (d1 - d3);
-    return {a + v * ab, TriangleRegion::EdgeAB};
-  }
-  const Vec3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return {c, TriangleRegion::VertexC};
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-    const double w = d2 / (d2 - d6);
-    return {a + w * ac, TriangleRegion::EdgeCA};
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return {b + w * (c - b), TriangleRegion::EdgeBC};
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  const double v = vb * denom, w = vc * denom;
-  return {a + ab * v + ac * w, TriangleRegion::Interior};
-}
-
 TriangleBvh::TriangleBvh(const std::vector<Vec3d>& vertices, const std::vector<Eigen::Vector3i>& triangles)
     : vertices_(vertices), triangles_(triangles) {
   order_.resize(triangles.size());
@@ -91,7 +61,7 @@ TriangleBvh::Hit TriangleBvh::closest(const Vec3d& p, int hint_triangle, double 
   best.squared_distance = std::numeric_limits<double>::infinity();
   auto test = [&](int t) {
     const auto& tri = triangles_[t];
-    const ClosestPointOnTriangle c = closestPointOnTriangle(p, vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]);
+    const auto c = closestPointOnTriangle(p, vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]);
     const double d2 = (c.point - p).squaredNorm();
     if (d2 < best.squared_distance) best = {t, d2, c.point, c.region};
   };

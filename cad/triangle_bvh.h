@@ -8,21 +8,10 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/closest_point_on_triangle.h"
 #include "core/geometry.h"
 
 namespace nvd::cad {
-
-// Region of the closest point on triangle (a,b,c).
-enum class TriangleRegion : uint8_t { VertexA, VertexB, VertexC, EdgeAB, EdgeBC, EdgeCA, Interior };
-
-struct ClosestPointOnTriangle {
-  Vec3d point;
-  TriangleRegion region;
-};
-
-// Ericson, Real-Time Collision Detection §5.1.5: classify p against the Voronoi regions of
-// the triangle's vertices and edges, else project onto its plane.
-ClosestPointOnTriangle closestPointOnTriangle(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c);
 
 class TriangleBvh {
  public:
