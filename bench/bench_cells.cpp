@@ -4,6 +4,7 @@
 // Prints one JSON object.
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -62,6 +63,12 @@ void runCellsBench(const CellsBenchOptions& o) {
                            {"gpu_ccl_seconds", ccl_best},
                            {"gpu_fill_holes_plus_ccl_seconds", fill_best + ccl_best},
                            {"note", "GPU times include host packing and transfers; best of repeats"}};
+  {
+    std::ifstream f("/proc/loadavg");
+    double load = -1;
+    f >> load;
+    result["load_average_1m"] = load;
+  }
   if (o.cpu) {
     BoundaryMask cpu_filled;
     grid::Components cpu_cells;

@@ -4,6 +4,8 @@
 // band d <= 0.07) and the median angle error of g. Prints one JSON object.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
+#include <fstream>
 #include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -32,6 +34,22 @@ double seconds(Fn&& fn) {
   const auto t0 = std::chrono::steady_clock::now();
   fn();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Process CPU seconds (all threads, lavapipe's workers included): on a shared machine this
+// is what the run would cost, where wall time also counts other people's load.
+template <class Fn>
+double cpuSeconds(Fn&& fn) {
+  const std::clock_t c0 = std::clock();
+  fn();
+  return double(std::clock() - c0) / CLOCKS_PER_SEC;
+}
+
+double loadAverage() {
+  std::ifstream f("/proc/loadavg");
+  double v = -1;
+  f >> v;
+  return v;
 }
 
 nlohmann::json statsJson(const grid::UdfErrorStats& s) {
@@ -78,18 +96,27 @@ void runUdfBench(const UdfBenchOptions& o) {
     without_normals.normals.clear();
     nlohmann::json entry = {{"shape", name}, {"samples", cloud.size()}};
     UdfGrid surface, raw, with_normals;
-    entry["gpu_seconds"] = seconds([&] { surface = grid::computePointUdf(*ctx, without_normals, o.resolution); });
+    double cpu = 0;
+    entry["gpu_seconds"] = seconds([&] {
+      cpu = cpuSeconds([&] { surface = grid::computePointUdf(*ctx, without_normals, o.resolution); });
+    });
+    entry["gpu_process_cpu_seconds"] = cpu;
     entry["gpu_accuracy"] = accuracyJson(grid::measureUdfAccuracy(surface, shape));
     grid::UdfOptions raw_options;
     raw_options.surface_aware = false;
-    entry["gpu_raw_seconds"] = seconds([&] { raw = grid::computePointUdf(*ctx, without_normals, o.resolution, raw_options); });
+    entry["gpu_raw_seconds"] = seconds([&] {
+      cpu = cpuSeconds([&] { raw = grid::computePointUdf(*ctx, without_normals, o.resolution, raw_options); });
+    });
+    entry["gpu_raw_process_cpu_seconds"] = cpu;
     entry["gpu_raw_accuracy"] = accuracyJson(grid::measureUdfAccuracy(raw, shape));
     entry["gpu_input_normals_seconds"] = seconds([&] { with_normals = grid::computePointUdf(*ctx, cloud, o.resolution); });
     entry["gpu_input_normals_accuracy"] = accuracyJson(grid::measureUdfAccuracy(with_normals, shape));
     if (std::find(cpu_shapes.begin(), cpu_shapes.end(), name) != cpu_shapes.end()) {
       UdfGrid reference;
-      entry["cpu_reference_seconds"] =
-          seconds([&] { reference = grid::computePointUdfReference(without_normals, o.resolution); });
+      entry["cpu_reference_seconds"] = seconds([&] {
+        cpu = cpuSeconds([&] { reference = grid::computePointUdfReference(without_normals, o.resolution); });
+      });
+      entry["cpu_reference_process_cpu_seconds"] = cpu;
       double max_band_diff = 0, max_far_diff = 0;
       for (size_t n = 0; n < reference.nodeCount(); ++n) {
         const double diff = std::abs(double(surface.data[4 * n]) - reference.data[4 * n]);
@@ -103,6 +130,7 @@ void runUdfBench(const UdfBenchOptions& o) {
     }
     result["shapes"].push_back(entry);
   }
+  result["load_average_1m_at_end"] = loadAverage();
   std::cout << result.dump(2) << std::endl;
 }
 

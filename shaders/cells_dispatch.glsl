@@ -4,9 +4,9 @@ uint linearInvocationIndex() {
   return gl_GlobalInvocationID.x + gl_GlobalInvocationID.y * (gl_NumWorkGroups.x * gl_WorkGroupSize.x);
 }
 
-// a / b, exact for any uint. Integer division on lavapipe (Mesa 22.3) gave wrong quotients
-// above 2^24 (found on 256^3 grids), so the quotient is estimated in float and corrected
-// with integer multiplies (written so that no compiler can fold the correction away).
+// a / b for any uint: a float estimate corrected with integer multiplies. (Written while
+// chasing a 256^3 failure that turned out to be lavapipe's 65535-iteration loop limit, see
+// cells_scan_top.comp; kept because it is exact either way.)
 uint divExact(uint a, uint b) {
   uint q = uint(max(floor(float(a) / float(b)), 0.0));
   while (q > 0u && q * b > a) --q;
