@@ -160,6 +160,7 @@ struct ConvBenchOptions {
   bool upsampled = false;
   int skip = 0;  // channels of a second (concatenated) input
   int per_pack = -1;
+  int packs_per_dispatch = 0;
 };
 
 void runConvBench(const ConvBenchOptions& o) {
@@ -182,6 +183,7 @@ void runConvBench(const ConvBenchOptions& o) {
   spec.voxels_per_lane = o.voxels_per_lane;
   spec.packs_per_lane = o.packs_per_lane;
   spec.per_pack_dispatch = o.per_pack;
+  spec.packs_per_dispatch = o.packs_per_dispatch;
   gpu::Arena weights(*ctx, gpu::MemoryClass::Weights), activations(*ctx, gpu::MemoryClass::Activations);
   const auto build_start = std::chrono::steady_clock::now();
   gpu::ops::Conv3dOp op(*ctx, weights, layer, spec);
@@ -237,6 +239,7 @@ const Registrar conv_bench([](CLI::App& app) {
   cmd->add_option("--voxels-per-lane", o->voxels_per_lane, "tile along W (0 = default)");
   cmd->add_option("--packs-per-lane", o->packs_per_lane, "output packs per lane (0 = default)");
   cmd->add_flag("--upsampled", o->upsampled, "input A at half resolution");
+  cmd->add_option("--packs-per-dispatch", o->packs_per_dispatch, "per-pack mode: packs per dispatch (0 auto)");
   cmd->add_option("--per-pack", o->per_pack, "dispatch per input pack: -1 auto, 0 off, 1 on")->capture_default_str();
   cmd->callback([o] { runConvBench(*o); });
 });

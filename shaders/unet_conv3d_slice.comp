@@ -1,6 +1,6 @@
 #version 450
 #extension GL_EXT_control_flow_attributes : require
-// Direct 3D convolution, one input pack per dispatch (see unet_conv3d.glsl for the layout
+// Direct 3D convolution, one or a few input packs per dispatch (see unet_conv3d.glsl for the layout
 // and the lane tile). Why a dispatch per (output group, input pack): llvmpipe turns a
 // uniform-buffer load into one scalar load + broadcast only when its offset is a
 // compile-time constant; otherwise it gathers per lane, and the weight loads then cost more
@@ -20,6 +20,8 @@ layout(constant_id = 8) const int P = 1;
 layout(constant_id = 9) const int V = 1;
 layout(constant_id = 10) const int ACTIVATION = 0;  // 0 none, 1 ReLU, 2 sigmoid
 layout(constant_id = 11) const int RESIDUAL = 0;
+layout(constant_id = 12) const int PACKS_PER_DISPATCH = 1;  // consecutive input packs, <= 4
+layout(constant_id = 13) const int SLICE_STRIDE = 1;        // vec4 between packs' weights
 
 const int PAD = K / 2;
 const int ROW = V + K - 1;
@@ -30,13 +32,13 @@ const int IW = UPSAMPLED != 0 ? W / 2 : W;
 const uint FIRST = 1u, LAST = 2u;
 
 layout(std430, binding = 0) readonly buffer Input { vec4 inputs[]; };
-layout(std140, binding = 1) uniform Weights { vec4 weights[432]; };  // 27 taps x 4 packs x 4
+layout(std140, binding = 1) uniform Weights { vec4 weights[1728]; };  // 4 x 27 taps x 4 packs x 4
 layout(std430, binding = 2) readonly buffer Bias { vec4 bias[]; };
 layout(std430, binding = 3) readonly buffer Residual { vec4 residual[]; };
 layout(std430, binding = 4) buffer Output { vec4 outputs[]; };
 layout(push_constant) uniform Push {
   uint group;  // output-pack group
-  uint pack;   // input pack of the bound tensor
+  uint pack;   // first input pack of the bound tensor
   uint flags;  // FIRST | LAST
 } pc;
 
@@ -57,7 +59,8 @@ void main() {
       acc[v * P + p] = ((pc.flags & FIRST) == 0u && w0 + v < W) ? outputs[line + uint(w0 + v)] : vec4(0.0);
   }
 
-  const uint plane = (n * uint(IN_PACKS) + pc.pack) * uint(ID);
+  [[unroll]] for (int cc = 0; cc < PACKS_PER_DISPATCH; ++cc) {
+  const uint plane = (n * uint(IN_PACKS) + pc.pack + uint(cc)) * uint(ID);
   [[unroll]] for (int kd = 0; kd < K; ++kd) {
     const int sd = d + kd - PAD;
     const bool d_in = sd >= 0 && sd < D;
@@ -87,7 +90,7 @@ void main() {
       }
       [[unroll]] for (int kw = 0; kw < K; ++kw) {
         [[unroll]] for (int p = 0; p < P; ++p) {
-          const int wi = ((((kd * K + kh) * K + kw) * P) + p) * 4;
+          const int wi = cc * SLICE_STRIDE + ((((kd * K + kh) * K + kw) * P) + p) * 4;
           const vec4 c0 = weights[wi], c1 = weights[wi + 1], c2 = weights[wi + 2], c3 = weights[wi + 3];
           [[unroll]] for (int v = 0; v < V; ++v) {
             const vec4 x = row[v + kw];
@@ -96,6 +99,8 @@ void main() {
         }
       }
     }
+  }
+
   }
 
   const bool last = (pc.flags & LAST) != 0u;

@@ -13,7 +13,7 @@ namespace nvd::gpu::ops {
 namespace {
 
 constexpr VkDeviceSize kUniformWeightBytes = 65536;  // unet_conv3d_ubo's uniform block: vec4[4096]
-constexpr VkDeviceSize kSliceUniformBytes = 432 * 16;  // unet_conv3d_slice's block: vec4[27 * 4 * 4]
+constexpr VkDeviceSize kSliceUniformBytes = 1728 * 16;  // unet_conv3d_slice's block: vec4[4 * 27 * 4 * 4]
 constexpr uint32_t kPerPackMinLanes = 512;              // lanes per sample: 8 workgroups of 64
 
 VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
@@ -109,30 +109,42 @@ Conv3dOp::Conv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& 
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
 
   if (per_pack_) {
+    // Several packs per dispatch would halve the partial-sum traffic, but measured on
+    // lavapipe (32->32 at 32^3, 8x4 tile) 2 and 4 packs ran slower than 1 (longer unrolled
+    // code), so 1 is the default and the others stay selectable for other devices.
+    auto packsPerDispatch = [&](int packs) { return spec.packs_per_dispatch > 0 ? spec.packs_per_dispatch : 1; };
     auto slicePipeline = [&](int packs, bool upsampled) -> const Pipeline& {
       PipelineDesc desc;
       desc.shader = "unet_conv3d_slice";
       desc.spec = {local_size_,          uint32_t(spec.depth),       uint32_t(spec.height),
                    uint32_t(spec.width), uint32_t(kernel_),          uint32_t(packs),
                    upsampled ? 1u : 0u,  uint32_t(out_packs),        uint32_t(packs_per_lane_),
-                   uint32_t(voxels_per_lane_), activation,           spec.residual ? 1u : 0u};
+                   uint32_t(voxels_per_lane_), activation,           spec.residual ? 1u : 0u,
+                   uint32_t(packsPerDispatch(packs)), uint32_t(slice_stride / 16)};
       desc.bindings = {storage, uniform, storage, storage, storage};
       desc.push_constant_bytes = 12;
       return ctx_.pipeline(desc);
     };
+    const int a_step = packsPerDispatch(a_packs), b_step = b_packs ? packsPerDispatch(b_packs) : 1;
+    if (a_step < 1 || a_step > 4 || a_packs % a_step || b_step < 1 || b_step > 4 || b_packs % b_step)
+      throw Error(what + ": packs per dispatch must be 1..4 and divide each input's packs");
     const Pipeline& a_pipeline = slicePipeline(a_packs, spec.a_upsampled);
     const Pipeline* b_pipeline = b_packs ? &slicePipeline(b_packs, false) : nullptr;
-    for (int c = 0; c < in_packs; ++c)
+    for (int c = 0; c < in_packs;) {
+      const bool from_b = c >= a_packs;
+      const int step = from_b ? b_step : a_step;
       for (int g = 0; g < groups; ++g) {
         Part part;
-        part.from_b = c >= a_packs;
-        part.pipeline = part.from_b ? b_pipeline : &a_pipeline;
+        part.from_b = from_b;
+        part.pipeline = from_b ? b_pipeline : &a_pipeline;
         part.push[0] = uint32_t(g);
-        part.push[1] = uint32_t(part.from_b ? c - a_packs : c);
-        part.push[2] = (c == 0 ? 1u : 0u) | (c == in_packs - 1 ? 2u : 0u);
+        part.push[1] = uint32_t(from_b ? c - a_packs : c);
+        part.push[2] = (c == 0 ? 1u : 0u) | (c + step == in_packs ? 2u : 0u);
         part.weights = BufferRange(weights, g * stride_bytes + c * slice_stride, kSliceUniformBytes);
         parts_.push_back(part);
       }
+      c += step;
+    }
     return;
   }
 

@@ -37,6 +37,7 @@ struct Conv3dSpec {
   // Dispatch per (output group, input pack) with constant weight offsets (unet_conv3d_slice)
   // or one dispatch over every pack (unet_conv3d_{ubo,ssbo}): -1 picks by size, 0 / 1 force.
   int per_pack_dispatch = -1;
+  int packs_per_dispatch = 0;  // per-pack mode: input packs per dispatch, 1..4 (0: 1)
 };
 
 // Buffer windows holding `batch` consecutive samples each (b and residual only when used).

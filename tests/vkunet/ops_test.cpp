@@ -32,6 +32,7 @@ struct ConvCase {
   int voxels_per_lane = 2, packs_per_lane = 2;
   int batch = 1;
   int per_pack_dispatch = -1;  // -1: both shader families
+  int packs_per_dispatch = 0;
 };
 
 // Packs `samples` into one buffer of consecutive pack4 samples.
@@ -105,6 +106,7 @@ class VkUNetOps : public nvd::testing::GpuTest {
     spec.voxels_per_lane = c.voxels_per_lane;
     spec.packs_per_lane = c.packs_per_lane;
     spec.per_pack_dispatch = c.per_pack_dispatch;
+    spec.packs_per_dispatch = c.packs_per_dispatch;
     ops::Conv3dOp op(context(), weights, layer, spec);
     if (used_uniform) *used_uniform = op.weightsInUniformBuffer();
     ops::Conv3dIo io;
@@ -140,6 +142,7 @@ TEST_F(VkUNetOps, Conv3x3EveryRegisterTile) {
   c.depth = 5;
   c.height = 4;
   c.width = 7;
+  c.per_pack_dispatch = 0;  // the sweep in one family keeps the JIT time down; per-pack below
   for (auto tile : {std::array<int, 2>{1, 1}, {2, 4}, {3, 2}, {4, 2}, {5, 1}}) {
       const int v = tile[0], p = tile[1];
       c.voxels_per_lane = v;
@@ -155,6 +158,17 @@ TEST_F(VkUNetOps, Conv3x3EveryRegisterTile) {
     c.a_channels = in;
     EXPECT_LE(convError(c, 17), kMaxRelativeError) << "input channels " << in;
   }
+  // Several input packs per dispatch: A's 4 packs in 2 dispatches then B's 2 packs in 1;
+  // A alone in 1 dispatch; 4 per dispatch does not divide B's 2 packs and is refused.
+  c.a_channels = 16;
+  c.b_channels = 5;
+  c.packs_per_dispatch = 2;
+  EXPECT_LE(convError(c, 20), kMaxRelativeError);
+  c.b_channels = 0;
+  c.packs_per_dispatch = 4;
+  EXPECT_LE(convError(c, 21), kMaxRelativeError);
+  c.b_channels = 5;
+  EXPECT_THROW(convError(c, 21), nvd::Error);
 }
 
 TEST_F(VkUNetOps, Conv3x3OneVoxelEdges) {
