@@ -10,7 +10,10 @@
 // input pack and (kd, kh) it loads the V+K-1 input vec4 of its row once and reuses each for
 // up to K taps and P packs; the P*16 weights of a tap are the same for the whole workgroup
 // (output-channel group = workgroup y), so their loads are dynamically uniform.
-// Every loop over a static size is fully unrolled: dynamically indexed arrays are slow there.
+// The loops that index the register arrays (kw, voxels, packs) are fully unrolled:
+// dynamically indexed arrays are slow there. The weight offsets depend on the input pack and
+// the tap, so llvmpipe gathers them per lane; unet_conv3d_slice.comp avoids that where the
+// spatial size leaves enough workgroups per dispatch.
 //
 // The includer defines WEIGHTS_IN_UNIFORM_BUFFER (weights of the bound output groups fit in
 // 64 KiB, the uniform-buffer limit) or not (storage buffer).
