@@ -1,5 +1,6 @@
 #include "grid/hole_filling.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -42,20 +43,27 @@ BoundaryMask fillHolesAlongRays(gpu::Context& ctx, const UdfGrid& udf, const Bou
   checkPair(udf, boundary, "hole filling");
   if (o.max_steps != 32) throw Error("hole filling: the GPU pass is compiled for max_steps = 32");
   const uint64_t voxels = udf.nodeCount();
-  std::vector<float> dist(voxels);
-  std::vector<uint32_t> dir(voxels);
-  tbb::parallel_for(uint64_t(0), voxels, [&](uint64_t v) {
-    dist[v] = udf.data[4 * v];
-    dir[v] = encodeOctahedral(Vec3f(udf.data[4 * v + 1], udf.data[4 * v + 2], udf.data[4 * v + 3]));
-  });
   gpu::Arena arena(ctx, gpu::MemoryClass::Activations);
   const uint64_t mask_bytes = (voxels + 3) / 4 * 4;
   const gpu::Buffer& d_buf = arena.allocate(checkedBindingBytes(ctx, voxels, 4, "hole filling distance grid"));
   const gpu::Buffer& g_buf = arena.allocate(voxels * 4);
   const gpu::Buffer& in_buf = arena.allocate(mask_bytes);
   const gpu::Buffer& out_buf = arena.allocate(mask_bytes);
-  gpu::upload(ctx, d_buf, dist.data(), voxels * 4);
-  gpu::upload(ctx, g_buf, dir.data(), voxels * 4);
+  // Straight into mapped memory where the device allows it (lavapipe does); directions only
+  // for band voxels, the only ones a ray visits.
+  std::vector<float> dist_staging;
+  std::vector<uint32_t> dir_staging;
+  float* dist = d_buf.mapped ? reinterpret_cast<float*>(d_buf.mapped) : (dist_staging.resize(voxels), dist_staging.data());
+  uint32_t* dir = g_buf.mapped ? reinterpret_cast<uint32_t*>(g_buf.mapped) : (dir_staging.resize(voxels), dir_staging.data());
+  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, voxels, 1 << 16), [&](const tbb::blocked_range<uint64_t>& r) {
+    for (uint64_t v = r.begin(); v < r.end(); ++v) {
+      const float d = udf.data[4 * v];
+      dist[v] = d;
+      dir[v] = d <= o.band ? encodeOctahedral(Vec3f(udf.data[4 * v + 1], udf.data[4 * v + 2], udf.data[4 * v + 3])) : 0u;
+    }
+  });
+  if (!d_buf.mapped) gpu::upload(ctx, d_buf, dist, voxels * 4);
+  if (!g_buf.mapped) gpu::upload(ctx, g_buf, dir, voxels * 4);
   std::vector<uint8_t> padded(mask_bytes, 0);
   std::transform(boundary.data.begin(), boundary.data.end(), padded.begin(), [](uint8_t m) { return uint8_t(m != 0); });
   gpu::upload(ctx, in_buf, padded.data(), mask_bytes);
