@@ -1,4 +1,6 @@
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <new>
 
 #include "cli/command.h"
@@ -14,6 +16,13 @@ std::vector<CommandSetup>& commandRegistry() {
 int main(int argc, char** argv) {
   CLI::App app{"nvd: point cloud / mesh / distance field to B-Rep CAD (Split-and-Fit)"};
   app.require_subcommand(1);
+  app.fallthrough();
+  // The device choice is read by every GPU stage through NVD_DEVICE, so the flag only
+  // has to set it, before any sub-command runs.
+  app.add_option_function<int>(
+         "--device", [](const int& index) { setenv("NVD_DEVICE", std::to_string(index).c_str(), 1); },
+         "Vulkan device index (see `nvd devices`); default: discrete > integrated > CPU")
+      ->envname("NVD_DEVICE");
   for (auto& setup : nvd::cli::commandRegistry()) setup(app);
   try {
     app.parse(argc, argv);
