@@ -31,7 +31,7 @@ struct UdfOptions {
   bool surface_aware = true;       // false: raw nearest-point distance (the baseline)
   bool use_input_normals = true;   // when the cloud has normals; else PCA normals
   int neighbours = 10;             // k of the kNN PCA and of the disk radius
-  float disk_radius_scale = 0.3f;  // disk radius = scale x distance to the k-th neighbour
+  float disk_radius_scale = 0.45f;  // disk radius = scale x distance to the k-th neighbour
   int cell_nodes = 0;              // cell edge of the acceleration grid in nodes; 0: ~0.03
   // Nodes whose seed distance exceeds this keep the seed's distance instead of an exact
   // scan (points: at least blend_end, raw points: at least band; meshes: as given).
