@@ -2,7 +2,6 @@
 # connected components and the cell graph. GPU passes live in shaders/{udf,boundary,cells,ccl}_*.
 add_library(nvd_grid STATIC
   gpu_util.cpp
-  kd_tree.cpp
   udf.cpp
   udf_reference.cpp
   analytic_shapes.cpp

@@ -53,7 +53,7 @@ UdfGrid computeMeshUdf(gpu::Context& context, const TriangleMesh& canonical, int
 std::vector<PointDisk> computePointDisks(gpu::Context& context, const PointCloud& canonical, int resolution,
                                          const UdfOptions& options = {});
 
-// CPU references: same definitions, exact everywhere (kd-tree; meshes by brute force, so
+// CPU references: same definitions, exact everywhere (core/kd_tree.h; meshes by brute force, so
 // keep those small).
 UdfGrid computePointUdfReference(const PointCloud& canonical, int resolution, const UdfOptions& options = {});
 UdfGrid computeMeshUdfReference(const TriangleMesh& canonical, int resolution);

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/error.h"
-#include "grid/kd_tree.h"
+#include "core/kd_tree.h"
 #include "grid/udf.h"
 #include "grid/udf_kernels.h"
 
@@ -42,7 +42,7 @@ void checkInputs(int resolution, size_t count, const char* what) {
 
 std::vector<PointDisk> computePointDisksReference(const PointCloud& cloud, const UdfOptions& o) {
   if (cloud.size() == 0) throw Error("udf: the point cloud is empty");
-  KdTree tree(cloud.points);
+  nvd::KdTree tree(cloud.points);
   const int k = std::clamp(o.neighbours, 1, 32);
   const bool with_normals = o.use_input_normals && cloud.hasNormals();
   std::vector<PointDisk> disks(cloud.size());
@@ -76,7 +76,7 @@ std::vector<PointDisk> computePointDisksReference(const PointCloud& cloud, const
 UdfGrid computePointUdfReference(const PointCloud& cloud, int resolution, const UdfOptions& o) {
   checkInputs(resolution, cloud.size(), "point cloud");
   const float spacing = float(gridSpacing(resolution));
-  KdTree tree(cloud.points);
+  nvd::KdTree tree(cloud.points);
   std::vector<PointDisk> disks;
   float max_radius = 0.f;
   if (o.surface_aware) {
