@@ -117,15 +117,17 @@ void runUdfBench(const UdfBenchOptions& o) {
         cpu = cpuSeconds([&] { reference = grid::computePointUdfReference(without_normals, o.resolution); });
       });
       entry["cpu_reference_process_cpu_seconds"] = cpu;
+      // The GPU is exact up to far_field (0.105) and uses seed distances beyond.
+      const double exact_limit = grid::UdfOptions{}.far_field;
       double max_band_diff = 0, max_far_diff = 0;
       for (size_t n = 0; n < reference.nodeCount(); ++n) {
         const double diff = std::abs(double(surface.data[4 * n]) - reference.data[4 * n]);
-        (reference.data[4 * n] <= 0.14 ? max_band_diff : max_far_diff) =
-            std::max(reference.data[4 * n] <= 0.14 ? max_band_diff : max_far_diff, diff);
+        double& slot = reference.data[4 * n] <= exact_limit ? max_band_diff : max_far_diff;
+        slot = std::max(slot, diff);
       }
       const double voxel = gridSpacing(o.resolution);
-      entry["gpu_vs_cpu_max_diff_voxels_within_0.14"] = max_band_diff / voxel;
-      entry["gpu_vs_cpu_max_diff_voxels_beyond_0.14"] = max_far_diff / voxel;
+      entry["gpu_vs_cpu_max_diff_voxels_exact_region"] = max_band_diff / voxel;
+      entry["gpu_vs_cpu_max_diff_voxels_far_field"] = max_far_diff / voxel;
       entry["cpu_reference_accuracy"] = accuracyJson(grid::measureUdfAccuracy(reference, shape));
     }
     result["shapes"].push_back(entry);
