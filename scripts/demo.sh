@@ -7,7 +7,7 @@ build="${1:-build}"
 nvd="$build/nvd"
 sample="samples/flange-110004.step"
 out="out/demo"
-R="${NVD_DEMO_RESOLUTION:-128}"
+R="${NVD_DEMO_RESOLUTION:-256}"
 rm -rf "$out"
 mkdir -p "$out"
 
