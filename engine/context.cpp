@@ -289,6 +289,7 @@ std::unique_ptr<Context> Context::borrow(const BorrowedDevice& h, const ContextO
 
 void Context::initCommon(const ContextOptions& options) {
   profiling_ = options.profiling;
+  force_staging_ = options.force_staging || envFlag("NVD_FORCE_STAGING");
   vkGetPhysicalDeviceMemoryProperties(physical_, &memory_properties_);
   VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;

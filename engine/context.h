@@ -38,6 +38,9 @@ struct ContextOptions {
   int device_index = -1;     // -1: NVD_DEVICE env var, else discrete > integrated > CPU
   bool validation = false;   // also enabled by NVD_VALIDATION=1 in the environment
   bool profiling = false;    // timestamp queries per recorded op
+  // Use staging copies even where device memory is host-visible (also NVD_FORCE_STAGING=1):
+  // the discrete-GPU transfer path, testable on lavapipe.
+  bool force_staging = false;
 };
 
 // Handles an application hands over. The engine uses them and never destroys them. The
@@ -71,6 +74,7 @@ class Context {
   const VkPhysicalDeviceMemoryProperties& memoryProperties() const { return memory_properties_; }
   bool profiling() const { return profiling_ && info_.has_timestamps; }
   bool ownsDevice() const { return owns_device_; }
+  bool forceStaging() const { return force_staging_; }
 
   // Pipelines are cached by (shader, specialization constants, bindings).
   const Pipeline& pipeline(const PipelineDesc& desc);
@@ -93,6 +97,7 @@ class Context {
   VkPipelineCache pipeline_cache_ = VK_NULL_HANDLE;
   bool owns_device_ = false;
   bool profiling_ = false;
+  bool force_staging_ = false;
   DeviceInfo info_;
   VkPhysicalDeviceMemoryProperties memory_properties_{};
   std::mutex pipelines_mutex_;

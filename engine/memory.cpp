@@ -54,6 +54,7 @@ Arena::Arena(Context& context, MemoryClass memory_class, VkDeviceSize block_size
   host_coherent_ = (flags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
   // Mapped access without coherence would need flushes everywhere; treat it as unmapped.
   if (host_visible_ && !host_coherent_) host_visible_ = false;
+  if (class_ != MemoryClass::Staging && ctx_.forceStaging()) host_visible_ = false;
 }
 
 Arena::~Arena() { reset(); }

@@ -144,3 +144,62 @@ TEST_F(EngineCore, UnknownShaderIsAnError) {
   d.shader = "no_such_shader";
   EXPECT_THROW(context().pipeline(d), nvd::Error);
 }
+
+// The discrete-GPU path: no mapped device memory, every transfer through a staging buffer.
+TEST_F(EngineCore, StagingPathMatchesMappedPath) {
+  ContextOptions options;
+  options.validation = true;
+  options.force_staging = true;
+  auto staged = Context::create(options);
+  const size_t n = 777;
+  auto x = randomVector(n, 6), y = randomVector(n, 7);
+  Arena arena(*staged, MemoryClass::Activations);
+  const Buffer& bx = arena.allocate(n * 4);
+  const Buffer& by = arena.allocate(n * 4);
+  EXPECT_EQ(bx.mapped, nullptr);
+  upload(*staged, bx, x.data(), n * 4);
+  upload(*staged, by, y.data(), n * 4);
+  PipelineDesc d;
+  d.shader = "vector_axpy";
+  d.spec = {64, specFloat(-2.f)};
+  d.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+  d.push_constant_bytes = 4;
+  Recorder rec(*staged);
+  uint32_t count = n;
+  rec.dispatch(staged->pipeline(d), {{bx, Access::Read}, {by, Access::ReadWrite}}, &count, 4, (n + 63) / 64);
+  rec.submitAndWait();
+  std::vector<float> out(n);
+  download(*staged, by, out.data(), n * 4);
+  for (size_t i = 0; i < n; ++i) EXPECT_FLOAT_EQ(out[i], -2.f * x[i] + y[i]) << i;
+  std::vector<float> partial(10);
+  download(*staged, by, partial.data(), 40, 100 * 4);
+  for (size_t i = 0; i < 10; ++i) EXPECT_FLOAT_EQ(partial[i], out[100 + i]);
+}
+
+TEST_F(EngineCore, ProfilingReportsPerOpTimes) {
+  ContextOptions options;
+  options.validation = true;
+  options.profiling = true;
+  auto profiled = Context::create(options);
+  if (!profiled->profiling()) GTEST_SKIP() << "device has no timestamps";
+  const size_t n = 4096;
+  Arena arena(*profiled, MemoryClass::Activations);
+  const Buffer& bx = arena.allocate(n * 4);
+  const Buffer& by = arena.allocate(n * 4);
+  PipelineDesc d;
+  d.shader = "vector_axpy";
+  d.spec = {64, specFloat(1.f)};
+  d.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+  d.push_constant_bytes = 4;
+  Recorder rec(*profiled);
+  uint32_t count = n;
+  rec.fill(bx, 0);
+  rec.fill(by, 0);
+  rec.dispatch(profiled->pipeline(d), {{bx, Access::Read}, {by, Access::ReadWrite}}, &count, 4, n / 64, 1, 1, "axpy-1");
+  rec.dispatch(profiled->pipeline(d), {{bx, Access::Read}, {by, Access::ReadWrite}}, &count, 4, n / 64, 1, 1, "axpy-2");
+  rec.submitAndWait();
+  ASSERT_EQ(rec.timings().size(), 4u);
+  EXPECT_EQ(rec.timings()[2].label, "axpy-1");
+  EXPECT_EQ(rec.timings()[3].label, "axpy-2");
+  for (const auto& t : rec.timings()) EXPECT_GE(t.milliseconds, 0.0);
+}
