@@ -1,6 +1,7 @@
 #pragma once
 // The UDF geometry of shaders/udf_geometry.glsl and shaders/udf_pca.glsl for the CPU
-// references, in the same float arithmetic so GPU and CPU agree to rounding.
+// references, in the same float arithmetic so GPU and CPU agree to rounding. The closest
+// point on a triangle is core/closest_point_on_triangle.h (its float instantiation).
 #include <algorithm>
 #include <cmath>
 
@@ -9,26 +10,6 @@
 #include "core/geometry.h"
 
 namespace nvd::grid {
-
-inline Vec3f closestOnTriangle(const Vec3f& p, const Vec3f& a, const Vec3f& b, const Vec3f& c) {
-  const Vec3f ab = b - a, ac = c - a, ap = p - a;
-  const float d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.f && d2 <= 0.f) return a;
-  const Vec3f bp = p - b;
-  const float d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.f && d4 <= d3) return b;
-  const float vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.f && d1 >= 0.f && d3 <= 0.f) return a + ab * (d1 / (d1 - d3));
-  const Vec3f cp = p - c;
-  const float d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.f && d5 <= d6) return c;
-  const float vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.f && d2 >= 0.f && d6 <= 0.f) return a + ac * (d2 / (d2 - d6));
-  const float va = d3 * d6 - d5 * d4;
-  if (va <= 0.f && (d4 - d3) >= 0.f && (d5 - d6) >= 0.f) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-  const float denom = 1.f / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
-}
 
 inline Vec3f closestOnDisk(const Vec3f& p, const Vec3f& c, const Vec3f& n, float r) {
   const Vec3f v = p - c;

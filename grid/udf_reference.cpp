@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/closest_point_on_triangle.h"
 #include "core/error.h"
 #include "core/kd_tree.h"
 #include "grid/udf.h"
@@ -131,7 +132,7 @@ UdfGrid computeMeshUdfReference(const TriangleMesh& mesh, int resolution) {
     Vec3f best_q = x;
     for (size_t t = 0; t < mesh.triangles.size(); ++t) {
       const auto& tri = mesh.triangles[t];
-      const Vec3f q = closestOnTriangle(x, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+      const Vec3f q = closestPointOnTriangle(x, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]).point;
       const float e2 = (q - x).squaredNorm();
       if (e2 < best2) {
         best2 = e2;
