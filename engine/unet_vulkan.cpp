@@ -106,6 +106,15 @@ int VulkanUNetBackend::addTensor(const ops::PackedShape& shape) {
 
 void VulkanUNetBackend::addConv(const std::string& label, const net::ConvLayer& layer, const ops::Conv3dSpec& spec,
                                 int a, int b, int residual) {
+  const int min_edge = std::min({spec.depth, spec.height, spec.width});
+  if (options_.winograd_min_edge > 0 && min_edge >= options_.winograd_min_edge &&
+      ops::WinogradConv3dOp::supports(layer)) {
+    ops::Conv3dSpec winograd_spec = spec;
+    winograd_spec.packs_per_lane = options_.winograd_packs_per_lane;
+    winograds_.push_back(std::make_unique<ops::WinogradConv3dOp>(ctx_, weights_, layer, winograd_spec));
+    steps_.push_back({label, nullptr, nullptr, a, b, residual, -1, winograds_.back().get()});
+    return;
+  }
   convs_.push_back(std::make_unique<ops::Conv3dOp>(ctx_, weights_, layer, spec));
   steps_.push_back({label, convs_.back().get(), nullptr, a, b, residual, -1});
 }
@@ -148,13 +157,16 @@ void VulkanUNetBackend::runChunk(const float* patches, int count, float* logits)
     return BufferRange(*t.buffer, 0, t.shape.bytesPerSample() * batch);
   };
   for (const Step& s : steps_) {
-    if (s.conv) {
+    if (s.conv || s.winograd) {
       ops::Conv3dIo io;
       io.a = range(s.a);
       if (s.b >= 0) io.b = range(s.b);
       if (s.residual >= 0) io.residual = range(s.residual);
       io.output = range(s.output);
-      s.conv->record(recorder_, io, batch, s.label);
+      if (s.winograd)
+        s.winograd->record(recorder_, io, batch, s.label);
+      else
+        s.conv->record(recorder_, io, batch, s.label);
     } else {
       s.pool->record(recorder_, range(s.a), range(s.output), batch, s.label);
     }
@@ -167,7 +179,9 @@ void VulkanUNetBackend::runChunk(const float* patches, int count, float* logits)
 
   // Accumulate GPU time per step label (a conv may be several dispatches).
   if (profile_.empty())
-    for (const Step& s : steps_) profile_.push_back({s.label, s.conv ? s.conv->flopPerSample() : 0.0, 0.0});
+    for (const Step& s : steps_)
+      profile_.push_back(
+          {s.label, s.conv ? s.conv->flopPerSample() : s.winograd ? s.winograd->flopPerSample() : 0.0, 0.0});
   std::map<std::string, double> ms;
   for (const OpTiming& t : recorder_.timings()) ms[t.label] += t.milliseconds;
   for (UNetLayerProfile& p : profile_) p.milliseconds += ms[p.label];

@@ -12,6 +12,7 @@
 #include "engine/memory.h"
 #include "engine/ops/conv3d_op.h"
 #include "engine/ops/maxpool_op.h"
+#include "engine/ops/winograd_conv3d_op.h"
 #include "engine/recorder.h"
 #include "net/backend.h"
 
@@ -22,6 +23,12 @@ struct VulkanUNetOptions {
   VkDeviceSize activation_budget = VkDeviceSize(1) << 30;  // bytes of activations per submission
   int voxels_per_lane = 0;                           // conv register tile (0 = op default)
   int packs_per_lane = 0;
+  // 3x3x3 convs whose output edges are all >= this run as Winograd F(2x2x2, 3x3x3)
+  // (engine/ops/winograd_conv3d_op.h); 0 keeps every conv direct. Off by default: on
+  // lavapipe (base 16, edges >= 16, `nvd-bench unet`) it measured 0.49 patches/s against
+  // the direct path's 0.89 in the same run.
+  int winograd_min_edge = 0;
+  int winograd_packs_per_lane = 0;  // output packs per Winograd lane (0 = op default)
 };
 
 struct UNetLayerProfile {
@@ -45,6 +52,7 @@ class VulkanUNetBackend : public net::UNetBackend {
   // Per-layer GPU times summed over the chunks of the last forward(); empty without
   // ContextOptions::profiling.
   std::vector<UNetLayerProfile> layerProfile() const;
+  int winogradLayerCount() const { return int(winograds_.size()); }
 
  private:
   struct Tensor {
@@ -56,6 +64,7 @@ class VulkanUNetBackend : public net::UNetBackend {
     const ops::Conv3dOp* conv = nullptr;
     const ops::MaxPoolOp* pool = nullptr;
     int a = -1, b = -1, residual = -1, output = -1;  // tensor indices
+    const ops::WinogradConv3dOp* winograd = nullptr;  // instead of conv
   };
   int addTensor(const ops::PackedShape& shape);
   void addConv(const std::string& label, const net::ConvLayer& layer, const ops::Conv3dSpec& spec, int a, int b,
@@ -71,6 +80,7 @@ class VulkanUNetBackend : public net::UNetBackend {
   Recorder recorder_;
   std::vector<std::unique_ptr<ops::Conv3dOp>> convs_;
   std::vector<std::unique_ptr<ops::MaxPoolOp>> pools_;
+  std::vector<std::unique_ptr<ops::WinogradConv3dOp>> winograds_;
   std::vector<Tensor> tensors_;
   std::vector<Step> steps_;
   int input_ = -1, logits_ = -1;

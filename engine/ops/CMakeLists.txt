@@ -3,6 +3,7 @@
 add_library(nvd_engine_unet STATIC
   packed_tensor.cpp
   conv3d_op.cpp
+  winograd_conv3d_op.cpp
   maxpool_op.cpp
   ../unet_vulkan.cpp
 )

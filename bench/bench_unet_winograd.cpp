@@ -1,0 +1,41 @@
+// `nvd-bench unet` runner "vulkan_winograd": the Vulkan U-Net backend with its 3x3x3 convs at
+// edges >= 16 on the Winograd F(2x2x2, 3x3x3) path, timed in the same run as "vulkan" (the
+// backend's defaults) so that the two compare on the same machine load.
+#include <memory>
+
+#include "bench/unet_runners.h"
+#include "engine/context.h"
+#include "engine/unet_vulkan.h"
+
+namespace nvd::bench {
+namespace {
+
+class OwningWinogradBackend : public net::UNetBackend {
+ public:
+  OwningWinogradBackend(const net::FoldedUNet& net, const gpu::VulkanUNetOptions& options)
+      : context_(gpu::Context::create(gpu::ContextOptions{})), backend_(net, *context_, options) {}
+  std::string name() const override { return "vulkan_winograd"; }
+  std::string device() const override { return backend_.device(); }
+  const net::UNetArchitecture& architecture() const override { return backend_.architecture(); }
+  int maxBatch() const override { return backend_.maxBatch(); }
+  void forward(const float* patches, int count, float* logits) override { backend_.forward(patches, count, logits); }
+
+ private:
+  std::unique_ptr<gpu::Context> context_;
+  gpu::VulkanUNetBackend backend_;
+};
+
+const UNetRunnerRegistrar winograd_runner({"vulkan_winograd", [](const UNetRunnerContext& ctx, std::string& why)
+                                                                  -> std::unique_ptr<net::UNetBackend> {
+                                             try {
+                                               gpu::VulkanUNetOptions options;
+                                               options.winograd_min_edge = 16;
+                                               return std::make_unique<OwningWinogradBackend>(ctx.folded, options);
+                                             } catch (const std::exception& e) {
+                                               why = e.what();
+                                               return nullptr;
+                                             }
+                                           }});
+
+}  // namespace
+}  // namespace nvd::bench

@@ -1,0 +1,236 @@
+// The Winograd F(2x2x2, 3x3x3) conv (engine/ops/winograd_conv3d_op) against the CPU reference
+// (net/cpu_ops.h conv3d) on odd shapes: channels 3, 5, 13, edges 11x10x9 (partial tiles at
+// every far edge) and 1, every fusion of the direct conv, batches > 1. Bound: max relative
+// error |gpu - cpu| / max(1, |cpu|) <= 1e-4. The whole network with Winograd on is checked
+// against the CPU reference in NetworkWithWinograd (NMSE <= 1e-7).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.h"
+#include "engine/memory.h"
+#include "engine/ops/winograd_conv3d_op.h"
+#include "engine/recorder.h"
+#include "engine/unet_vulkan.h"
+#include "tests/support/gpu_test.h"
+#include "tests/vkunet/compare.h"
+
+using namespace nvd;
+using namespace nvd::gpu;
+
+namespace {
+
+constexpr double kMaxRelativeError = 1e-4;
+constexpr double kMaxNmse = 1e-7;
+
+struct WinogradCase {
+  int a_channels = 4, b_channels = 0, out_channels = 4;
+  int depth = 11, height = 10, width = 9;
+  bool upsampled = false, residual = false;
+  ops::Epilogue activation = ops::Epilogue::ReLU;
+  int packs_per_lane = 0;
+  int batch = 1;
+};
+
+const Buffer& uploadPacked(Context& ctx, Arena& arena, const std::vector<net::Volume>& samples) {
+  const ops::PackedShape shape{samples[0].channels, samples[0].depth, samples[0].height, samples[0].width};
+  std::vector<float> packed(shape.floatsPerSample() * samples.size());
+  for (size_t n = 0; n < samples.size(); ++n)
+    ops::packNcdhw(samples[n].data.data(), shape, packed.data() + n * shape.floatsPerSample());
+  const Buffer& b = arena.allocate(packed.size() * sizeof(float));
+  upload(ctx, b, packed.data(), packed.size() * sizeof(float));
+  return b;
+}
+
+class VkUNetWinograd : public nvd::testing::GpuTest {
+ protected:
+  double convError(const WinogradCase& c, uint32_t seed) {
+    const net::ConvLayer layer = nvd::testing::randomConv(c.a_channels + c.b_channels, c.out_channels, 3, seed);
+    const int s = c.upsampled ? 2 : 1;
+    std::vector<net::Volume> a, b, residual;
+    std::vector<float> expected;
+    for (int n = 0; n < c.batch; ++n) {
+      const uint32_t sample_seed = seed * 100 + uint32_t(n) * 7;
+      a.push_back(nvd::testing::randomVolume(c.a_channels, c.depth / s, c.height / s, c.width / s, sample_seed + 1));
+      net::Volume input = c.upsampled ? net::upsampleNearest2(a.back()) : a.back();
+      if (c.b_channels) {
+        b.push_back(nvd::testing::randomVolume(c.b_channels, c.depth, c.height, c.width, sample_seed + 2));
+        input = net::concatChannels(input, b.back());
+      }
+      if (c.residual)
+        residual.push_back(nvd::testing::randomVolume(c.out_channels, c.depth, c.height, c.width, sample_seed + 3));
+      const net::Activation act = c.activation == ops::Epilogue::ReLU ? net::Activation::ReLU : net::Activation::None;
+      net::Volume out = net::conv3d(input, layer, act, c.residual ? &residual.back() : nullptr);
+      if (c.activation == ops::Epilogue::Sigmoid)
+        for (float& v : out.data) v = net::sigmoid(v);
+      expected.insert(expected.end(), out.data.begin(), out.data.end());
+    }
+
+    Arena weights(context(), MemoryClass::Weights);
+    Arena activations(context(), MemoryClass::Activations);
+    ops::Conv3dSpec spec;
+    spec.depth = c.depth;
+    spec.height = c.height;
+    spec.width = c.width;
+    spec.a_channels = c.a_channels;
+    spec.a_upsampled = c.upsampled;
+    spec.b_channels = c.b_channels;
+    spec.activation = c.activation;
+    spec.residual = c.residual;
+    spec.packs_per_lane = c.packs_per_lane;
+    ops::WinogradConv3dOp op(context(), weights, layer, spec);
+    ops::Conv3dIo io;
+    io.a = uploadPacked(context(), activations, a);
+    if (c.b_channels) io.b = uploadPacked(context(), activations, b);
+    if (c.residual) io.residual = uploadPacked(context(), activations, residual);
+    const ops::PackedShape shape = op.outputShape();
+    const Buffer& out = activations.allocate(shape.bytesPerSample() * c.batch);
+    io.output = out;
+    Recorder rec(context());
+    op.record(rec, io, uint32_t(c.batch), "winograd");
+    rec.submitAndWait();
+
+    std::vector<float> packed(shape.floatsPerSample() * size_t(c.batch));
+    std::vector<float> actual(size_t(shape.channels) * shape.voxels() * c.batch, std::nanf(""));
+    download(context(), out, packed.data(), packed.size() * sizeof(float));
+    for (int n = 0; n < c.batch; ++n)
+      ops::unpackNcdhw(packed.data() + n * shape.floatsPerSample(), shape,
+                       actual.data() + size_t(n) * shape.channels * shape.voxels());
+    return nvd::testing::maxRelativeError(actual, expected);
+  }
+};
+
+}  // namespace
+
+// The transform of a kernel that is one tap: G picks column k of G per axis.
+TEST(VkUNetWinogradKernel, TransformOfOneTap) {
+  float g[27] = {}, u[64];
+  g[(2 * 3 + 0) * 3 + 1] = 1.f;  // kd 2, kh 0, kw 1
+  ops::winogradTransformKernel(g, u);
+  const float G[4][3] = {{1, 0, 0}, {.5f, .5f, .5f}, {.5f, -.5f, .5f}, {0, 0, 1}};
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b)
+      for (int c = 0; c < 4; ++c) EXPECT_FLOAT_EQ(u[(a * 4 + b) * 4 + c], G[a][2] * G[b][0] * G[c][1]);
+}
+
+TEST_F(VkUNetWinograd, OddChannelsAndEdges) {
+  WinogradCase c;
+  c.a_channels = 5;
+  c.out_channels = 13;
+  EXPECT_LE(convError(c, 1), kMaxRelativeError);
+  c.a_channels = 3;
+  c.out_channels = 5;
+  c.activation = ops::Epilogue::None;
+  EXPECT_LE(convError(c, 2), kMaxRelativeError);
+}
+
+TEST_F(VkUNetWinograd, EveryPacksPerLane) {
+  WinogradCase c;
+  c.a_channels = 13;  // 4 input packs: partial sums through the output buffer
+  c.out_channels = 12;
+  c.depth = 5;
+  c.height = 4;
+  c.width = 7;
+  for (int p : {1, 3}) {  // 2 and 4 run in the other cases
+    c.packs_per_lane = p;
+    EXPECT_LE(convError(c, 3), kMaxRelativeError) << "packs/lane " << p;
+  }
+}
+
+TEST_F(VkUNetWinograd, OneVoxelEdges) {
+  WinogradCase c;
+  c.a_channels = 5;
+  c.out_channels = 7;
+  for (auto edges : {std::array<int, 3>{1, 1, 1}, {1, 5, 1}, {2, 1, 3}}) {
+    c.depth = edges[0];
+    c.height = edges[1];
+    c.width = edges[2];
+    EXPECT_LE(convError(c, 4), kMaxRelativeError) << edges[0] << "x" << edges[1] << "x" << edges[2];
+  }
+}
+
+TEST_F(VkUNetWinograd, ResidualAfterReLUAndSigmoid) {
+  WinogradCase c;
+  c.a_channels = 13;
+  c.out_channels = 13;
+  c.residual = true;
+  EXPECT_LE(convError(c, 5), kMaxRelativeError);
+  c.residual = false;
+  c.a_channels = 5;
+  c.out_channels = 3;
+  c.activation = ops::Epilogue::Sigmoid;
+  EXPECT_LE(convError(c, 6), kMaxRelativeError);
+}
+
+TEST_F(VkUNetWinograd, ConcatenatedAndUpsampledInputs) {
+  WinogradCase c;
+  c.a_channels = 5;
+  c.b_channels = 3;
+  c.out_channels = 5;
+  EXPECT_LE(convError(c, 7), kMaxRelativeError);
+  c.upsampled = true;
+  c.depth = 10;
+  c.height = 6;
+  c.width = 8;
+  EXPECT_LE(convError(c, 8), kMaxRelativeError);
+  c.b_channels = 0;
+  EXPECT_LE(convError(c, 9), kMaxRelativeError);
+}
+
+TEST_F(VkUNetWinograd, BatchOfSamples) {
+  WinogradCase c;
+  c.a_channels = 5;
+  c.out_channels = 6;
+  c.batch = 3;
+  c.residual = true;
+  EXPECT_LE(convError(c, 10), kMaxRelativeError);
+}
+
+TEST_F(VkUNetWinograd, RejectsBadLayers) {
+  Arena weights(context(), MemoryClass::Weights);
+  ops::Conv3dSpec spec;
+  spec.depth = spec.height = spec.width = 4;
+  spec.a_channels = 4;
+  EXPECT_THROW(ops::WinogradConv3dOp(context(), weights, nvd::testing::randomConv(4, 4, 1, 1), spec), nvd::Error);
+  EXPECT_THROW(ops::WinogradConv3dOp(context(), weights, nvd::testing::randomConv(5, 4, 3, 1), spec), nvd::Error);
+  spec.a_upsampled = true;
+  spec.depth = 5;
+  EXPECT_THROW(ops::WinogradConv3dOp(context(), weights, nvd::testing::randomConv(4, 4, 3, 1), spec), nvd::Error);
+}
+
+// The whole network with every 3x3x3 conv at edge >= 16 on the Winograd path (levels 32 and
+// 16 of a depth-3 net, as the backend would pick; narrow, so that every pipeline is small
+// and compiles quickly) against the CPU reference.
+TEST_F(VkUNetWinograd, NetworkWithWinograd) {
+  net::UNetArchitecture arch;
+  arch.base_width = 2;
+  arch.depth = 3;
+  arch.input_channels = 3;
+  arch.output_channels = 2;
+  const net::FoldedUNet folded = net::foldBatchNorm(net::randomUNetWeights(arch, 11));
+  const int count = 2;
+  const size_t in_floats = size_t(arch.input_channels) * net::kPatchVoxels;
+  const size_t out_floats = size_t(arch.output_channels) * net::kPatchVoxels;
+  std::vector<float> patches(in_floats * count), expected;
+  nvd::testing::fillRandom(patches, 12);
+  for (int n = 0; n < count; ++n) {
+    net::Volume input(arch.input_channels, net::kPatchSize, net::kPatchSize, net::kPatchSize);
+    std::copy_n(patches.begin() + std::ptrdiff_t(n * in_floats), in_floats, input.data.begin());
+    const net::Volume out = net::unetForward(folded, input);
+    expected.insert(expected.end(), out.data.begin(), out.data.end());
+  }
+  gpu::VulkanUNetOptions options;
+  options.voxels_per_lane = 4;  // direct convs (the 1x1 head, edges < 4): small tiles, fast JIT
+  options.packs_per_lane = 1;
+  options.winograd_min_edge = 16;
+  gpu::VulkanUNetBackend backend(folded, context(), options);
+  EXPECT_GT(backend.winogradLayerCount(), 0);
+  std::vector<float> logits(out_floats * count, std::nanf(""));
+  backend.forward(patches.data(), count, logits.data());
+  const double error = nvd::testing::nmse(logits, expected);
+  std::printf("  %s, %d patches, %d Winograd layers: NMSE %.3g\n", arch.describe().c_str(), count,
+              backend.winogradLayerCount(), error);
+  EXPECT_LE(error, kMaxNmse);
+}
