@@ -73,8 +73,10 @@ WinogradConv3dOp::WinogradConv3dOp(Context& context, Arena& weight_arena, const 
 
   const int a_packs = (spec.a_channels + 3) / 4, b_packs = (spec.b_channels + 3) / 4;
   const int in_packs = a_packs + b_packs, out_packs = (out_channels_ + 3) / 4;
-  packs_per_lane_ =
-      largestDivisorAtMost(out_packs, spec.packs_per_lane > 0 ? spec.packs_per_lane : kMaxPacksPerLane);
+  // Default 1 output pack per lane: measured on lavapipe (base 16, edges >= 16, `nvd-bench
+  // unet`) 1 pack ran 1.3x and 4 packs 1.8-2.3x slower than the direct path, so the larger
+  // unrolled lane costs more than re-reading the input tile per output pack saves.
+  packs_per_lane_ = largestDivisorAtMost(out_packs, spec.packs_per_lane > 0 ? spec.packs_per_lane : 1);
   const int groups = out_packs / packs_per_lane_;
 
   // Slice (g, c): [point q][pack in group p][input lane j] vec4 over the 4 output channels.

@@ -22,8 +22,8 @@ namespace nvd::gpu::ops {
 
 class WinogradConv3dOp {
  public:
-  // spec.packs_per_lane: output packs per lane, 1..4 (0: 4, or the largest divisor of the
-  // output packs below that); the voxel tile is always one 2x2x2 Winograd tile.
+  // spec.packs_per_lane: output packs per lane, 1..4 (0: 1; otherwise the largest divisor
+  // of the output packs up to it); the voxel tile is always one 2x2x2 Winograd tile.
   WinogradConv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& layer, const Conv3dSpec& spec);
 
   // Whether a layer can take this path: kernel 3 (stride 1 and padding 1 are the U-Net's).

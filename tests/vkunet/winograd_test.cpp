@@ -129,11 +129,11 @@ TEST_F(VkUNetWinograd, OddChannelsAndEdges) {
 TEST_F(VkUNetWinograd, EveryPacksPerLane) {
   WinogradCase c;
   c.a_channels = 13;  // 4 input packs: partial sums through the output buffer
-  c.out_channels = 12;
+  c.out_channels = 16;
   c.depth = 5;
   c.height = 4;
   c.width = 7;
-  for (int p : {1, 3}) {  // 2 and 4 run in the other cases
+  for (int p : {2, 4}) {  // 1 (the default) runs in the other cases
     c.packs_per_lane = p;
     EXPECT_LE(convError(c, 3), kMaxRelativeError) << "packs/lane " << p;
   }
