@@ -14,6 +14,7 @@
 #include "engine/recorder.h"
 #include "tests/support/gpu_test.h"
 #include "tests/vkunet/compare.h"
+#include "tests/vkunet/conv_case.h"
 
 using namespace nvd;
 using namespace nvd::gpu;
@@ -35,25 +36,8 @@ struct ConvCase {
   int packs_per_dispatch = 0;
 };
 
-// Packs `samples` into one buffer of consecutive pack4 samples.
-const Buffer& uploadPacked(Context& ctx, Arena& arena, const std::vector<net::Volume>& samples) {
-  const ops::PackedShape shape{samples[0].channels, samples[0].depth, samples[0].height, samples[0].width};
-  std::vector<float> packed(shape.floatsPerSample() * samples.size());
-  for (size_t n = 0; n < samples.size(); ++n)
-    ops::packNcdhw(samples[n].data.data(), shape, packed.data() + n * shape.floatsPerSample());
-  const Buffer& b = arena.allocate(packed.size() * sizeof(float));
-  upload(ctx, b, packed.data(), packed.size() * sizeof(float));
-  return b;
-}
-
-std::vector<float> downloadUnpacked(Context& ctx, const Buffer& buffer, const ops::PackedShape& shape, int batch) {
-  std::vector<float> packed(shape.floatsPerSample() * size_t(batch)), out(size_t(shape.channels) * shape.voxels() * batch);
-  download(ctx, buffer, packed.data(), packed.size() * sizeof(float));
-  for (int n = 0; n < batch; ++n)
-    ops::unpackNcdhw(packed.data() + n * shape.floatsPerSample(), shape,
-                     out.data() + size_t(n) * shape.channels * shape.voxels());
-  return out;
-}
+using nvd::testing::downloadUnpacked;
+using nvd::testing::uploadPacked;
 
 class VkUNetOps : public nvd::testing::GpuTest {
  protected:
@@ -71,54 +55,23 @@ class VkUNetOps : public nvd::testing::GpuTest {
   double convErrorOnce(const ConvCase& c, uint32_t seed, bool* used_uniform) {
     const int in_channels = c.a_channels + c.b_channels;
     const net::ConvLayer layer = nvd::testing::randomConv(in_channels, c.out_channels, c.kernel, seed);
-    const int s = c.upsampled ? 2 : 1;
-    std::vector<net::Volume> a, b, residual;
-    std::vector<float> expected;
-    for (int n = 0; n < c.batch; ++n) {
-      const uint32_t sample_seed = seed * 100 + uint32_t(n) * 7;
-      a.push_back(nvd::testing::randomVolume(c.a_channels, c.depth / s, c.height / s, c.width / s, sample_seed + 1));
-      net::Volume input = c.upsampled ? net::upsampleNearest2(a.back()) : a.back();
-      if (c.b_channels) {
-        b.push_back(nvd::testing::randomVolume(c.b_channels, c.depth, c.height, c.width, sample_seed + 2));
-        input = net::concatChannels(input, b.back());
-      }
-      if (c.residual)
-        residual.push_back(nvd::testing::randomVolume(c.out_channels, c.depth, c.height, c.width, sample_seed + 3));
-      const net::Activation act =
-          c.activation == ops::Epilogue::ReLU ? net::Activation::ReLU : net::Activation::None;
-      net::Volume out = net::conv3d(input, layer, act, c.residual ? &residual.back() : nullptr);
-      if (c.activation == ops::Epilogue::Sigmoid)
-        for (float& v : out.data) v = net::sigmoid(v);
-      expected.insert(expected.end(), out.data.begin(), out.data.end());
-    }
+    const nvd::testing::ConvInputs in = nvd::testing::makeConvInputs(c, layer, seed);
 
     Arena weights(context(), MemoryClass::Weights);
     Arena activations(context(), MemoryClass::Activations);
-    ops::Conv3dSpec spec;
-    spec.depth = c.depth;
-    spec.height = c.height;
-    spec.width = c.width;
-    spec.a_channels = c.a_channels;
-    spec.a_upsampled = c.upsampled;
-    spec.b_channels = c.b_channels;
-    spec.activation = c.activation;
-    spec.residual = c.residual;
+    ops::Conv3dSpec spec = nvd::testing::convSpec(c);
     spec.voxels_per_lane = c.voxels_per_lane;
-    spec.packs_per_lane = c.packs_per_lane;
     spec.per_pack_dispatch = c.per_pack_dispatch;
     spec.packs_per_dispatch = c.packs_per_dispatch;
     ops::Conv3dOp op(context(), weights, layer, spec);
     if (used_uniform) *used_uniform = op.weightsInUniformBuffer();
-    ops::Conv3dIo io;
-    io.a = uploadPacked(context(), activations, a);
-    if (c.b_channels) io.b = uploadPacked(context(), activations, b);
-    if (c.residual) io.residual = uploadPacked(context(), activations, residual);
+    ops::Conv3dIo io = nvd::testing::uploadConvInputs(context(), activations, in);
     const Buffer& out = activations.allocate(op.outputShape().bytesPerSample() * c.batch);
     io.output = out;
     Recorder rec(context());
     op.record(rec, io, uint32_t(c.batch), "conv");
     rec.submitAndWait();
-    return nvd::testing::maxRelativeError(downloadUnpacked(context(), out, op.outputShape(), c.batch), expected);
+    return nvd::testing::maxRelativeError(downloadUnpacked(context(), out, op.outputShape(), c.batch), in.expected);
   }
 };
 

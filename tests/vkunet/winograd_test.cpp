@@ -16,6 +16,7 @@
 #include "engine/unet_vulkan.h"
 #include "tests/support/gpu_test.h"
 #include "tests/vkunet/compare.h"
+#include "tests/vkunet/conv_case.h"
 
 using namespace nvd;
 using namespace nvd::gpu;
@@ -34,71 +35,25 @@ struct WinogradCase {
   int batch = 1;
 };
 
-const Buffer& uploadPacked(Context& ctx, Arena& arena, const std::vector<net::Volume>& samples) {
-  const ops::PackedShape shape{samples[0].channels, samples[0].depth, samples[0].height, samples[0].width};
-  std::vector<float> packed(shape.floatsPerSample() * samples.size());
-  for (size_t n = 0; n < samples.size(); ++n)
-    ops::packNcdhw(samples[n].data.data(), shape, packed.data() + n * shape.floatsPerSample());
-  const Buffer& b = arena.allocate(packed.size() * sizeof(float));
-  upload(ctx, b, packed.data(), packed.size() * sizeof(float));
-  return b;
-}
-
 class VkUNetWinograd : public nvd::testing::GpuTest {
  protected:
   double convError(const WinogradCase& c, uint32_t seed) {
     const net::ConvLayer layer = nvd::testing::randomConv(c.a_channels + c.b_channels, c.out_channels, 3, seed);
-    const int s = c.upsampled ? 2 : 1;
-    std::vector<net::Volume> a, b, residual;
-    std::vector<float> expected;
-    for (int n = 0; n < c.batch; ++n) {
-      const uint32_t sample_seed = seed * 100 + uint32_t(n) * 7;
-      a.push_back(nvd::testing::randomVolume(c.a_channels, c.depth / s, c.height / s, c.width / s, sample_seed + 1));
-      net::Volume input = c.upsampled ? net::upsampleNearest2(a.back()) : a.back();
-      if (c.b_channels) {
-        b.push_back(nvd::testing::randomVolume(c.b_channels, c.depth, c.height, c.width, sample_seed + 2));
-        input = net::concatChannels(input, b.back());
-      }
-      if (c.residual)
-        residual.push_back(nvd::testing::randomVolume(c.out_channels, c.depth, c.height, c.width, sample_seed + 3));
-      const net::Activation act = c.activation == ops::Epilogue::ReLU ? net::Activation::ReLU : net::Activation::None;
-      net::Volume out = net::conv3d(input, layer, act, c.residual ? &residual.back() : nullptr);
-      if (c.activation == ops::Epilogue::Sigmoid)
-        for (float& v : out.data) v = net::sigmoid(v);
-      expected.insert(expected.end(), out.data.begin(), out.data.end());
-    }
+    const nvd::testing::ConvInputs in = nvd::testing::makeConvInputs(c, layer, seed);
 
     Arena weights(context(), MemoryClass::Weights);
     Arena activations(context(), MemoryClass::Activations);
-    ops::Conv3dSpec spec;
-    spec.depth = c.depth;
-    spec.height = c.height;
-    spec.width = c.width;
-    spec.a_channels = c.a_channels;
-    spec.a_upsampled = c.upsampled;
-    spec.b_channels = c.b_channels;
-    spec.activation = c.activation;
-    spec.residual = c.residual;
-    spec.packs_per_lane = c.packs_per_lane;
+    const ops::Conv3dSpec spec = nvd::testing::convSpec(c);
     ops::WinogradConv3dOp op(context(), weights, layer, spec);
-    ops::Conv3dIo io;
-    io.a = uploadPacked(context(), activations, a);
-    if (c.b_channels) io.b = uploadPacked(context(), activations, b);
-    if (c.residual) io.residual = uploadPacked(context(), activations, residual);
+    ops::Conv3dIo io = nvd::testing::uploadConvInputs(context(), activations, in);
     const ops::PackedShape shape = op.outputShape();
     const Buffer& out = activations.allocate(shape.bytesPerSample() * c.batch);
     io.output = out;
     Recorder rec(context());
     op.record(rec, io, uint32_t(c.batch), "winograd");
     rec.submitAndWait();
-
-    std::vector<float> packed(shape.floatsPerSample() * size_t(c.batch));
-    std::vector<float> actual(size_t(shape.channels) * shape.voxels() * c.batch, std::nanf(""));
-    download(context(), out, packed.data(), packed.size() * sizeof(float));
-    for (int n = 0; n < c.batch; ++n)
-      ops::unpackNcdhw(packed.data() + n * shape.floatsPerSample(), shape,
-                       actual.data() + size_t(n) * shape.channels * shape.voxels());
-    return nvd::testing::maxRelativeError(actual, expected);
+    return nvd::testing::maxRelativeError(
+        nvd::testing::downloadUnpacked(context(), out, shape, c.batch, std::nanf("")), in.expected);
   }
 };
 
