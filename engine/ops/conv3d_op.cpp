@@ -187,12 +187,9 @@ Conv3dOp::Conv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& 
   }
 }
 
-PackedShape Conv3dOp::aShape() const {
-  const int s = spec_.a_upsampled ? 2 : 1;
-  return {spec_.a_channels, spec_.depth / s, spec_.height / s, spec_.width / s};
-}
-PackedShape Conv3dOp::bShape() const { return {spec_.b_channels, spec_.depth, spec_.height, spec_.width}; }
-PackedShape Conv3dOp::outputShape() const { return {out_channels_, spec_.depth, spec_.height, spec_.width}; }
+PackedShape Conv3dOp::aShape() const { return spec_.aShape(); }
+PackedShape Conv3dOp::bShape() const { return spec_.bShape(); }
+PackedShape Conv3dOp::outputShape() const { return spec_.outputShape(out_channels_); }
 
 double Conv3dOp::flopPerSample() const {
   return 2.0 * in_channels_ * out_channels_ * kernel_ * kernel_ * kernel_ * double(outputShape().voxels());

@@ -38,6 +38,14 @@ struct Conv3dSpec {
   // or one dispatch over every pack (unet_conv3d_{ubo,ssbo}): -1 picks by size, 0 / 1 force.
   int per_pack_dispatch = -1;
   int packs_per_dispatch = 0;  // per-pack mode: input packs per dispatch, 1..4 (0: 1)
+
+  // Per-sample tensor shapes every conv op with this spec reads and writes.
+  PackedShape aShape() const {
+    const int s = a_upsampled ? 2 : 1;
+    return {a_channels, depth / s, height / s, width / s};
+  }
+  PackedShape bShape() const { return {b_channels, depth, height, width}; }
+  PackedShape outputShape(int out_channels) const { return {out_channels, depth, height, width}; }
 };
 
 // Buffer windows holding `batch` consecutive samples each (b and residual only when used).

@@ -140,12 +140,9 @@ WinogradConv3dOp::WinogradConv3dOp(Context& context, Arena& weight_arena, const 
   }
 }
 
-PackedShape WinogradConv3dOp::aShape() const {
-  const int s = spec_.a_upsampled ? 2 : 1;
-  return {spec_.a_channels, spec_.depth / s, spec_.height / s, spec_.width / s};
-}
-PackedShape WinogradConv3dOp::bShape() const { return {spec_.b_channels, spec_.depth, spec_.height, spec_.width}; }
-PackedShape WinogradConv3dOp::outputShape() const { return {out_channels_, spec_.depth, spec_.height, spec_.width}; }
+PackedShape WinogradConv3dOp::aShape() const { return spec_.aShape(); }
+PackedShape WinogradConv3dOp::bShape() const { return spec_.bShape(); }
+PackedShape WinogradConv3dOp::outputShape() const { return spec_.outputShape(out_channels_); }
 
 double WinogradConv3dOp::flopPerSample() const {
   return 2.0 * in_channels_ * out_channels_ * 27 * double(outputShape().voxels());
