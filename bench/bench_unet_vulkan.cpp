@@ -159,8 +159,6 @@ struct ConvBenchOptions {
   int voxels_per_lane = 0, packs_per_lane = 0;
   bool upsampled = false;
   int skip = 0;  // channels of a second (concatenated) input
-  int per_pack = -1;
-  int packs_per_dispatch = 0;
 };
 
 void runConvBench(const ConvBenchOptions& o) {
@@ -182,8 +180,6 @@ void runConvBench(const ConvBenchOptions& o) {
   spec.activation = gpu::ops::Epilogue::ReLU;
   spec.voxels_per_lane = o.voxels_per_lane;
   spec.packs_per_lane = o.packs_per_lane;
-  spec.per_pack_dispatch = o.per_pack;
-  spec.packs_per_dispatch = o.packs_per_dispatch;
   gpu::Arena weights(*ctx, gpu::MemoryClass::Weights), activations(*ctx, gpu::MemoryClass::Activations);
   const auto build_start = std::chrono::steady_clock::now();
   gpu::ops::Conv3dOp op(*ctx, weights, layer, spec);
@@ -215,8 +211,8 @@ void runConvBench(const ConvBenchOptions& o) {
   j["out"] = o.out;
   j["edge"] = o.edge;
   j["batch"] = o.batch;
-  j["uniform_weights"] = op.weightsInUniformBuffer();
-  j["per_pack_dispatch"] = op.perPackDispatch();
+  j["voxels_per_lane"] = op.voxelsPerLane();
+  j["packs_per_lane"] = op.packsPerLane();
   j["pipeline_build_seconds"] = build_seconds;
   j["ms"] = best;
   j["gflop_per_s"] = op.flopPerSample() * o.batch / (best * 1e6);
@@ -239,8 +235,6 @@ const Registrar conv_bench([](CLI::App& app) {
   cmd->add_option("--voxels-per-lane", o->voxels_per_lane, "tile along W (0 = default)");
   cmd->add_option("--packs-per-lane", o->packs_per_lane, "output packs per lane (0 = default)");
   cmd->add_flag("--upsampled", o->upsampled, "input A at half resolution");
-  cmd->add_option("--packs-per-dispatch", o->packs_per_dispatch, "per-pack mode: packs per dispatch (0 auto)");
-  cmd->add_option("--per-pack", o->per_pack, "dispatch per input pack: -1 auto, 0 off, 1 on")->capture_default_str();
   cmd->callback([o] { runConvBench(*o); });
 });
 

@@ -87,10 +87,14 @@ DeviceInfo describe(VkPhysicalDevice pd, int index, uint32_t queue_family) {
   info.driver = std::string(driver.driverName) + ": " + driver.driverInfo;
   info.api_version = p.apiVersion;
   info.subgroup_size = subgroup.subgroupSize;
+  info.subgroup_ballot = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
+                         (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_BALLOT_BIT);
   info.max_storage_buffer_range = lim.maxStorageBufferRange;
   info.min_storage_buffer_offset_alignment = lim.minStorageBufferOffsetAlignment;
   info.max_uniform_buffer_range = lim.maxUniformBufferRange;
   info.min_uniform_buffer_offset_alignment = lim.minUniformBufferOffsetAlignment;
+  info.min_texel_buffer_offset_alignment = lim.minTexelBufferOffsetAlignment;
+  info.max_texel_buffer_elements = lim.maxTexelBufferElements;
   info.non_coherent_atom_size = lim.nonCoherentAtomSize;
   {
     VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};

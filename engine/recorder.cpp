@@ -29,6 +29,7 @@ Recorder::~Recorder() {
   VkDevice dev = ctx_.device();
   if (recording_) vkEndCommandBuffer(cmd_);
   for (auto p : pools_) vkDestroyDescriptorPool(dev, p, nullptr);
+  for (auto v : views_) vkDestroyBufferView(dev, v, nullptr);
   if (queries_) vkDestroyQueryPool(dev, queries_, nullptr);
   vkFreeCommandBuffers(dev, ctx_.commandPool(), 1, &cmd_);
 }
@@ -83,10 +84,12 @@ VkDescriptorSet Recorder::allocateSet(VkDescriptorSetLayout layout) {
   while (true) {
     if (pool_cursor_ == pools_.size()) {
       VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kSetsPerPool * 16},
-                                      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kSetsPerPool * 4}};
+                                      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kSetsPerPool * 4},
+                                      {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kSetsPerPool * 8},
+                                      {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, kSetsPerPool * 4}};
       VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
       pci.maxSets = kSetsPerPool;
-      pci.poolSizeCount = 2;
+      pci.poolSizeCount = 4;
       pci.pPoolSizes = sizes;
       VkDescriptorPool pool;
       NVD_VK(vkCreateDescriptorPool(ctx_.device(), &pci, nullptr, &pool));
@@ -120,6 +123,7 @@ void Recorder::dispatch(const Pipeline& pipeline, const std::vector<Binding>& bi
   begin();
 
   std::vector<VkDescriptorBufferInfo> infos(bindings.size());
+  std::vector<VkBufferView> views(bindings.size(), VK_NULL_HANDLE);
   std::vector<VkWriteDescriptorSet> writes(bindings.size());
   VkDescriptorSet set = allocateSet(pipeline.setLayout());
   std::vector<Touched> accesses;
@@ -127,9 +131,16 @@ void Recorder::dispatch(const Pipeline& pipeline, const std::vector<Binding>& bi
     const auto& r = bindings[i].range;
     if (!r.buffer || !r.buffer->handle) throw Error("engine: binding " + std::to_string(i) + " of '" + desc.shader + "' is empty");
     VkDeviceSize range = r.range == VK_WHOLE_SIZE ? r.buffer->size - r.offset : r.range;
-    const bool uniform = desc.bindings[i] == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    const VkDeviceSize limit = uniform ? info.max_uniform_buffer_range : info.max_storage_buffer_range;
-    const VkDeviceSize align = uniform ? info.min_uniform_buffer_offset_alignment : info.min_storage_buffer_offset_alignment;
+    const VkDescriptorType type = desc.bindings[i];
+    const bool uniform = type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    const bool texel = type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER || type == VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
+    if (texel) range -= range % 16;  // whole vec4 texels
+    const VkDeviceSize limit = texel     ? VkDeviceSize(info.max_texel_buffer_elements) * 16
+                               : uniform ? info.max_uniform_buffer_range
+                                         : info.max_storage_buffer_range;
+    const VkDeviceSize align = texel     ? info.min_texel_buffer_offset_alignment
+                               : uniform ? info.min_uniform_buffer_offset_alignment
+                                         : info.min_storage_buffer_offset_alignment;
     if (range > limit)
       throw Error("engine: binding " + std::to_string(i) + " of '" + desc.shader + "' spans " +
                   std::to_string(range) + " bytes, over the device limit of " + std::to_string(limit));
@@ -142,7 +153,19 @@ void Recorder::dispatch(const Pipeline& pipeline, const std::vector<Binding>& bi
     writes[i].dstBinding = uint32_t(i);
     writes[i].descriptorCount = 1;
     writes[i].descriptorType = desc.bindings[i];
-    writes[i].pBufferInfo = &infos[i];
+    if (texel) {
+      if (range == 0) throw Error("engine: texel binding " + std::to_string(i) + " of '" + desc.shader + "' is empty");
+      VkBufferViewCreateInfo vci{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+      vci.buffer = r.buffer->handle;
+      vci.format = VK_FORMAT_R32G32B32A32_SFLOAT;
+      vci.offset = r.offset;
+      vci.range = range;
+      NVD_VK(vkCreateBufferView(ctx_.device(), &vci, nullptr, &views[i]));
+      views_.push_back(views[i]);
+      writes[i].pTexelBufferView = &views[i];
+    } else {
+      writes[i].pBufferInfo = &infos[i];
+    }
     accesses.push_back({r.buffer->handle, r.offset, r.offset + range, bindings[i].access != Access::Read});
   }
   track(accesses);
@@ -184,6 +207,8 @@ void Recorder::submitAndWait() {
   ctx_.submitAndWait(cmd_);
   NVD_VK(vkResetCommandBuffer(cmd_, 0));
   for (auto p : pools_) vkResetDescriptorPool(ctx_.device(), p, 0);
+  for (auto v : views_) vkDestroyBufferView(ctx_.device(), v, nullptr);
+  views_.clear();
   pool_cursor_ = 0;
   touched_.clear();
 

@@ -1,6 +1,6 @@
 #pragma once
-// Host side of shaders/unet_conv3d_{ubo,ssbo}.comp (ncnn's contract): the constructor builds
-// the pipeline with every static size as a specialization constant and uploads the weights
+// Host side of shaders/unet_conv3d.comp (ncnn's contract): the constructor builds the
+// pipeline with every static size as a specialization constant and uploads the weights
 // repacked into the order the shader walks them; record() only binds and dispatches.
 //
 // Fusions: bias + ReLU/sigmoid epilogue, a residual added after the activation, the input as
@@ -30,14 +30,9 @@ struct Conv3dSpec {
   int b_channels = 0;  // 0: no second input
   Epilogue activation = Epilogue::None;
   bool residual = false;  // output += residual (same shape) after the activation
-  // Register tile of one lane; 0 picks the default (voxels along W x output packs: 8x4 in
-  // per-pack mode, 8x2 otherwise; at most the width).
-  int voxels_per_lane = 0;
-  int packs_per_lane = 0;
-  // Dispatch per (output group, input pack) with constant weight offsets (unet_conv3d_slice)
-  // or one dispatch over every pack (unet_conv3d_{ubo,ssbo}): -1 picks by size, 0 / 1 force.
-  int per_pack_dispatch = -1;
-  int packs_per_dispatch = 0;  // per-pack mode: input packs per dispatch, 1..4 (0: 1)
+  // Register tile of one lane; 0 picks the default (see conv3d_op.cpp), at most the width.
+  int voxels_per_lane = 0;  // along W
+  int packs_per_lane = 0;   // output packs (4 channels each)
 
   // Per-sample tensor shapes every conv op with this spec reads and writes.
   PackedShape aShape() const {
@@ -64,27 +59,19 @@ class Conv3dOp {
   PackedShape outputShape() const;
   double flopPerSample() const;  // 2 per multiply-add, padding zeros not counted
   const Conv3dSpec& spec() const { return spec_; }
-  bool weightsInUniformBuffer() const { return uniform_weights_; }
-  bool perPackDispatch() const { return per_pack_; }
+  int voxelsPerLane() const { return voxels_per_lane_; }
+  int packsPerLane() const { return packs_per_lane_; }
 
  private:
-  struct Part {  // one dispatch
-    const Pipeline* pipeline = nullptr;
-    bool from_b = false;                   // input B bound (per-pack mode)
-    uint32_t push[3] = {0, 0, 0};          // group base | (group, pack, flags)
-    uint32_t groups = 1;                   // workgroups along y
-    BufferRange weights;
-  };
   Context& ctx_;
   Conv3dSpec spec_;
   int kernel_ = 3, in_channels_ = 0, out_channels_ = 0;
-  int voxels_per_lane_ = 4, packs_per_lane_ = 2;
-  uint32_t local_size_ = 64, groups_x_ = 1;
-  bool uniform_weights_ = false;
-  bool per_pack_ = false;
+  int voxels_per_lane_ = 8, packs_per_lane_ = 2;
+  uint32_t groups_x_ = 1, groups_y_ = 1;
+  const Pipeline* pipeline_ = nullptr;
+  const Buffer* weights_ = nullptr;
   const Buffer* bias_ = nullptr;
   const Buffer* dummy_ = nullptr;  // bound where an optional input is absent
-  std::vector<Part> parts_;
 };
 
 }  // namespace nvd::gpu::ops

@@ -32,8 +32,6 @@ struct ConvCase {
   // shape is a new pipeline; ProductionTiles runs the backend's tiles (0 = op default).
   int voxels_per_lane = 2, packs_per_lane = 2;
   int batch = 1;
-  int per_pack_dispatch = -1;  // -1: both shader families
-  int packs_per_dispatch = 0;
 };
 
 using nvd::testing::downloadUnpacked;
@@ -41,18 +39,8 @@ using nvd::testing::uploadPacked;
 
 class VkUNetOps : public nvd::testing::GpuTest {
  protected:
-  // Runs the case through both conv shader families (or the one the case names); returns
-  // the larger max relative error.
-  double convError(const ConvCase& c, uint32_t seed, bool* used_uniform = nullptr) {
-    if (c.per_pack_dispatch >= 0) return convErrorOnce(c, seed, used_uniform);
-    ConvCase one = c;
-    one.per_pack_dispatch = 0;
-    const double whole = convErrorOnce(one, seed, used_uniform);
-    one.per_pack_dispatch = 1;
-    return std::max(whole, convErrorOnce(one, seed, nullptr));
-  }
-
-  double convErrorOnce(const ConvCase& c, uint32_t seed, bool* used_uniform) {
+  // Max relative error of the conv op against the CPU reference on random data.
+  double convError(const ConvCase& c, uint32_t seed) {
     const int in_channels = c.a_channels + c.b_channels;
     const net::ConvLayer layer = nvd::testing::randomConv(in_channels, c.out_channels, c.kernel, seed);
     const nvd::testing::ConvInputs in = nvd::testing::makeConvInputs(c, layer, seed);
@@ -61,10 +49,7 @@ class VkUNetOps : public nvd::testing::GpuTest {
     Arena activations(context(), MemoryClass::Activations);
     ops::Conv3dSpec spec = nvd::testing::convSpec(c);
     spec.voxels_per_lane = c.voxels_per_lane;
-    spec.per_pack_dispatch = c.per_pack_dispatch;
-    spec.packs_per_dispatch = c.packs_per_dispatch;
     ops::Conv3dOp op(context(), weights, layer, spec);
-    if (used_uniform) *used_uniform = op.weightsInUniformBuffer();
     ops::Conv3dIo io = nvd::testing::uploadConvInputs(context(), activations, in);
     const Buffer& out = activations.allocate(op.outputShape().bytesPerSample() * c.batch);
     io.output = out;
@@ -95,33 +80,23 @@ TEST_F(VkUNetOps, Conv3x3EveryRegisterTile) {
   c.depth = 5;
   c.height = 4;
   c.width = 7;
-  c.per_pack_dispatch = 0;  // the sweep in one family keeps the JIT time down; per-pack below
   for (auto tile : {std::array<int, 2>{1, 1}, {2, 4}, {3, 2}, {4, 2}, {5, 1}}) {
       const int v = tile[0], p = tile[1];
       c.voxels_per_lane = v;
       c.packs_per_lane = p;
       EXPECT_LE(convError(c, 3), kMaxRelativeError) << "voxels/lane " << v << " packs/lane " << p;
     }
-  // Per-pack mode with 1 or 3 input packs (one pass that is both the
-  // first and the last, or partial sums through the output buffer).
-  c.per_pack_dispatch = 1;
-  c.voxels_per_lane = 4;
+  // The production tile (16 voxels x 2 packs) on one and on several input packs of A and B.
+  c.voxels_per_lane = 16;
   c.packs_per_lane = 2;
+  c.width = 19;
   for (int in : {3, 12}) {
     c.a_channels = in;
     EXPECT_LE(convError(c, 17), kMaxRelativeError) << "input channels " << in;
   }
-  // Several input packs per dispatch: A's 4 packs in 2 dispatches then B's 2 packs in 1;
-  // A alone in 1 dispatch; 4 per dispatch does not divide B's 2 packs and is refused.
   c.a_channels = 16;
   c.b_channels = 5;
-  c.packs_per_dispatch = 2;
   EXPECT_LE(convError(c, 20), kMaxRelativeError);
-  c.b_channels = 0;
-  c.packs_per_dispatch = 4;
-  EXPECT_LE(convError(c, 21), kMaxRelativeError);
-  c.b_channels = 5;
-  EXPECT_THROW(convError(c, 21), nvd::Error);
 }
 
 TEST_F(VkUNetOps, Conv3x3OneVoxelEdges) {
@@ -221,23 +196,18 @@ TEST_F(VkUNetOps, ConvBatchOfSamples) {
   EXPECT_LE(convError(c, 13), kMaxRelativeError);
 }
 
-// Weights of one output group over 64 KiB go to the storage-buffer shader; several groups
-// per 64 KiB binding and several bindings per layer exercise the uniform path's split.
-TEST_F(VkUNetOps, ConvWeightPaths) {
+// Many input packs (weights of one output group over 64 KiB) and many output groups.
+TEST_F(VkUNetOps, ConvManyChannels) {
   ConvCase c;
   c.depth = 3;
   c.height = 4;
   c.width = 5;
   c.a_channels = 80;
   c.out_channels = 8;
-  c.per_pack_dispatch = 0;
-  bool uniform = true;
-  EXPECT_LE(convError(c, 14, &uniform), kMaxRelativeError);
-  EXPECT_FALSE(uniform);
+  EXPECT_LE(convError(c, 14), kMaxRelativeError);
   c.a_channels = 16;
   c.out_channels = 64;
-  EXPECT_LE(convError(c, 15, &uniform), kMaxRelativeError);
-  EXPECT_TRUE(uniform);
+  EXPECT_LE(convError(c, 15), kMaxRelativeError);
 }
 
 TEST_F(VkUNetOps, ConvRejectsMismatchedShapes) {

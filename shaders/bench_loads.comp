@@ -1,0 +1,42 @@
+#version 450
+#extension GL_EXT_control_flow_attributes : require
+// nvd-bench loads: what one per-lane vec4 access costs through each kind of binding
+// (bench/bench_loads.cpp). Each lane makes LOADS accesses at consecutive-lane addresses,
+// like a conv row read, in a loop that is not unrolled.
+layout(local_size_x_id = 0) in;
+layout(constant_id = 1) const int MODE = 0;   // 0 SSBO vec4, 1 texelFetch, 2 imageLoad, 3 SSBO float, 4 UBO vec4 (dynamic index), 5 SSBO store, 6 imageStore, 7 UBO vec4 (constant index)
+layout(constant_id = 2) const int LOADS = 0;
+layout(constant_id = 3) const int ELEMENTS = 1;  // vec4 in the source (power of two)
+layout(constant_id = 4) const int UNROLLED = 0;  // 1: the access loop is unrolled (JIT time probe)
+
+layout(std430, binding = 0) readonly buffer Storage { vec4 storage_in[]; };
+layout(std430, binding = 1) readonly buffer StorageScalar { float storage_scalar[]; };
+layout(binding = 2) uniform samplerBuffer texels;
+layout(binding = 3, rgba32f) uniform imageBuffer image;
+layout(std140, binding = 4) uniform Uniform { vec4 uniform_in[4096]; };
+layout(std430, binding = 5) buffer Output { vec4 outputs[]; };
+
+void main() {
+  const uint lane = gl_GlobalInvocationID.x;
+  vec4 sum = vec4(0.0);
+  if (UNROLLED != 0) {
+    [[unroll]] for (int k = 0; k < LOADS; ++k) {
+      const int i = int((lane + uint(k) * 64u) & uint(ELEMENTS - 1));
+      if (MODE == 0) sum += storage_in[i];
+      if (MODE == 2) sum += imageLoad(image, i);
+      if (MODE == 1) sum += texelFetch(texels, i);
+    }
+  } else
+  [[dont_unroll]] for (int k = 0; k < LOADS; ++k) {
+    const int i = int((lane + uint(k) * 64u) & uint(ELEMENTS - 1));
+    if (MODE == 0) sum += storage_in[i];
+    if (MODE == 1) sum += texelFetch(texels, i);
+    if (MODE == 2) sum += imageLoad(image, i);
+    if (MODE == 3) sum.x += storage_scalar[i];
+    if (MODE == 4) sum += uniform_in[i & 4095];
+    if (MODE == 5) outputs[i] = vec4(float(k));
+    if (MODE == 6) imageStore(image, i, vec4(float(k)));
+    if (MODE == 7) sum = sum * uniform_in[7] + uniform_in[9];  // constant offsets
+  }
+  if (MODE < 5 || MODE == 7) outputs[lane & uint(ELEMENTS - 1)] = sum;
+}

@@ -1,0 +1,164 @@
+#version 450
+#extension GL_EXT_control_flow_attributes : require
+// Direct 3D convolution (kernel 1 or 3, stride 1, zero padding K/2) on channel-packed
+// activations: a tensor is [batch][channels/4][D][H][W] vec4 ("pack4"), padded channels zero.
+//   out[o][p] = act(bias[o] + sum_{i,t} W[o][i][t] * in[i][p + t - K/2]) + residual[o][p]
+// The input is the channel concatenation of A (A_PACKS packs) and B (B_PACKS packs), so a
+// decoder conv reads the skip tensor in place; A may be stored at half resolution and read at
+// index >> 1, which fuses the nearest 2x upsample into the conv.
+//
+// Register tile: a lane computes V consecutive voxels along W for P output packs (V*P vec4
+// accumulators). Per input pack and row (kd, kh) it loads the V+K-1 input vec4 of its row
+// once and reuses each for up to K taps and P packs.
+//
+// Why texel buffers and subgroup broadcasts (measured on llvmpipe, bench `nvd-bench loads`):
+// every buffer load there is a per-lane gather, uniform-buffer loads with constant offsets
+// included, and a storage-buffer load is the slowest (a branchy loop over lanes); an
+// imageLoad of a vec4 texel is ~3x cheaper. The weights of a row are the same for the whole
+// subgroup, so each lane loads a different vec4 of them (one gather serves SG vec4) and
+// subgroupBroadcast hands every vec4 to all lanes; on GPUs this is a coalesced load plus
+// register broadcasts. Every lane therefore runs every loop to the end (no early return);
+// lanes past the output only skip their stores.
+layout(local_size_x_id = 0) in;
+layout(constant_id = 1) const int D = 1;
+layout(constant_id = 2) const int H = 1;
+layout(constant_id = 3) const int W = 1;
+layout(constant_id = 4) const int K = 3;
+layout(constant_id = 5) const int A_PACKS = 1;
+layout(constant_id = 6) const int B_PACKS = 0;
+layout(constant_id = 7) const int A_UPSAMPLED = 0;
+layout(constant_id = 8) const int OUT_PACKS = 1;
+layout(constant_id = 9) const int P = 1;            // output packs per lane
+layout(constant_id = 10) const int V = 1;           // voxels per lane along W
+layout(constant_id = 11) const int ACTIVATION = 0;  // 0 none, 1 ReLU, 2 sigmoid
+layout(constant_id = 12) const int RESIDUAL = 0;
+
+const int PAD = K / 2;
+const int TAPS = K * K * K;
+const int ROW = V + K - 1;
+const int TILES_W = (W + V - 1) / V;
+const int AD = A_UPSAMPLED != 0 ? D / 2 : D;
+const int AH = A_UPSAMPLED != 0 ? H / 2 : H;
+const int AW = A_UPSAMPLED != 0 ? W / 2 : W;
+// Weights of one (input pack, kd, kh) row for one output group: [kw][pack p][input lane j]
+// vec4 over the pack's 4 output channels.
+const int ROW_WEIGHTS = K * P * 4;
+const int GROUP_STRIDE = (A_PACKS + B_PACKS) * K * K * ROW_WEIGHTS;  // vec4 per output group
+
+layout(binding = 0, rgba32f) uniform readonly imageBuffer a_in;
+layout(binding = 1, rgba32f) uniform readonly imageBuffer b_in;
+layout(binding = 2, rgba32f) uniform readonly imageBuffer weights;
+layout(std430, binding = 3) readonly buffer Bias { vec4 bias[]; };
+layout(std430, binding = 4) readonly buffer Residual { vec4 residual[]; };
+layout(std430, binding = 5) writeonly buffer Output { vec4 outputs[]; };
+
+vec4 acc[V * P];
+vec4 row[ROW];
+
+// acc[v][p] += sum_kw Wt[kw][p] * row[v + kw], Wt a mat4 given as 4 columns (column j: the
+// pack's 4 output channels' weights for input channel j).
+void accumulateRow(int weight_row) {
+  vec4 wt[ROW_WEIGHTS];
+  [[unroll]] for (int e = 0; e < ROW_WEIGHTS; ++e) wt[e] = imageLoad(weights, weight_row + e);
+  // Voxel-major order: each accumulator is read and written once per row (they live in
+  // memory on a CPU), the weights are reused from registers or as memory operands.
+  [[unroll]] for (int v = 0; v < V; ++v) {
+    [[unroll]] for (int p = 0; p < P; ++p) {
+      vec4 a = acc[v * P + p];
+      [[unroll]] for (int kw = 0; kw < K; ++kw) {
+        const int e = (kw * P + p) * 4;
+        const vec4 x = row[v + kw];
+        a += wt[e] * x.x + wt[e + 1] * x.y + wt[e + 2] * x.z + wt[e + 3] * x.w;
+      }
+      acc[v * P + p] = a;
+    }
+  }
+}
+
+void main() {
+  const uint lane = gl_GlobalInvocationID.x;
+  const bool in_output = lane < uint(D * H * TILES_W);
+  const uint tile = in_output ? lane : 0u;
+  const int w0 = int(tile % uint(TILES_W)) * V;
+  const int h = int((tile / uint(TILES_W)) % uint(H));
+  const int d = int(tile / uint(TILES_W * H));
+  const uint group = gl_WorkGroupID.y;  // output-pack group
+  const uint n = gl_WorkGroupID.z;      // sample within the batch
+  const int group_weights = int(group) * GROUP_STRIDE;
+
+  [[unroll]] for (int i = 0; i < V * P; ++i) acc[i] = vec4(0.0);
+
+  for (int c = 0; c < A_PACKS; ++c) {
+    const int plane = (int(n) * A_PACKS + c) * AD;
+    for (int kd = 0; kd < K; ++kd) {
+      const int sd = d + kd - PAD;
+      const bool d_in = sd >= 0 && sd < D;
+      const int ad = A_UPSAMPLED != 0 ? (sd >> 1) : sd;
+      for (int kh = 0; kh < K; ++kh) {
+        const int sh = h + kh - PAD;
+        const bool dh_in = d_in && sh >= 0 && sh < H;
+        const int ah = A_UPSAMPLED != 0 ? (sh >> 1) : sh;
+        const int line = ((plane + ad) * AH + ah) * AW;
+        if (A_UPSAMPLED != 0 && K == 3 && (V % 2) == 0) {
+          // w0 is even, so fine positions w0-1+i map to coarse w0/2 - 1 + (i+1)/2.
+          vec4 coarse[ROW / 2 + 1];
+          [[unroll]] for (int j = 0; j < ROW / 2 + 1; ++j) {
+            const int sw = w0 / 2 - 1 + j;
+            const bool inside = dh_in && sw >= 0 && sw < AW;
+            const vec4 t = imageLoad(a_in, inside ? line + sw : 0);
+            coarse[j] = inside ? t : vec4(0.0);
+          }
+          [[unroll]] for (int i = 0; i < ROW; ++i) {
+            const int sw = w0 - PAD + i;
+            row[i] = (sw >= 0 && sw < W) ? coarse[(i + 1) / 2] : vec4(0.0);
+          }
+        } else {
+          [[unroll]] for (int i = 0; i < ROW; ++i) {
+            const int sw = w0 - PAD + i;
+            const int aw = A_UPSAMPLED != 0 ? (sw >> 1) : sw;
+            const bool inside = dh_in && sw >= 0 && sw < W;
+            const vec4 t = imageLoad(a_in, inside ? line + aw : 0);
+            row[i] = inside ? t : vec4(0.0);
+          }
+        }
+        accumulateRow(group_weights + ((c * K + kd) * K + kh) * ROW_WEIGHTS);
+      }
+    }
+  }
+  for (int c = 0; c < B_PACKS; ++c) {
+    const int plane = (int(n) * B_PACKS + c) * D;
+    for (int kd = 0; kd < K; ++kd) {
+      const int sd = d + kd - PAD;
+      const bool d_in = sd >= 0 && sd < D;
+      for (int kh = 0; kh < K; ++kh) {
+        const int sh = h + kh - PAD;
+        const bool dh_in = d_in && sh >= 0 && sh < H;
+        const int line = ((plane + sd) * H + sh) * W;
+        [[unroll]] for (int i = 0; i < ROW; ++i) {
+          const int sw = w0 - PAD + i;
+          const bool inside = dh_in && sw >= 0 && sw < W;
+          const vec4 t = imageLoad(b_in, inside ? line + sw : 0);
+          row[i] = inside ? t : vec4(0.0);
+        }
+        accumulateRow(group_weights + (((A_PACKS + c) * K + kd) * K + kh) * ROW_WEIGHTS);
+      }
+    }
+  }
+
+  if (!in_output) return;
+  [[unroll]] for (int p = 0; p < P; ++p) {
+    const uint pack = group * uint(P) + uint(p);
+    const vec4 b = bias[pack];
+    const uint line = (((n * uint(OUT_PACKS) + pack) * uint(D) + uint(d)) * uint(H) + uint(h)) * uint(W);
+    [[unroll]] for (int v = 0; v < V; ++v) {
+      if (w0 + v < W) {
+        vec4 y = acc[v * P + p] + b;
+        if (ACTIVATION == 1) y = max(y, vec4(0.0));
+        if (ACTIVATION == 2) y = vec4(1.0) / (vec4(1.0) + exp(-y));
+        const uint o = line + uint(w0 + v);
+        if (RESIDUAL != 0) y += residual[o];
+        outputs[o] = y;
+      }
+    }
+  }
+}
