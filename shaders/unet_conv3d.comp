@@ -43,7 +43,16 @@ const int AW = A_UPSAMPLED != 0 ? W / 2 : W;
 // Weights of one (input pack, kd, kh) row for one output group: [kw][pack p][input lane j]
 // vec4 over the pack's 4 output channels.
 const int ROW_WEIGHTS = K * P * 4;
-const int GROUP_STRIDE = (A_PACKS + B_PACKS) * K * K * ROW_WEIGHTS;  // vec4 per output group
+// A 3x3x3 conv of a nearest-2x-upsampled input is, per output parity, a 2x2x2 conv of the
+// coarse input with taps summed on the host: along an axis an even output 2Z reads coarse
+// Z-1 (tap 0) and Z (taps 1+2), an odd 2Z+1 reads Z (taps 0+1) and Z+1 (tap 2). Same
+// function, 8 products instead of 27. A's weights are then [parity (pz, py)][pack][dz][dy]
+// rows of 4 terms (even-left, even-right, odd-left, odd-right along W) x P x 4 vec4.
+const int FOLDED_UPSAMPLE = K == 3 ? (A_UPSAMPLED != 0 ? 1 - V % 2 : 0) : 0;
+const int FOLDED_ROW_WEIGHTS = 4 * P * 4;
+const int COARSE_ROW = V / 2 + 2;
+const int A_WEIGHTS = FOLDED_UPSAMPLE != 0 ? 4 * A_PACKS * 4 * FOLDED_ROW_WEIGHTS : A_PACKS * K * K * ROW_WEIGHTS;
+const int GROUP_STRIDE = A_WEIGHTS + B_PACKS * K * K * ROW_WEIGHTS;  // vec4 per output group
 
 layout(binding = 0, rgba32f) uniform readonly imageBuffer a_in;
 layout(binding = 1, rgba32f) uniform readonly imageBuffer b_in;
@@ -64,13 +73,34 @@ void accumulateRow(int weight_row) {
   // memory on a CPU), the weights are reused from registers or as memory operands.
   [[unroll]] for (int v = 0; v < V; ++v) {
     [[unroll]] for (int p = 0; p < P; ++p) {
-      vec4 a = acc[v * P + p];
+      // Sums as balanced trees: llvmpipe has no FMA and keeps the order as written, so a
+      // running sum would be one long chain of dependent adds per accumulator.
+      vec4 tap[K];
       [[unroll]] for (int kw = 0; kw < K; ++kw) {
         const int e = (kw * P + p) * 4;
         const vec4 x = row[v + kw];
-        a += wt[e] * x.x + wt[e + 1] * x.y + wt[e + 2] * x.z + wt[e + 3] * x.w;
+        tap[kw] = (wt[e] * x.x + wt[e + 1] * x.y) + (wt[e + 2] * x.z + wt[e + 3] * x.w);
       }
-      acc[v * P + p] = a;
+      acc[v * P + p] += K == 3 ? (tap[0] + tap[1]) + tap[min(2, K - 1)] : tap[0];
+    }
+  }
+}
+
+vec4 coarse_row[COARSE_ROW];
+
+// The folded-upsample counterpart of accumulateRow: coarse_row[i] is coarse W position
+// w0/2 - 1 + i; output voxel 2t reads coarse_row[t], [t+1], voxel 2t+1 reads [t+1], [t+2].
+void accumulateCoarseRow(int weight_row) {
+  vec4 wt[FOLDED_ROW_WEIGHTS];
+  [[unroll]] for (int e = 0; e < FOLDED_ROW_WEIGHTS; ++e) wt[e] = imageLoad(weights, weight_row + e);
+  [[unroll]] for (int v = 0; v < V; ++v) {
+    const int t = v / 2, odd = v % 2;
+    [[unroll]] for (int p = 0; p < P; ++p) {
+      const int e0 = ((2 * odd) * P + p) * 4, e1 = ((2 * odd + 1) * P + p) * 4;
+      const vec4 x0 = coarse_row[t + odd], x1 = coarse_row[t + odd + 1];
+      const vec4 left = (wt[e0] * x0.x + wt[e0 + 1] * x0.y) + (wt[e0 + 2] * x0.z + wt[e0 + 3] * x0.w);
+      const vec4 right = (wt[e1] * x1.x + wt[e1 + 1] * x1.y) + (wt[e1 + 2] * x1.z + wt[e1 + 3] * x1.w);
+      acc[v * P + p] += left + right;
     }
   }
 }
@@ -88,7 +118,30 @@ void main() {
 
   [[unroll]] for (int i = 0; i < V * P; ++i) acc[i] = vec4(0.0);
 
-  for (int c = 0; c < A_PACKS; ++c) {
+  if (FOLDED_UPSAMPLE != 0) {
+    // w0 is even; this lane's output parities along D and H pick its weight set.
+    const int parity = (d & 1) * 2 + (h & 1);
+    for (int c = 0; c < A_PACKS; ++c) {
+      const int plane = (int(n) * A_PACKS + c) * AD;
+      for (int dz = 0; dz < 2; ++dz) {
+        const int cd = (d >> 1) + dz - 1 + (d & 1);
+        const bool d_in = cd >= 0 && cd < AD;
+        for (int dy = 0; dy < 2; ++dy) {
+          const int ch = (h >> 1) + dy - 1 + (h & 1);
+          const bool dh_in = d_in && ch >= 0 && ch < AH;
+          const int line = ((plane + cd) * AH + ch) * AW;
+          [[unroll]] for (int i = 0; i < COARSE_ROW; ++i) {
+            const int cw = w0 / 2 - 1 + i;
+            const bool inside = dh_in && cw >= 0 && cw < AW;
+            const vec4 t = imageLoad(a_in, inside ? line + cw : 0);
+            coarse_row[i] = inside ? t : vec4(0.0);
+          }
+          accumulateCoarseRow(group_weights + (((parity * A_PACKS + c) * 2 + dz) * 2 + dy) * FOLDED_ROW_WEIGHTS);
+        }
+      }
+    }
+  }
+  for (int c = 0; c < (FOLDED_UPSAMPLE != 0 ? 0 : A_PACKS); ++c) {
     const int plane = (int(n) * A_PACKS + c) * AD;
     for (int kd = 0; kd < K; ++kd) {
       const int sd = d + kd - PAD;
@@ -99,27 +152,12 @@ void main() {
         const bool dh_in = d_in && sh >= 0 && sh < H;
         const int ah = A_UPSAMPLED != 0 ? (sh >> 1) : sh;
         const int line = ((plane + ad) * AH + ah) * AW;
-        if (A_UPSAMPLED != 0 && K == 3 && (V % 2) == 0) {
-          // w0 is even, so fine positions w0-1+i map to coarse w0/2 - 1 + (i+1)/2.
-          vec4 coarse[ROW / 2 + 1];
-          [[unroll]] for (int j = 0; j < ROW / 2 + 1; ++j) {
-            const int sw = w0 / 2 - 1 + j;
-            const bool inside = dh_in && sw >= 0 && sw < AW;
-            const vec4 t = imageLoad(a_in, inside ? line + sw : 0);
-            coarse[j] = inside ? t : vec4(0.0);
-          }
-          [[unroll]] for (int i = 0; i < ROW; ++i) {
-            const int sw = w0 - PAD + i;
-            row[i] = (sw >= 0 && sw < W) ? coarse[(i + 1) / 2] : vec4(0.0);
-          }
-        } else {
-          [[unroll]] for (int i = 0; i < ROW; ++i) {
-            const int sw = w0 - PAD + i;
-            const int aw = A_UPSAMPLED != 0 ? (sw >> 1) : sw;
-            const bool inside = dh_in && sw >= 0 && sw < W;
-            const vec4 t = imageLoad(a_in, inside ? line + aw : 0);
-            row[i] = inside ? t : vec4(0.0);
-          }
+        [[unroll]] for (int i = 0; i < ROW; ++i) {
+          const int sw = w0 - PAD + i;
+          const int aw = A_UPSAMPLED != 0 ? (sw >> 1) : sw;
+          const bool inside = dh_in && sw >= 0 && sw < W;
+          const vec4 t = imageLoad(a_in, inside ? line + aw : 0);
+          row[i] = inside ? t : vec4(0.0);
         }
         accumulateRow(group_weights + ((c * K + kd) * K + kh) * ROW_WEIGHTS);
       }
@@ -140,7 +178,7 @@ void main() {
           const vec4 t = imageLoad(b_in, inside ? line + sw : 0);
           row[i] = inside ? t : vec4(0.0);
         }
-        accumulateRow(group_weights + (((A_PACKS + c) * K + kd) * K + kh) * ROW_WEIGHTS);
+        accumulateRow(group_weights + A_WEIGHTS + ((c * K + kd) * K + kh) * ROW_WEIGHTS);
       }
     }
   }

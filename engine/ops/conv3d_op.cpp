@@ -38,7 +38,7 @@ Conv3dOp::Conv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& 
   const uint32_t subgroup = std::max<uint32_t>(1, info.subgroup_size);
 
   const int a_packs = (spec.a_channels + 3) / 4, b_packs = (spec.b_channels + 3) / 4;
-  const int in_packs = a_packs + b_packs, out_packs = (out_channels_ + 3) / 4;
+  const int out_packs = (out_channels_ + 3) / 4;
   const int taps = kernel_ * kernel_ * kernel_;
 
   // Default tile, measured on lavapipe (nvd-bench unet-conv): see docs in bench/README.
@@ -46,22 +46,49 @@ Conv3dOp::Conv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& 
   packs_per_lane_ = largestDivisorAtMost(out_packs, spec.packs_per_lane > 0 ? spec.packs_per_lane : 2);
   const int groups = out_packs / packs_per_lane_;
 
-  // Weights, per output group g: [input pack c][kd][kh] rows, each [kw][pack p][input lane j]
-  // vec4 over the pack's 4 output channels.
-  const int row_stride = kernel_ * packs_per_lane_ * 4;
-  const size_t group_stride = size_t(in_packs) * kernel_ * kernel_ * row_stride;
+  // Weights, per output group g (see shaders/unet_conv3d.comp): A's then B's, each input pack
+  // in [kd][kh] rows of [kw][pack p][input lane j] vec4 over the pack's 4 output channels;
+  // A upsampled (3x3x3, even tile) instead in [parity][pack][dz][dy] rows of 4 folded terms.
+  folded_upsample_ = spec.a_upsampled && kernel_ == 3 && voxels_per_lane_ % 2 == 0;
+  const int row_stride = kernel_ * packs_per_lane_ * 4, folded_row_stride = 4 * packs_per_lane_ * 4;
+  const size_t a_weights = folded_upsample_ ? size_t(16) * a_packs * folded_row_stride
+                                            : size_t(a_packs) * kernel_ * kernel_ * row_stride;
+  const size_t group_stride = a_weights + size_t(b_packs) * kernel_ * kernel_ * row_stride;
+  // Taps of one axis that land on coarse offset `offset` (0: lower, 1: upper) for an output
+  // of parity `parity` under nearest 2x upsampling.
+  auto foldedTaps = [](int parity, int offset, int tap) {
+    return parity == 0 ? (offset == 0 ? tap == 0 : tap >= 1) : (offset == 0 ? tap <= 1 : tap == 2);
+  };
   std::vector<float> packed(group_stride * groups * 4, 0.f);
   for (int o = 0; o < out_channels_; ++o) {
     const int g = (o / 4) / packs_per_lane_, p = (o / 4) % packs_per_lane_, r = o % 4;
     for (int i = 0; i < in_channels_; ++i) {
       const bool from_a = i < spec.a_channels;
-      const int c = from_a ? i / 4 : a_packs + (i - spec.a_channels) / 4;
+      const int c = from_a ? i / 4 : (i - spec.a_channels) / 4;  // pack within its tensor
       const int j = from_a ? i % 4 : (i - spec.a_channels) % 4;
+      const float* w = &layer.weight[(size_t(o) * in_channels_ + i) * taps];
+      const size_t lane = size_t(g) * group_stride + size_t(p) * 4 + j;
+      if (from_a && folded_upsample_) {
+        for (int parity = 0; parity < 4; ++parity)
+          for (int dz = 0; dz < 2; ++dz)
+            for (int dy = 0; dy < 2; ++dy)
+              for (int term = 0; term < 4; ++term) {
+                double sum = 0.0;
+                for (int kd = 0; kd < 3; ++kd)
+                  for (int kh = 0; kh < 3; ++kh)
+                    for (int kw = 0; kw < 3; ++kw)
+                      if (foldedTaps(parity >> 1, dz, kd) && foldedTaps(parity & 1, dy, kh) &&
+                          foldedTaps(term >> 1, term & 1, kw))
+                        sum += w[(kd * 3 + kh) * 3 + kw];
+                const size_t row = ((size_t(parity) * a_packs + c) * 2 + dz) * 2 + dy;
+                packed[(lane + row * folded_row_stride + size_t(term) * packs_per_lane_ * 4) * 4 + r] = float(sum);
+              }
+        continue;
+      }
+      const size_t base = lane + (from_a ? 0 : a_weights) + size_t(c) * kernel_ * kernel_ * row_stride;
       for (int t = 0; t < taps; ++t) {
         const int kw = t % kernel_, row = t / kernel_;  // row = kd * K + kh
-        const size_t vec = size_t(g) * group_stride + (size_t(c) * kernel_ * kernel_ + row) * row_stride +
-                           (kw * packs_per_lane_ + p) * 4 + j;
-        packed[vec * 4 + r] = layer.weight[(size_t(o) * in_channels_ + i) * taps + t];
+        packed[(base + size_t(row) * row_stride + size_t(kw) * packs_per_lane_ * 4) * 4 + r] = w[t];
       }
     }
   }

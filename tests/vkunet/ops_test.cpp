@@ -148,13 +148,25 @@ TEST_F(VkUNetOps, Conv3x3UpsampledInput) {
   c.height = 8;
   c.width = 6;
   c.upsampled = true;
-  for (int v : {2, 1, 3}) {  // even tiles take the coarse-row fast path, odd ones do not
+  // Even tiles fold the upsample into per-parity 2x2x2 kernels, odd ones read A at index >> 1.
+  for (int v : {2, 1, 3, 4}) {
     c.voxels_per_lane = v;
     EXPECT_LE(convError(c, 9), kMaxRelativeError) << "voxels/lane " << v;
   }
   c.depth = c.height = c.width = 2;
   c.voxels_per_lane = 2;
   EXPECT_LE(convError(c, 10), kMaxRelativeError);
+  // Folded A next to a full-resolution B, several packs and groups, a partial last tile.
+  c.depth = 4;
+  c.height = 6;
+  c.width = 10;
+  c.a_channels = 9;
+  c.b_channels = 6;
+  c.out_channels = 16;
+  c.residual = true;
+  c.voxels_per_lane = 4;
+  c.packs_per_lane = 2;
+  EXPECT_LE(convError(c, 19), kMaxRelativeError);
 }
 
 TEST_F(VkUNetOps, ProductionTiles) {
