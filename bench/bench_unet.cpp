@@ -34,6 +34,7 @@ struct UNetBenchOptions {
   int threads = 0;  // 0 = TBB's default concurrency
   uint64_t seed = 1;
   std::string weights_path;
+  std::vector<std::string> only;  // runner keys to time (empty: all)
 };
 
 struct Timing {
@@ -139,6 +140,13 @@ void runUNetBench(const UNetBenchOptions& o) {
   std::vector<std::string> keys{"torch", "vulkan"};
   for (const UNetRunner& r : unetRunnerRegistry())
     if (std::find(keys.begin(), keys.end(), r.key) == keys.end()) keys.push_back(r.key);
+  struct Runner {
+    std::string key;
+    std::unique_ptr<net::UNetBackend> backend;
+    Timing best;
+    std::vector<double> seconds;  // every timed round
+  };
+  std::vector<Runner> runners;
   for (const std::string& key : keys) {
     out[key + "_device"] = nullptr;
     out[key + "_seconds"] = nullptr;
@@ -151,6 +159,10 @@ void runUNetBench(const UNetBenchOptions& o) {
       out[key + "_unavailable"] = "not built into this nvd-bench";
       continue;
     }
+    if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), key) == o.only.end()) {
+      out[key + "_unavailable"] = "not selected (--runners)";
+      continue;
+    }
     std::string why;
     std::unique_ptr<net::UNetBackend> backend = it->create(UNetRunnerContext{weights, folded, threads}, why);
     if (!backend) {
@@ -158,19 +170,25 @@ void runUNetBench(const UNetBenchOptions& o) {
       continue;
     }
     // Warm-up with a whole batch: lazy initialisation, allocation and per-shape setup (oneDNN
-    // primitives, Vulkan pipelines) are not timed. On a shared machine one run can lose its
-    // CPUs to the neighbours, so the best of several runs is the runner's speed.
+    // primitives, Vulkan pipelines) are not timed.
     timeBackend(*backend, inputs, std::min(o.batch, o.patches), o.batch);
-    Timing t = timeBackend(*backend, inputs, o.patches, o.batch);
-    for (int r = 1; r < o.repeats; ++r) {
-      Timing again = timeBackend(*backend, inputs, o.patches, o.batch);
-      if (again.seconds < t.seconds) t = std::move(again);
+    runners.push_back({key, std::move(backend), {}, {}});
+  }
+  // The runners take turns, round after round, so a slow spell of this shared machine hits
+  // them alike; each runner's speed is its best round.
+  for (int round = 0; round < o.repeats; ++round)
+    for (Runner& r : runners) {
+      Timing t = timeBackend(*r.backend, inputs, o.patches, o.batch);
+      r.seconds.push_back(t.seconds);
+      if (round == 0 || t.seconds < r.best.seconds) r.best = std::move(t);
     }
-    out[key + "_device"] = backend->device();
-    out[key + "_seconds"] = t.seconds;
-    out[key + "_process_cpu_seconds"] = t.process_cpu_seconds;
-    out[key + "_patches_per_s"] = patches_per_s[key] = o.patches / t.seconds;
-    out["max_abs_err_" + key + "_vs_cpu_ref"] = maxAbsDifference(t.logits, ref.logits);
+  for (const Runner& r : runners) {
+    out[r.key + "_device"] = r.backend->device();
+    out[r.key + "_seconds"] = r.best.seconds;
+    out[r.key + "_seconds_every_round"] = r.seconds;
+    out[r.key + "_process_cpu_seconds"] = r.best.process_cpu_seconds;
+    out[r.key + "_patches_per_s"] = patches_per_s[r.key] = o.patches / r.best.seconds;
+    out["max_abs_err_" + r.key + "_vs_cpu_ref"] = maxAbsDifference(r.best.logits, ref.logits);
   }
   out["max_abs_err_vs_cpu_ref"] = out["max_abs_err_torch_vs_cpu_ref"];
   out["ratio_vs_torch"] = nullptr;
@@ -188,10 +206,11 @@ const Registrar unet_bench([](CLI::App& app) {
   cmd->add_option("--patches", options->patches, "number of 32^3 patches")->capture_default_str();
   cmd->add_option("--width", options->width, "base channel width (16 = the paper's)")->capture_default_str();
   cmd->add_option("--batch", options->batch, "patches per backend call")->capture_default_str();
-  cmd->add_option("--repeats", options->repeats, "timed runs per runner (best kept; the CPU reference runs once)")
+  cmd->add_option("--repeats", options->repeats, "timed rounds, runners taking turns (best kept; the CPU reference runs once)")
       ->capture_default_str();
   cmd->add_option("--threads", options->threads, "CPU threads for every runner (0 = all)")->capture_default_str();
   cmd->add_option("--seed", options->seed, "seed of the random weights")->capture_default_str();
+  cmd->add_option("--runners", options->only, "runner keys to time, e.g. torch vulkan (default: all)")->delimiter(',');
   cmd->add_option("--weights", options->weights_path, "weight file (weights/FORMAT.md) instead of random weights");
   cmd->callback([options] { runUNetBench(*options); });
 });

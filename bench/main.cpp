@@ -1,3 +1,5 @@
+#include <malloc.h>
+
 #include <cstdio>
 #include <new>
 
@@ -12,6 +14,12 @@ std::vector<BenchSetup>& benchRegistry() {
 }  // namespace nvd::bench
 
 int main(int argc, char** argv) {
+  // Keep freed memory in the heap: glibc otherwise returns large blocks to the kernel, and a
+  // runner that allocates its tensors per call (libtorch) then page-faults on every call.
+  // How often that happens depends on what else the process allocated (the Vulkan driver's
+  // memory), which made libtorch up to 2x slower next to the Vulkan runner (measured).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, -1);
   CLI::App app{"nvd-bench: timings of nvd stages against their baselines (one JSON object per run)"};
   app.require_subcommand(1);
   for (auto& setup : nvd::bench::benchRegistry()) setup(app);
