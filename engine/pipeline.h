@@ -16,7 +16,7 @@ class Context;
 struct PipelineDesc {
   std::string shader;                      // file name under shaders/ without .comp
   std::vector<uint32_t> spec;              // constant_id i <- spec[i]
-  std::vector<VkDescriptorType> bindings;  // binding i's type (storage or uniform buffer)
+  std::vector<VkDescriptorType> bindings;  // binding i's type (storage/uniform buffer, storage/uniform texel buffer)
   uint32_t push_constant_bytes = 0;
 
   std::string key() const;

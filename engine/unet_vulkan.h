@@ -25,8 +25,8 @@ struct VulkanUNetOptions {
   int packs_per_lane = 0;
   // 3x3x3 convs whose output edges are all >= this run as Winograd F(2x2x2, 3x3x3)
   // (engine/ops/winograd_conv3d_op.h); 0 keeps every conv direct. Off by default: on
-  // lavapipe (base 16, edges >= 16, `nvd-bench unet`) it measured 1.28 patches/s against
-  // the direct path's 1.65 in the same run.
+  // lavapipe (base 16, edges >= 16, `nvd-bench unet`) it measured 1.7 patches/s against the
+  // direct path's 5.3 in the same run (its uniform-buffer weights are gathered per lane).
   int winograd_min_edge = 0;
   int winograd_packs_per_lane = 0;  // output packs per Winograd lane (0 = op default)
 };

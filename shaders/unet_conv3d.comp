@@ -4,21 +4,22 @@
 // activations: a tensor is [batch][channels/4][D][H][W] vec4 ("pack4"), padded channels zero.
 //   out[o][p] = act(bias[o] + sum_{i,t} W[o][i][t] * in[i][p + t - K/2]) + residual[o][p]
 // The input is the channel concatenation of A (A_PACKS packs) and B (B_PACKS packs), so a
-// decoder conv reads the skip tensor in place; A may be stored at half resolution and read at
-// index >> 1, which fuses the nearest 2x upsample into the conv.
+// decoder conv reads the skip tensor in place; A may be stored at half resolution (nearest
+// 2x upsample fused into the conv, see FOLDED_UPSAMPLE).
 //
 // Register tile: a lane computes V consecutive voxels along W for P output packs (V*P vec4
 // accumulators). Per input pack and row (kd, kh) it loads the V+K-1 input vec4 of its row
-// once and reuses each for up to K taps and P packs.
+// and the row's K*P*4 weight vec4 once; each input is reused for K taps and P packs, each
+// weight for V voxels.
 //
-// Why texel buffers and subgroup broadcasts (measured on llvmpipe, bench `nvd-bench loads`):
-// every buffer load there is a per-lane gather, uniform-buffer loads with constant offsets
-// included, and a storage-buffer load is the slowest (a branchy loop over lanes); an
-// imageLoad of a vec4 texel is ~3x cheaper. The weights of a row are the same for the whole
-// subgroup, so each lane loads a different vec4 of them (one gather serves SG vec4) and
-// subgroupBroadcast hands every vec4 to all lanes; on GPUs this is a coalesced load plus
-// register broadcasts. Every lane therefore runs every loop to the end (no early return);
-// lanes past the output only skip their stores.
+// Why texel buffers (measured on llvmpipe 22.3, `nvd-bench loads`, and in its JIT code):
+// there every buffer read is a per-lane gather, uniform-buffer reads with constant offsets
+// included (no broadcast path), and a storage-buffer read is the slowest (a branchy loop
+// over lanes and components); an imageLoad of a vec4 texel is 8 vector loads and a
+// transpose, ~3x cheaper. subgroupBroadcast is a loop over lanes there, so the weights are
+// simply read by every lane at the same address (on GPUs a cached broadcast read). The
+// loops over packs and rows stay loops: the code of one row iteration is what the CPU's
+// instruction cache sees.
 layout(local_size_x_id = 0) in;
 layout(constant_id = 1) const int D = 1;
 layout(constant_id = 2) const int H = 1;

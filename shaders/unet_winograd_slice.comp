@@ -12,8 +12,9 @@
 // it in registers, multiplies each of the 64 points by the host-transformed weights (a mat4
 // per point and output pack) and adds each product straight into the 8 outputs its A^T
 // coefficients (0, +1, -1) select. Weight offsets are compile-time constants: the
-// dispatch's uniform binding offset selects the (output group, input pack) slice (see
-// unet_conv3d_slice.comp for why llvmpipe needs that). Partial sums over input packs go
+// dispatch's uniform binding offset selects the (output group, input pack) slice. (On
+// llvmpipe 22.3 uniform reads are per-lane gathers even so; unet_conv3d.comp, reading
+// through texel buffers, is the faster path there.) Partial sums over input packs go
 // through the output buffer (the output transform is linear); the last pack applies the
 // epilogue (bias, activation, residual after the activation).
 layout(local_size_x_id = 0) in;
