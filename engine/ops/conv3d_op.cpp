@@ -41,9 +41,12 @@ Conv3dOp::Conv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& 
   const int out_packs = (out_channels_ + 3) / 4;
   const int taps = kernel_ * kernel_ * kernel_;
 
-  // Default tile, measured on lavapipe (nvd-bench unet-conv): see docs in bench/README.
-  voxels_per_lane_ = std::min(spec.voxels_per_lane > 0 ? spec.voxels_per_lane : 16, spec.width);
-  packs_per_lane_ = largestDivisorAtMost(out_packs, spec.packs_per_lane > 0 ? spec.packs_per_lane : 2);
+  // Default tile 32 voxels x 4 packs (at most the width and a divisor of the packs): on
+  // lavapipe, whole base-16 net at batch 4 (`nvd-bench unet-layers --voxels-per-lane V
+  // --packs-per-lane P`, 3 alternating runs), seconds per patch: 16x2 0.193-0.225, 32x2
+  // 0.186-0.193, 32x4 0.179-0.189; 32x4 costs ~4 s of pipeline JIT against 1.6 s.
+  voxels_per_lane_ = std::min(spec.voxels_per_lane > 0 ? spec.voxels_per_lane : 32, spec.width);
+  packs_per_lane_ = largestDivisorAtMost(out_packs, spec.packs_per_lane > 0 ? spec.packs_per_lane : 4);
   const int groups = out_packs / packs_per_lane_;
 
   // Weights, per output group g (see shaders/unet_conv3d.comp): A's then B's, each input pack

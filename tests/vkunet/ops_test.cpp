@@ -86,7 +86,7 @@ TEST_F(VkUNetOps, Conv3x3EveryRegisterTile) {
       c.packs_per_lane = p;
       EXPECT_LE(convError(c, 3), kMaxRelativeError) << "voxels/lane " << v << " packs/lane " << p;
     }
-  // The production tile (16 voxels x 2 packs) on one and on several input packs of A and B.
+  // A large tile (16 voxels x 2 packs) on one and on several input packs of A and B.
   c.voxels_per_lane = 16;
   c.packs_per_lane = 2;
   c.width = 19;
@@ -174,7 +174,7 @@ TEST_F(VkUNetOps, ProductionTiles) {
   c.voxels_per_lane = c.packs_per_lane = 0;
   c.depth = 6;
   c.height = 5;
-  c.width = 18;  // 8-voxel tiles: two full, one partial
+  c.width = 40;  // the default 32-voxel tiles: one full, one partial
   c.a_channels = 13;
   c.b_channels = 5;
   c.out_channels = 16;
