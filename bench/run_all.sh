@@ -12,6 +12,8 @@ run() {
   "$bench" "$@" | tee -a "$out"
 }
 run unet --json
+run unet-layers --batch 4
+run loads
 run udf --resolution 256
 run cells --resolution 256
 echo "results: $out" >&2
