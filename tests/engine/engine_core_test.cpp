@@ -139,6 +139,39 @@ TEST_F(EngineCore, RejectsOversizedBinding) {
   EXPECT_THROW(rec.dispatch(axpy(1.f), {{bx, Access::Read}}, &count, 4, 1), nvd::Error);
 }
 
+// A texel binding is an rgba32f view of its range: texel i of a view at byte offset 16k is
+// vec4 k + i of the buffer. A view shorter than one texel, or misaligned, is refused.
+TEST_F(EngineCore, TexelBufferViewsReadTheirRange) {
+  const uint32_t texels = 100, skip = 7;
+  auto data = randomVector(size_t(texels + skip) * 4, 9);
+  Arena arena(context(), MemoryClass::Activations);
+  const Buffer& source = arena.allocate(data.size() * 4);
+  const Buffer& out = arena.allocate(size_t(texels) * 16);
+  upload(context(), source, data.data(), data.size() * 4);
+  PipelineDesc d;
+  d.shader = "texel_copy";
+  d.spec = {64};
+  d.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+  d.push_constant_bytes = 4;
+  const Pipeline& copy = context().pipeline(d);
+  Recorder rec(context());
+  rec.dispatch(copy, {{BufferRange(source, skip * 16, texels * 16), Access::Read}, {out, Access::Write}}, &texels, 4,
+               (texels + 63) / 64);
+  rec.submitAndWait();
+  std::vector<float> back(size_t(texels) * 4);
+  download(context(), out, back.data(), back.size() * 4);
+  for (size_t i = 0; i < back.size(); ++i) EXPECT_EQ(back[i], data[skip * 4 + i]) << i;
+
+  const VkDeviceSize align = context().info().min_texel_buffer_offset_alignment;
+  EXPECT_THROW(rec.dispatch(copy, {{BufferRange(source, 0, 8), Access::Read}, {out, Access::Write}}, &texels, 4, 1),
+               nvd::Error);
+  if (align > 1) {
+    EXPECT_THROW(rec.dispatch(copy, {{BufferRange(source, align / 2, 64), Access::Read}, {out, Access::Write}},
+                              &texels, 4, 1),
+                 nvd::Error);
+  }
+}
+
 TEST_F(EngineCore, UnknownShaderIsAnError) {
   PipelineDesc d;
   d.shader = "no_such_shader";
