@@ -35,7 +35,6 @@ layout(constant_id = 11) const int ACTIVATION = 0;  // 0 none, 1 ReLU, 2 sigmoid
 layout(constant_id = 12) const int RESIDUAL = 0;
 
 const int PAD = K / 2;
-const int TAPS = K * K * K;
 const int ROW = V + K - 1;
 const int TILES_W = (W + V - 1) / V;
 const int AD = A_UPSAMPLED != 0 ? D / 2 : D;
