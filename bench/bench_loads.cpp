@@ -35,10 +35,10 @@ void runLoadsBench(const LoadsOptions& o) {
   gpu::upload(*ctx, source, values.data(), bytes);
   const char* names[] = {"ssbo_vec4_load", "texel_fetch_vec4", "image_load_vec4", "ssbo_float_load",
                          "ubo_vec4_dynamic_index", "ssbo_vec4_store", "image_store_vec4", "ubo_vec4_constant_index"};
-  auto timeOnce = [&](int mode, int accesses, uint32_t unrolled = 0) {
+  auto timeOnce = [&](int mode, int accesses) {
     gpu::PipelineDesc desc;
     desc.shader = "bench_loads";
-    desc.spec = {64, uint32_t(mode), uint32_t(accesses), uint32_t(o.elements), unrolled};
+    desc.spec = {64, uint32_t(mode), uint32_t(accesses), uint32_t(o.elements)};
     desc.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                      VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER,
                      VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};

@@ -87,8 +87,6 @@ DeviceInfo describe(VkPhysicalDevice pd, int index, uint32_t queue_family) {
   info.driver = std::string(driver.driverName) + ": " + driver.driverInfo;
   info.api_version = p.apiVersion;
   info.subgroup_size = subgroup.subgroupSize;
-  info.subgroup_ballot = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
-                         (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_BALLOT_BIT);
   info.max_storage_buffer_range = lim.maxStorageBufferRange;
   info.min_storage_buffer_offset_alignment = lim.minStorageBufferOffsetAlignment;
   info.max_uniform_buffer_range = lim.maxUniformBufferRange;

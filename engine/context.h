@@ -20,7 +20,6 @@ struct DeviceInfo {
   std::string driver;        // driver name and info, e.g. "llvmpipe: Mesa 22.3.6 (LLVM 15.0.6)"
   uint32_t api_version = 0;
   uint32_t subgroup_size = 0;
-  bool subgroup_ballot = false;  // subgroupBroadcast in compute shaders
   VkDeviceSize max_storage_buffer_range = 0;
   VkDeviceSize min_storage_buffer_offset_alignment = 0;
   VkDeviceSize max_uniform_buffer_range = 0;

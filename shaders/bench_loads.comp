@@ -7,7 +7,6 @@ layout(local_size_x_id = 0) in;
 layout(constant_id = 1) const int MODE = 0;   // 0 SSBO vec4, 1 texelFetch, 2 imageLoad, 3 SSBO float, 4 UBO vec4 (dynamic index), 5 SSBO store, 6 imageStore, 7 UBO vec4 (constant index)
 layout(constant_id = 2) const int LOADS = 0;
 layout(constant_id = 3) const int ELEMENTS = 1;  // vec4 in the source (power of two)
-layout(constant_id = 4) const int UNROLLED = 0;  // 1: the access loop is unrolled (JIT time probe)
 
 layout(std430, binding = 0) readonly buffer Storage { vec4 storage_in[]; };
 layout(std430, binding = 1) readonly buffer StorageScalar { float storage_scalar[]; };
@@ -19,14 +18,6 @@ layout(std430, binding = 5) buffer Output { vec4 outputs[]; };
 void main() {
   const uint lane = gl_GlobalInvocationID.x;
   vec4 sum = vec4(0.0);
-  if (UNROLLED != 0) {
-    [[unroll]] for (int k = 0; k < LOADS; ++k) {
-      const int i = int((lane + uint(k) * 64u) & uint(ELEMENTS - 1));
-      if (MODE == 0) sum += storage_in[i];
-      if (MODE == 2) sum += imageLoad(image, i);
-      if (MODE == 1) sum += texelFetch(texels, i);
-    }
-  } else
   [[dont_unroll]] for (int k = 0; k < LOADS; ++k) {
     const int i = int((lane + uint(k) * 64u) & uint(ELEMENTS - 1));
     if (MODE == 0) sum += storage_in[i];

@@ -52,10 +52,10 @@ Conv3dOp::Conv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& 
   // Weights, per output group g (see shaders/unet_conv3d.comp): A's then B's, each input pack
   // in [kd][kh] rows of [kw][pack p][input lane j] vec4 over the pack's 4 output channels;
   // A upsampled (3x3x3, even tile) instead in [parity][pack][dz][dy] rows of 4 folded terms.
-  folded_upsample_ = spec.a_upsampled && kernel_ == 3 && voxels_per_lane_ % 2 == 0;
+  const bool folded_upsample = spec.a_upsampled && kernel_ == 3 && voxels_per_lane_ % 2 == 0;
   const int row_stride = kernel_ * packs_per_lane_ * 4, folded_row_stride = 4 * packs_per_lane_ * 4;
-  const size_t a_weights = folded_upsample_ ? size_t(16) * a_packs * folded_row_stride
-                                            : size_t(a_packs) * kernel_ * kernel_ * row_stride;
+  const size_t a_weights = folded_upsample ? size_t(16) * a_packs * folded_row_stride
+                                           : size_t(a_packs) * kernel_ * kernel_ * row_stride;
   const size_t group_stride = a_weights + size_t(b_packs) * kernel_ * kernel_ * row_stride;
   // Taps of one axis that land on coarse offset `offset` (0: lower, 1: upper) for an output
   // of parity `parity` under nearest 2x upsampling.
@@ -71,7 +71,7 @@ Conv3dOp::Conv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& 
       const int j = from_a ? i % 4 : (i - spec.a_channels) % 4;
       const float* w = &layer.weight[(size_t(o) * in_channels_ + i) * taps];
       const size_t lane = size_t(g) * group_stride + size_t(p) * 4 + j;
-      if (from_a && folded_upsample_) {
+      if (from_a && folded_upsample) {
         for (int parity = 0; parity < 4; ++parity)
           for (int dz = 0; dz < 2; ++dz)
             for (int dy = 0; dy < 2; ++dy)

@@ -61,14 +61,12 @@ class Conv3dOp {
   const Conv3dSpec& spec() const { return spec_; }
   int voxelsPerLane() const { return voxels_per_lane_; }
   int packsPerLane() const { return packs_per_lane_; }
-  bool foldedUpsample() const { return folded_upsample_; }
 
  private:
   Context& ctx_;
   Conv3dSpec spec_;
   int kernel_ = 3, in_channels_ = 0, out_channels_ = 0;
   int voxels_per_lane_ = 8, packs_per_lane_ = 2;
-  bool folded_upsample_ = false;  // upsampled A as per-parity 2x2x2 convs of the coarse input
   uint32_t groups_x_ = 1, groups_y_ = 1;
   const Pipeline* pipeline_ = nullptr;
   const Buffer* weights_ = nullptr;
