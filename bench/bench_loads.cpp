@@ -34,7 +34,7 @@ void runLoadsBench(const LoadsOptions& o) {
   for (size_t i = 0; i < values.size(); ++i) values[i] = float(i % 97) * 0.01f;
   gpu::upload(*ctx, source, values.data(), bytes);
   const char* names[] = {"ssbo_vec4_load", "texel_fetch_vec4", "image_load_vec4", "ssbo_float_load",
-                         "ubo_vec4_dynamic_index", "ssbo_vec4_store", "image_store_vec4", "ubo_vec4_constant_index"};
+                         "ubo_vec4_dynamic_index", "ssbo_vec4_store", "image_store_vec4", "ubo_vec4_constant_index", "image_load_then_8_broadcasts"};
   auto timeOnce = [&](int mode, int accesses) {
     gpu::PipelineDesc desc;
     desc.shader = "bench_loads";
@@ -67,7 +67,7 @@ void runLoadsBench(const LoadsOptions& o) {
                            {"subgroup_size", ctx->info().subgroup_size},
                            {"lanes", o.lanes},
                            {"accesses_per_lane", o.accesses}};
-  for (int mode = 0; mode < 8; ++mode) {
+  for (int mode = 0; mode < 9; ++mode) {
     if (o.mode >= 0 && mode != o.mode) continue;
     const double empty = timeOnce(mode, 0), full = timeOnce(mode, o.accesses);
     result["ns_per_lane_access"][names[mode]] = (full - empty) * 1e9 / (double(o.lanes) * o.accesses);

@@ -79,17 +79,29 @@ VulkanUNetBackend::VulkanUNetBackend(const net::FoldedUNet& net, Context& contex
   addConv("head", net.head, spec(kEdge, arch_.levelChannels(0), ops::Epilogue::None), x, -1, -1);
   steps_.back().output = logits_;
 
-  // Chunk size: every tensor binding within maxStorageBufferRange, all activations within
-  // the budget.
-  VkDeviceSize largest = 0, total = 0;
-  for (const Tensor& t : tensors_) {
-    largest = std::max(largest, t.shape.bytesPerSample());
-    total += t.shape.bytesPerSample() + 256;
+  // Chunk size: every tensor and Winograd scratch binding within maxStorageBufferRange, all
+  // activations within the budget.
+  const VkDeviceSize max_range = ctx_.info().max_storage_buffer_range;
+  auto bytesFor = [&](uint32_t batch) {
+    VkDeviceSize largest = 0, total = 0, transformed = 0, products = 0;
+    for (const Tensor& t : tensors_) {
+      largest = std::max(largest, t.shape.bytesPerSample() * batch);
+      total += t.shape.bytesPerSample() * batch + 256;
+    }
+    for (const auto& w : winograds_) {
+      transformed = std::max(transformed, w->transformedBytes(batch));
+      products = std::max(products, w->productBytes(batch));
+    }
+    return std::make_pair(std::max({largest, transformed, products}), total + transformed + products);
+  };
+  if (bytesFor(1).first > max_range)
+    throw Error("vulkan backend: one patch's activations exceed the device's storage buffer range");
+  chunk_ = 1;
+  while (chunk_ < options.max_batch) {
+    const auto [largest, total] = bytesFor(uint32_t(chunk_ + 1));
+    if (largest > max_range || total > options.activation_budget) break;
+    ++chunk_;
   }
-  const VkDeviceSize by_range = ctx_.info().max_storage_buffer_range / largest;
-  const VkDeviceSize by_budget = std::max<VkDeviceSize>(1, options.activation_budget / total);
-  chunk_ = int(std::max<VkDeviceSize>(1, std::min<VkDeviceSize>({by_range, by_budget, VkDeviceSize(options.max_batch)})));
-  if (by_range < 1) throw Error("vulkan backend: one patch's activations exceed the device's storage buffer range");
 }
 
 VulkanUNetBackend::~VulkanUNetBackend() = default;
@@ -108,10 +120,11 @@ void VulkanUNetBackend::addConv(const std::string& label, const net::ConvLayer& 
                                 int a, int b, int residual) {
   const int min_edge = std::min({spec.depth, spec.height, spec.width});
   if (options_.winograd_min_edge > 0 && min_edge >= options_.winograd_min_edge &&
-      ops::WinogradConv3dOp::supports(layer)) {
+      ops::WinogradConv3dOp::supports(layer, spec)) {
     ops::Conv3dSpec winograd_spec = spec;
     winograd_spec.packs_per_lane = options_.winograd_packs_per_lane;
-    winograds_.push_back(std::make_unique<ops::WinogradConv3dOp>(ctx_, weights_, layer, winograd_spec));
+    winograds_.push_back(std::make_unique<ops::WinogradConv3dOp>(ctx_, weights_, layer, winograd_spec,
+                                                                 options_.winograd_tiles_per_lane));
     steps_.push_back({label, nullptr, nullptr, a, b, residual, -1, winograds_.back().get()});
     return;
   }
@@ -123,6 +136,12 @@ void VulkanUNetBackend::allocateActivations(int batch) {
   if (batch <= allocated_batch_) return;
   activations_.reset();
   for (Tensor& t : tensors_) t.buffer = &activations_.allocate(t.shape.bytesPerSample() * VkDeviceSize(batch));
+  VkDeviceSize transformed = 0, products = 0;
+  for (const auto& w : winograds_) {
+    transformed = std::max(transformed, w->transformedBytes(uint32_t(batch)));
+    products = std::max(products, w->productBytes(uint32_t(batch)));
+  }
+  if (transformed) winograd_scratch_ = {activations_.allocate(transformed), activations_.allocate(products)};
   allocated_batch_ = batch;
 }
 
@@ -164,7 +183,7 @@ void VulkanUNetBackend::runChunk(const float* patches, int count, float* logits)
       if (s.residual >= 0) io.residual = range(s.residual);
       io.output = range(s.output);
       if (s.winograd)
-        s.winograd->record(recorder_, io, batch, s.label);
+        s.winograd->record(recorder_, io, winograd_scratch_, batch, s.label);
       else
         s.conv->record(recorder_, io, batch, s.label);
     } else {

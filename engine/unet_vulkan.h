@@ -23,12 +23,11 @@ struct VulkanUNetOptions {
   VkDeviceSize activation_budget = VkDeviceSize(1) << 30;  // bytes of activations per submission
   int voxels_per_lane = 0;                           // conv register tile (0 = op default)
   int packs_per_lane = 0;
-  // 3x3x3 convs whose output edges are all >= this run as Winograd F(2x2x2, 3x3x3)
-  // (engine/ops/winograd_conv3d_op.h); 0 keeps every conv direct. Off by default: on
-  // lavapipe (base 16, edges >= 16, `nvd-bench unet`) it measured 1.7 patches/s against the
-  // direct path's 5.3 in the same run (its uniform-buffer weights are gathered per lane).
+  // 3x3x3 convs (not reading an upsampled input) whose output edges are all >= this run as
+  // Winograd F(4x4x4, 3x3x3) (engine/ops/winograd_conv3d_op.h); 0 keeps every conv direct.
   int winograd_min_edge = 0;
-  int winograd_packs_per_lane = 0;  // output packs per Winograd lane (0 = op default)
+  int winograd_packs_per_lane = 0;  // output packs per Winograd GEMM lane (0 = op default)
+  int winograd_tiles_per_lane = 0;  // tiles per Winograd GEMM lane (0 = op default)
 };
 
 struct UNetLayerProfile {
@@ -83,6 +82,7 @@ class VulkanUNetBackend : public net::UNetBackend {
   std::vector<std::unique_ptr<ops::WinogradConv3dOp>> winograds_;
   std::vector<Tensor> tensors_;
   std::vector<Step> steps_;
+  ops::WinogradScratch winograd_scratch_;  // shared by every Winograd step
   int input_ = -1, logits_ = -1;
   int chunk_ = 1;
   int allocated_batch_ = 0;

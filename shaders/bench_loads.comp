@@ -1,5 +1,6 @@
 #version 450
 #extension GL_EXT_control_flow_attributes : require
+#extension GL_KHR_shader_subgroup_ballot : require
 // nvd-bench loads: what one per-lane vec4 access costs through each kind of binding
 // (bench/bench_loads.cpp). Each lane makes LOADS accesses at consecutive-lane addresses,
 // like a conv row read, in a loop that is not unrolled.
@@ -28,6 +29,10 @@ void main() {
     if (MODE == 5) outputs[i] = vec4(float(k));
     if (MODE == 6) imageStore(image, i, vec4(float(k)));
     if (MODE == 7) sum = sum * uniform_in[7] + uniform_in[9];  // constant offsets
+    if (MODE == 8) {
+      const vec4 mine = imageLoad(image, i);
+      [[unroll]] for (uint j = 0u; j < 8u; ++j) sum += subgroupBroadcast(mine, j);
+    }
   }
-  if (MODE < 5 || MODE == 7) outputs[lane & uint(ELEMENTS - 1)] = sum;
+  if (MODE < 5 || MODE >= 7) outputs[lane & uint(ELEMENTS - 1)] = sum;
 }

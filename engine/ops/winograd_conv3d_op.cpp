@@ -11,13 +11,8 @@ namespace nvd::gpu::ops {
 
 namespace {
 
-constexpr int kPoints = 64;                               // 4x4x4 transform-domain points
-constexpr int kMaxPacksPerLane = 4;                       // the shader's uniform block: vec4[64 x 4 x 4]
-constexpr VkDeviceSize kSliceUniformBytes = VkDeviceSize(kPoints) * kMaxPacksPerLane * 4 * 16;
-
-VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
-  return alignment ? (value + alignment - 1) / alignment * alignment : value;
-}
+constexpr int kPoints = 216;  // 6x6x6 transform-domain points per tile
+constexpr uint32_t kLocalSize = 64;
 
 int largestDivisorAtMost(int value, int limit) {
   for (int d = std::min(value, limit); d > 1; --d)
@@ -25,119 +20,116 @@ int largestDivisorAtMost(int value, int limit) {
   return 1;
 }
 
+uint32_t groupsFor(uint32_t lanes) { return (lanes + kLocalSize - 1) / kLocalSize; }
+
 }  // namespace
 
 void winogradTransformKernel(const float* g, float* u) {
-  static const float G[4][3] = {{1.f, 0.f, 0.f}, {.5f, .5f, .5f}, {.5f, -.5f, .5f}, {0.f, 0.f, 1.f}};
-  float along_w[3][3][4], along_h[3][4][4];
+  // G of points 0, 1, -1, 2, -1/2, infinity; each row divided by the integer scale that
+  // unet_winograd_input.comp's B^T row carries.
+  static const double G[6][3] = {{1.0 / 2, 0, 0},
+                                 {1.0 / 6, 1.0 / 6, 1.0 / 6},
+                                 {1.0 / 6, -1.0 / 6, 1.0 / 6},
+                                 {1.0 / 30, 1.0 / 15, 2.0 / 15},
+                                 {16.0 / 15, -8.0 / 15, 4.0 / 15},
+                                 {0, 0, 1.0 / 2}};
+  double along_w[3][3][6], along_h[3][6][6];
   for (int kd = 0; kd < 3; ++kd)
     for (int kh = 0; kh < 3; ++kh)
-      for (int c = 0; c < 4; ++c) {
-        float s = 0.f;
+      for (int c = 0; c < 6; ++c) {
+        double s = 0;
         for (int kw = 0; kw < 3; ++kw) s += G[c][kw] * g[(kd * 3 + kh) * 3 + kw];
         along_w[kd][kh][c] = s;
       }
   for (int kd = 0; kd < 3; ++kd)
-    for (int b = 0; b < 4; ++b)
-      for (int c = 0; c < 4; ++c) {
-        float s = 0.f;
+    for (int b = 0; b < 6; ++b)
+      for (int c = 0; c < 6; ++c) {
+        double s = 0;
         for (int kh = 0; kh < 3; ++kh) s += G[b][kh] * along_w[kd][kh][c];
         along_h[kd][b][c] = s;
       }
-  for (int a = 0; a < 4; ++a)
-    for (int b = 0; b < 4; ++b)
-      for (int c = 0; c < 4; ++c) {
-        float s = 0.f;
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b)
+      for (int c = 0; c < 6; ++c) {
+        double s = 0;
         for (int kd = 0; kd < 3; ++kd) s += G[a][kd] * along_h[kd][b][c];
-        u[(a * 4 + b) * 4 + c] = s;
+        u[(a * 6 + b) * 6 + c] = float(s);
       }
 }
 
 WinogradConv3dOp::WinogradConv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& layer,
-                                   const Conv3dSpec& spec)
+                                   const Conv3dSpec& spec, int tiles_per_lane)
     : ctx_(context), spec_(spec), in_channels_(layer.in_channels), out_channels_(layer.out_channels) {
   const std::string what = "winograd conv " + layer.name;
-  if (!supports(layer)) throw Error(what + ": kernel " + std::to_string(layer.kernel) + " is not 3");
+  if (!supports(layer, spec))
+    throw Error(what + ": needs kernel 3 (got " + std::to_string(layer.kernel) + ") and an input not read upsampled");
   if (spec.depth < 1 || spec.height < 1 || spec.width < 1) throw Error(what + ": empty output size");
   if (spec.a_channels < 1 || spec.b_channels < 0 || spec.a_channels + spec.b_channels != in_channels_)
     throw Error(what + ": inputs with " + std::to_string(spec.a_channels) + "+" + std::to_string(spec.b_channels) +
                 " channels do not match the layer's " + std::to_string(in_channels_));
-  if (spec.a_upsampled && (spec.depth % 2 || spec.height % 2 || spec.width % 2))
-    throw Error(what + ": an upsampled input needs even output edges");
   if (layer.weight.size() != size_t(out_channels_) * in_channels_ * 27 || layer.bias.size() != size_t(out_channels_))
     throw Error(what + ": weight or bias size does not match its shape");
-  if (spec.packs_per_lane < 0 || spec.packs_per_lane > kMaxPacksPerLane)
-    throw Error(what + ": packs per lane must be 0..4");
-  const DeviceInfo& info = ctx_.info();
-  if (info.max_uniform_buffer_range < kSliceUniformBytes) throw Error(what + ": needs 16 KiB uniform buffers");
+  if (spec.packs_per_lane < 0 || spec.packs_per_lane > 8) throw Error(what + ": packs per lane must be 0..8");
+  if (tiles_per_lane < 0 || tiles_per_lane > 64) throw Error(what + ": tiles per lane must be 0..64");
 
-  const int a_packs = (spec.a_channels + 3) / 4, b_packs = (spec.b_channels + 3) / 4;
-  const int in_packs = a_packs + b_packs, out_packs = (out_channels_ + 3) / 4;
-  // Default 1 output pack per lane: measured on lavapipe (base 16, edges >= 16, `nvd-bench
-  // unet`) 1 pack ran 1.3x and 4 packs 1.8-2.3x slower than the direct path, so the larger
-  // unrolled lane costs more than re-reading the input tile per output pack saves.
-  packs_per_lane_ = largestDivisorAtMost(out_packs, spec.packs_per_lane > 0 ? spec.packs_per_lane : 1);
-  const int groups = out_packs / packs_per_lane_;
+  a_packs_ = (spec.a_channels + 3) / 4;
+  b_packs_ = (spec.b_channels + 3) / 4;
+  out_packs_ = (out_channels_ + 3) / 4;
+  const int in_packs = a_packs_ + b_packs_;
+  tiles_per_sample_ = uint32_t((spec.depth + 3) / 4) * uint32_t((spec.height + 3) / 4) * uint32_t((spec.width + 3) / 4);
+  packs_per_lane_ = largestDivisorAtMost(out_packs_, spec.packs_per_lane > 0 ? spec.packs_per_lane : 4);
+  tiles_per_lane_ = tiles_per_lane > 0 ? tiles_per_lane : 32;
+  const int groups = out_packs_ / packs_per_lane_;
 
-  // Slice (g, c): [point q][pack in group p][input lane j] vec4 over the 4 output channels.
-  const VkDeviceSize alignment =
-      std::max<VkDeviceSize>({16, info.min_uniform_buffer_offset_alignment, info.min_storage_buffer_offset_alignment});
-  const VkDeviceSize slice_bytes = alignUp(VkDeviceSize(kPoints) * packs_per_lane_ * 64, alignment);
-  const size_t slice_floats = size_t(slice_bytes / 4);
-  std::vector<float> packed(slice_floats * size_t(groups) * size_t(in_packs), 0.f);
-  float u[kPoints];
+  // [q][input pack c][group g][pack in group p][input lane j] vec4 over the 4 output channels.
+  std::vector<float> packed(size_t(kPoints) * in_packs * out_packs_ * 16, 0.f);
+  std::vector<float> u(kPoints);
   for (int o = 0; o < out_channels_; ++o) {
     const int g = (o / 4) / packs_per_lane_, p = (o / 4) % packs_per_lane_, r = o % 4;
     for (int i = 0; i < in_channels_; ++i) {
       const bool from_a = i < spec.a_channels;
-      const int c = from_a ? i / 4 : a_packs + (i - spec.a_channels) / 4;
+      const int c = from_a ? i / 4 : a_packs_ + (i - spec.a_channels) / 4;
       const int j = from_a ? i % 4 : (i - spec.a_channels) % 4;
-      winogradTransformKernel(&layer.weight[(size_t(o) * in_channels_ + i) * 27], u);
-      const size_t slice = (size_t(g) * in_packs + size_t(c)) * slice_floats;
-      for (int q = 0; q < kPoints; ++q) packed[slice + ((size_t(q) * packs_per_lane_ + p) * 4 + j) * 4 + r] = u[q];
+      winogradTransformKernel(&layer.weight[(size_t(o) * in_channels_ + i) * 27], u.data());
+      for (int q = 0; q < kPoints; ++q) {
+        const size_t texel = ((size_t(q) * in_packs + c) * groups + g) * packs_per_lane_ * 4 + size_t(p) * 4 + j;
+        packed[texel * 4 + r] = u[size_t(q)];
+      }
     }
   }
-  // The uniform block has a fixed declared size, so the last slice needs that much behind it.
-  const Buffer& weights = weight_arena.allocate(packed.size() * sizeof(float) + kSliceUniformBytes);
-  upload(ctx_, weights, packed.data(), packed.size() * sizeof(float));
-
-  std::vector<float> bias(size_t(out_packs) * 4, 0.f);
+  weights_ = &weight_arena.allocate(packed.size() * sizeof(float));
+  upload(ctx_, *weights_, packed.data(), packed.size() * sizeof(float));
+  std::vector<float> bias(size_t(out_packs_) * 4, 0.f);
   std::copy(layer.bias.begin(), layer.bias.end(), bias.begin());
   bias_ = &weight_arena.allocate(bias.size() * sizeof(float));
   upload(ctx_, *bias_, bias.data(), bias.size() * sizeof(float));
   dummy_ = &weight_arena.allocate(16);
 
-  const uint32_t tiles = uint32_t((spec.depth + 1) / 2) * uint32_t((spec.height + 1) / 2) * uint32_t((spec.width + 1) / 2);
-  local_size_ = std::min<uint32_t>(64, (tiles + 7) / 8 * 8);
-  groups_x_ = (tiles + local_size_ - 1) / local_size_;
+  const uint32_t d = uint32_t(spec.depth), h = uint32_t(spec.height), w = uint32_t(spec.width);
+  PipelineDesc input;
+  input.shader = "unet_winograd_input";
+  input.spec = {kLocalSize, d, h, w};
+  input.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+  input.push_constant_bytes = 16;
+  input_ = &ctx_.pipeline(input);
+
+  PipelineDesc gemm;
+  gemm.shader = "unet_winograd_gemm";
+  gemm.spec = {kLocalSize, uint32_t(in_packs), uint32_t(out_packs_), uint32_t(tiles_per_lane_),
+               uint32_t(packs_per_lane_)};
+  gemm.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER,
+                   VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+  gemm.push_constant_bytes = 12;
+  gemm_ = &ctx_.pipeline(gemm);
+
   const uint32_t activation = spec.activation == Epilogue::ReLU ? 1 : spec.activation == Epilogue::Sigmoid ? 2 : 0;
-  auto pipelineFor = [&](int packs, bool upsampled) -> const Pipeline& {
-    PipelineDesc desc;
-    desc.shader = "unet_winograd_slice";
-    desc.spec = {local_size_,      uint32_t(spec.depth),  uint32_t(spec.height),    uint32_t(spec.width),
-                 uint32_t(packs),  upsampled ? 1u : 0u,   uint32_t(out_packs),      uint32_t(packs_per_lane_),
-                 activation,       spec.residual ? 1u : 0u};
-    desc.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                     VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                     VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
-    desc.push_constant_bytes = 12;
-    return ctx_.pipeline(desc);
-  };
-  const Pipeline& a_pipeline = pipelineFor(a_packs, spec.a_upsampled);
-  const Pipeline* b_pipeline = b_packs ? &pipelineFor(b_packs, false) : nullptr;
-  for (int c = 0; c < in_packs; ++c) {
-    const bool from_b = c >= a_packs;
-    for (int g = 0; g < groups; ++g) {
-      Part part;
-      part.from_b = from_b;
-      part.pipeline = from_b ? b_pipeline : &a_pipeline;
-      part.push[0] = uint32_t(g);
-      part.push[1] = uint32_t(from_b ? c - a_packs : c);
-      part.push[2] = (c == 0 ? 1u : 0u) | (c + 1 == in_packs ? 2u : 0u);
-      part.weights = BufferRange(weights, (VkDeviceSize(g) * in_packs + c) * slice_bytes, kSliceUniformBytes);
-      parts_.push_back(part);
-    }
-  }
+  PipelineDesc output;
+  output.shader = "unet_winograd_output";
+  output.spec = {kLocalSize, d, h, w, uint32_t(out_packs_), activation, spec.residual ? 1u : 0u};
+  output.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                     VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+  output.push_constant_bytes = 4;
+  output_ = &ctx_.pipeline(output);
 }
 
 PackedShape WinogradConv3dOp::aShape() const { return spec_.aShape(); }
@@ -148,28 +140,56 @@ double WinogradConv3dOp::flopPerSample() const {
   return 2.0 * in_channels_ * out_channels_ * 27 * double(outputShape().voxels());
 }
 
-void WinogradConv3dOp::record(Recorder& recorder, const Conv3dIo& io, uint32_t batch, const std::string& label) const {
-  auto check = [&](const BufferRange& r, const PackedShape& shape, const char* name) {
+uint32_t WinogradConv3dOp::paddedTiles(uint32_t batch) const {
+  const uint32_t tiles = tiles_per_sample_ * batch, block = uint32_t(tiles_per_lane_);
+  return (tiles + block - 1) / block * block;
+}
+
+VkDeviceSize WinogradConv3dOp::transformedBytes(uint32_t batch) const {
+  return VkDeviceSize(kPoints) * VkDeviceSize(a_packs_ + b_packs_) * paddedTiles(batch) * 16;
+}
+
+VkDeviceSize WinogradConv3dOp::productBytes(uint32_t batch) const {
+  return VkDeviceSize(kPoints) * VkDeviceSize(out_packs_) * paddedTiles(batch) * 16;
+}
+
+void WinogradConv3dOp::record(Recorder& recorder, const Conv3dIo& io, const WinogradScratch& scratch, uint32_t batch,
+                              const std::string& label) const {
+  auto rangeOf = [](const BufferRange& r) { return r.range == VK_WHOLE_SIZE ? r.buffer->size - r.offset : r.range; };
+  auto check = [&](const BufferRange& r, VkDeviceSize bytes, const char* name) {
     if (!r.buffer) throw Error("winograd conv " + label + ": no " + name + " buffer");
-    const VkDeviceSize range = r.range == VK_WHOLE_SIZE ? r.buffer->size - r.offset : r.range;
-    if (range < shape.bytesPerSample() * batch)
+    if (rangeOf(r) < bytes)
       throw Error("winograd conv " + label + ": " + name + " buffer is smaller than " + std::to_string(batch) +
-                  " samples");
+                  " samples need");
   };
-  check(io.a, aShape(), "input");
-  if (spec_.b_channels) check(io.b, bShape(), "second input");
-  if (spec_.residual) check(io.residual, outputShape(), "residual");
-  check(io.output, outputShape(), "output");
-  const BufferRange residual = spec_.residual ? io.residual : BufferRange(*dummy_);
-  for (const Part& part : parts_) {
-    recorder.dispatch(*part.pipeline,
-                      {{part.from_b ? io.b : io.a, Access::Read},
-                       {part.weights, Access::Read},
-                       {*bias_, Access::Read},
-                       {residual, Access::Read},
-                       {io.output, part.push[2] & 1u ? Access::Write : Access::ReadWrite}},
-                      part.push, 12, groups_x_, 1, batch, label.c_str());
+  if (batch == 0) return;
+  check(io.a, aShape().bytesPerSample() * batch, "input");
+  if (spec_.b_channels) check(io.b, bShape().bytesPerSample() * batch, "second input");
+  if (spec_.residual) check(io.residual, outputShape().bytesPerSample() * batch, "residual");
+  check(io.output, outputShape().bytesPerSample() * batch, "output");
+  check(scratch.transformed, transformedBytes(batch), "transformed scratch");
+  check(scratch.products, productBytes(batch), "product scratch");
+  const BufferRange transformed(*scratch.transformed.buffer, scratch.transformed.offset, transformedBytes(batch));
+  const BufferRange products(*scratch.products.buffer, scratch.products.offset, productBytes(batch));
+
+  const uint32_t stride = paddedTiles(batch), in_packs = uint32_t(a_packs_ + b_packs_);
+  const uint32_t a_push[4] = {stride, uint32_t(a_packs_), 0, in_packs};
+  recorder.dispatch(*input_, {{io.a, Access::Read}, {transformed, Access::Write}}, a_push, 16,
+                    groupsFor(tiles_per_sample_), uint32_t(a_packs_), batch, label.c_str());
+  if (b_packs_) {
+    const uint32_t b_push[4] = {stride, uint32_t(b_packs_), uint32_t(a_packs_), in_packs};
+    recorder.dispatch(*input_, {{io.b, Access::Read}, {transformed, Access::Write}}, b_push, 16,
+                      groupsFor(tiles_per_sample_), uint32_t(b_packs_), batch, label.c_str());
   }
+  const uint32_t blocks = stride / uint32_t(tiles_per_lane_);
+  const uint32_t gemm_push[3] = {stride, blocks, tiles_per_sample_ * batch};
+  recorder.dispatch(*gemm_, {{transformed, Access::Read}, {*weights_, Access::Read}, {products, Access::Write}},
+                    gemm_push, 12, groupsFor(blocks * kPoints), uint32_t(out_packs_ / packs_per_lane_), 1,
+                    label.c_str());
+  const BufferRange residual = spec_.residual ? io.residual : BufferRange(*dummy_);
+  recorder.dispatch(*output_,
+                    {{products, Access::Read}, {*bias_, Access::Read}, {residual, Access::Read}, {io.output, Access::Write}},
+                    &stride, 4, groupsFor(tiles_per_sample_), uint32_t(out_packs_), batch, label.c_str());
 }
 
 }  // namespace nvd::gpu::ops

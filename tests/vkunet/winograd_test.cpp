@@ -1,8 +1,8 @@
-// The Winograd F(2x2x2, 3x3x3) conv (engine/ops/winograd_conv3d_op) against the CPU reference
-// (net/cpu_ops.h conv3d) on odd shapes: channels 3, 5, 13, edges 11x10x9 (partial tiles at
-// every far edge) and 1, every fusion of the direct conv, batches > 1. Bound: max relative
-// error |gpu - cpu| / max(1, |cpu|) <= 1e-4. The whole network with Winograd on is checked
-// against the CPU reference in NetworkWithWinograd (NMSE <= 1e-7).
+// The Winograd F(4x4x4, 3x3x3) conv (engine/ops/winograd_conv3d_op) against the CPU reference
+// (net/cpu_ops.h conv3d) on odd shapes: channels 3, 5, 13, 256, edges 11x10x9 (partial tiles
+// at every far edge) and 1, every fusion it takes, batches > 1 with tile blocks spanning
+// samples. Bound: max relative error |gpu - cpu| / max(1, |cpu|) <= 1e-4. The whole network
+// with Winograd on is checked against the CPU reference in NetworkWithWinograd (NMSE <= 1e-7).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -32,6 +32,7 @@ struct WinogradCase {
   bool upsampled = false, residual = false;
   ops::Epilogue activation = ops::Epilogue::ReLU;
   int packs_per_lane = 0;
+  int tiles_per_lane = 0;
   int batch = 1;
 };
 
@@ -44,13 +45,15 @@ class VkUNetWinograd : public nvd::testing::GpuTest {
     Arena weights(context(), MemoryClass::Weights);
     Arena activations(context(), MemoryClass::Activations);
     const ops::Conv3dSpec spec = nvd::testing::convSpec(c);
-    ops::WinogradConv3dOp op(context(), weights, layer, spec);
+    ops::WinogradConv3dOp op(context(), weights, layer, spec, c.tiles_per_lane);
     ops::Conv3dIo io = nvd::testing::uploadConvInputs(context(), activations, in);
     const ops::PackedShape shape = op.outputShape();
     const Buffer& out = activations.allocate(shape.bytesPerSample() * c.batch);
     io.output = out;
+    const ops::WinogradScratch scratch{activations.allocate(op.transformedBytes(uint32_t(c.batch))),
+                                       activations.allocate(op.productBytes(uint32_t(c.batch)))};
     Recorder rec(context());
-    op.record(rec, io, uint32_t(c.batch), "winograd");
+    op.record(rec, io, scratch, uint32_t(c.batch), "winograd");
     rec.submitAndWait();
     return nvd::testing::maxRelativeError(
         nvd::testing::downloadUnpacked(context(), out, shape, c.batch, std::nanf("")), in.expected);
@@ -61,13 +64,14 @@ class VkUNetWinograd : public nvd::testing::GpuTest {
 
 // The transform of a kernel that is one tap: G picks column k of G per axis.
 TEST(VkUNetWinogradKernel, TransformOfOneTap) {
-  float g[27] = {}, u[64];
+  float g[27] = {}, u[216];
   g[(2 * 3 + 0) * 3 + 1] = 1.f;  // kd 2, kh 0, kw 1
   ops::winogradTransformKernel(g, u);
-  const float G[4][3] = {{1, 0, 0}, {.5f, .5f, .5f}, {.5f, -.5f, .5f}, {0, 0, 1}};
-  for (int a = 0; a < 4; ++a)
-    for (int b = 0; b < 4; ++b)
-      for (int c = 0; c < 4; ++c) EXPECT_FLOAT_EQ(u[(a * 4 + b) * 4 + c], G[a][2] * G[b][0] * G[c][1]);
+  const double G[6][3] = {{1.0 / 2, 0, 0},           {1.0 / 6, 1.0 / 6, 1.0 / 6},     {1.0 / 6, -1.0 / 6, 1.0 / 6},
+                          {1.0 / 30, 1.0 / 15, 2.0 / 15}, {16.0 / 15, -8.0 / 15, 4.0 / 15}, {0, 0, 1.0 / 2}};
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b)
+      for (int c = 0; c < 6; ++c) EXPECT_FLOAT_EQ(u[(a * 6 + b) * 6 + c], float(G[a][2] * G[b][0] * G[c][1]));
 }
 
 TEST_F(VkUNetWinograd, OddChannelsAndEdges) {
@@ -81,17 +85,29 @@ TEST_F(VkUNetWinograd, OddChannelsAndEdges) {
   EXPECT_LE(convError(c, 2), kMaxRelativeError);
 }
 
-TEST_F(VkUNetWinograd, EveryPacksPerLane) {
+TEST_F(VkUNetWinograd, EveryRegisterTile) {
   WinogradCase c;
-  c.a_channels = 13;  // 4 input packs: partial sums through the output buffer
+  c.a_channels = 13;
   c.out_channels = 16;
   c.depth = 5;
   c.height = 4;
   c.width = 7;
-  for (int p : {2, 4}) {  // 1 (the default) runs in the other cases
-    c.packs_per_lane = p;
-    EXPECT_LE(convError(c, 3), kMaxRelativeError) << "packs/lane " << p;
-  }
+  for (int p : {1, 2, 4})
+    for (int t : {1, 3, 32}) {
+      c.packs_per_lane = p;
+      c.tiles_per_lane = t;
+      EXPECT_LE(convError(c, 3), kMaxRelativeError) << "packs/lane " << p << " tiles/lane " << t;
+    }
+}
+
+// 256 input channels (the deepest level's): the transforms' rounding summed over many
+// channels, the case that rules out the points 0, +-1, +-2 in fp32.
+TEST_F(VkUNetWinograd, ManyInputChannels) {
+  WinogradCase c;
+  c.a_channels = 256;
+  c.out_channels = 8;
+  c.depth = c.height = c.width = 8;
+  EXPECT_LE(convError(c, 11), kMaxRelativeError);
 }
 
 TEST_F(VkUNetWinograd, OneVoxelEdges) {
@@ -119,19 +135,16 @@ TEST_F(VkUNetWinograd, ResidualAfterReLUAndSigmoid) {
   EXPECT_LE(convError(c, 6), kMaxRelativeError);
 }
 
-TEST_F(VkUNetWinograd, ConcatenatedAndUpsampledInputs) {
+TEST_F(VkUNetWinograd, ConcatenatedInputs) {
   WinogradCase c;
   c.a_channels = 5;
   c.b_channels = 3;
   c.out_channels = 5;
   EXPECT_LE(convError(c, 7), kMaxRelativeError);
-  c.upsampled = true;
-  c.depth = 10;
-  c.height = 6;
-  c.width = 8;
+  c.a_channels = 16;
+  c.b_channels = 13;
+  c.residual = true;
   EXPECT_LE(convError(c, 8), kMaxRelativeError);
-  c.b_channels = 0;
-  EXPECT_LE(convError(c, 9), kMaxRelativeError);
 }
 
 TEST_F(VkUNetWinograd, BatchOfSamples) {
@@ -140,6 +153,7 @@ TEST_F(VkUNetWinograd, BatchOfSamples) {
   c.out_channels = 6;
   c.batch = 3;
   c.residual = true;
+  c.tiles_per_lane = 5;  // 27 tiles per sample: blocks straddle samples, the last one padded
   EXPECT_LE(convError(c, 10), kMaxRelativeError);
 }
 
@@ -150,8 +164,8 @@ TEST_F(VkUNetWinograd, RejectsBadLayers) {
   spec.a_channels = 4;
   EXPECT_THROW(ops::WinogradConv3dOp(context(), weights, nvd::testing::randomConv(4, 4, 1, 1), spec), nvd::Error);
   EXPECT_THROW(ops::WinogradConv3dOp(context(), weights, nvd::testing::randomConv(5, 4, 3, 1), spec), nvd::Error);
-  spec.a_upsampled = true;
-  spec.depth = 5;
+  spec.a_upsampled = true;  // stays on the direct conv's folded upsample
+  spec.depth = spec.height = spec.width = 8;
   EXPECT_THROW(ops::WinogradConv3dOp(context(), weights, nvd::testing::randomConv(4, 4, 3, 1), spec), nvd::Error);
 }
 
