@@ -81,6 +81,7 @@ Registrar registrar([](CLI::App& app) {
   cmd->add_option("--lanes", o->lanes, "invocations (multiple of 64)");
   cmd->add_option("--accesses", o->accesses, "accesses per lane");
   cmd->add_option("--repeats", o->repeats, "timed runs (best is kept)");
+  cmd->add_option("--elements", o->elements, "vec4 in the source and output, a power of two (default 1 MiB)");
   cmd->add_option("--mode", o->mode, "only this access kind (index into the list; -1 all)");
   cmd->callback([o] { runLoadsBench(*o); });
 });

@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "bench/bench_registry.h"
@@ -16,6 +18,7 @@
 #include "bench/unet_runners.h"
 #include "core/error.h"
 #include "engine/ops/conv3d_op.h"
+#include "engine/ops/winograd_conv3d_op.h"
 #include "engine/recorder.h"
 #include "engine/unet_vulkan.h"
 #include "net/folded.h"
@@ -74,6 +77,7 @@ struct LayerBenchOptions {
   int repeats = 2;
   int voxels_per_lane = 0;
   int packs_per_lane = 0;
+  gpu::VulkanUNetOptions defaults;  // the Winograd fields
   uint64_t seed = 1;
 };
 
@@ -89,6 +93,9 @@ void runLayerBench(const LayerBenchOptions& o) {
   options.max_batch = o.batch;
   options.voxels_per_lane = o.voxels_per_lane;
   options.packs_per_lane = o.packs_per_lane;
+  options.winograd_min_edge = o.defaults.winograd_min_edge;
+  options.winograd_tiles_per_lane = o.defaults.winograd_tiles_per_lane;
+  options.winograd_packs_per_lane = o.defaults.winograd_packs_per_lane;
   const auto build_start = std::chrono::steady_clock::now();
   OwningVulkanBackend owner(folded, context_options, options);
   const double build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
@@ -107,7 +114,9 @@ void runLayerBench(const LayerBenchOptions& o) {
     best_wall = std::min(best_wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     const auto profile = owner.backend().layerProfile();
     if (best.empty()) best = profile;
-    for (size_t i = 0; i < profile.size(); ++i) best[i].milliseconds = std::min(best[i].milliseconds, profile[i].milliseconds);
+    for (size_t i = 0; i < profile.size(); ++i) {
+      if (profile[i].milliseconds < best[i].milliseconds) best[i] = profile[i];
+    }
   }
 
   nlohmann::ordered_json out;
@@ -132,6 +141,7 @@ void runLayerBench(const LayerBenchOptions& o) {
     j["ms"] = l.milliseconds;
     j["gflop"] = flop * 1e-9;
     j["gflop_per_s"] = l.milliseconds > 0 && flop > 0 ? flop / (l.milliseconds * 1e6) : 0.0;
+    if (!l.stage_milliseconds.empty()) j["stage_ms"] = l.stage_milliseconds;
     layers.push_back(j);
   }
   out["gpu_seconds_per_patch"] = total_ms * 1e-3 / o.batch;
@@ -149,6 +159,13 @@ const Registrar layer_bench([](CLI::App& app) {
   cmd->add_option("--repeats", options->repeats, "timed runs (best is kept)")->capture_default_str();
   cmd->add_option("--voxels-per-lane", options->voxels_per_lane, "conv tile along W (0 = default)");
   cmd->add_option("--packs-per-lane", options->packs_per_lane, "conv output packs per lane (0 = default)");
+  cmd->add_option("--winograd-min-edge", options->defaults.winograd_min_edge,
+                  "3x3x3 convs at edges >= this run as Winograd (0 = none)")
+      ->capture_default_str();
+  cmd->add_option("--winograd-tiles-per-lane", options->defaults.winograd_tiles_per_lane,
+                  "Winograd GEMM tiles per lane (0 = default)");
+  cmd->add_option("--winograd-packs-per-lane", options->defaults.winograd_packs_per_lane,
+                  "Winograd GEMM output packs per lane (0 = default)");
   cmd->add_option("--seed", options->seed, "seed of the random weights")->capture_default_str();
   cmd->callback([options] { runLayerBench(*options); });
 });
@@ -159,6 +176,8 @@ struct ConvBenchOptions {
   int voxels_per_lane = 0, packs_per_lane = 0;
   bool upsampled = false;
   int skip = 0;  // channels of a second (concatenated) input
+  bool winograd = false;
+  int tiles_per_lane = 0;
 };
 
 void runConvBench(const ConvBenchOptions& o) {
@@ -182,28 +201,50 @@ void runConvBench(const ConvBenchOptions& o) {
   spec.packs_per_lane = o.packs_per_lane;
   gpu::Arena weights(*ctx, gpu::MemoryClass::Weights), activations(*ctx, gpu::MemoryClass::Activations);
   const auto build_start = std::chrono::steady_clock::now();
-  gpu::ops::Conv3dOp op(*ctx, weights, layer, spec);
+  std::unique_ptr<gpu::ops::Conv3dOp> direct;
+  std::unique_ptr<gpu::ops::WinogradConv3dOp> winograd;
+  if (o.winograd)
+    winograd = std::make_unique<gpu::ops::WinogradConv3dOp>(*ctx, weights, layer, spec, o.tiles_per_lane);
+  else
+    direct = std::make_unique<gpu::ops::Conv3dOp>(*ctx, weights, layer, spec);
   const double build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
+  const gpu::ops::PackedShape a_shape = spec.aShape(), out_shape = spec.outputShape(o.out);
   gpu::ops::Conv3dIo io;
-  const gpu::Buffer& a = activations.allocate(op.aShape().bytesPerSample() * o.batch);
-  const gpu::Buffer& out = activations.allocate(op.outputShape().bytesPerSample() * o.batch);
+  const gpu::Buffer& a = activations.allocate(a_shape.bytesPerSample() * o.batch);
+  const gpu::Buffer& out = activations.allocate(out_shape.bytesPerSample() * o.batch);
   io.a = a;
-  if (o.skip) io.b = activations.allocate(op.bShape().bytesPerSample() * o.batch);
+  if (o.skip) io.b = activations.allocate(spec.bShape().bytesPerSample() * o.batch);
   io.output = out;
+  gpu::ops::WinogradScratch scratch;
+  if (winograd)
+    scratch = {activations.allocate(winograd->transformedBytes(uint32_t(o.batch))),
+               activations.allocate(winograd->productBytes(uint32_t(o.batch)))};
   gpu::Recorder rec(*ctx);
   double best = 1e300, best_cpu = 1e300;
+  std::map<std::string, double> best_stages;
   for (int r = 0; r < o.repeats + 1; ++r) {
     const double cpu_before = processCpuSeconds();
     rec.fill(a, 0x3c23d70a);  // 0.01f
     if (o.skip) rec.fill(*io.b.buffer, 0x3c23d70a);
-    op.record(rec, io, uint32_t(o.batch), "conv");
+    if (winograd)
+      winograd->record(rec, io, scratch, uint32_t(o.batch), "conv");
+    else
+      direct->record(rec, io, uint32_t(o.batch), "conv");
     rec.submitAndWait();
     double ms = 0.0;
+    std::map<std::string, double> stages;
     for (const auto& t : rec.timings())
-      if (t.label == "conv") ms += t.milliseconds;
-    if (r > 0) best = std::min(best, ms);
+      if (t.label.rfind("conv", 0) == 0) {
+        ms += t.milliseconds;
+        if (t.label.size() > 5) stages[t.label.substr(5)] += t.milliseconds;
+      }
+    if (r > 0 && ms < best) {
+      best = ms;
+      best_stages = stages;
+    }
     if (r > 0) best_cpu = std::min(best_cpu, processCpuSeconds() - cpu_before);
   }
+  const double flop = 2.0 * layer.in_channels * o.out * std::pow(o.kernel, 3) * double(out_shape.voxels());
   nlohmann::ordered_json j;
   j["bench"] = "unet-conv";
   j["in"] = o.in;
@@ -211,14 +252,21 @@ void runConvBench(const ConvBenchOptions& o) {
   j["out"] = o.out;
   j["edge"] = o.edge;
   j["batch"] = o.batch;
-  j["voxels_per_lane"] = op.voxelsPerLane();
-  j["packs_per_lane"] = op.packsPerLane();
+  j["path"] = winograd ? "winograd" : "direct";
+  if (winograd) {
+    j["tiles_per_lane"] = winograd->tilesPerLane();
+    j["packs_per_lane"] = winograd->packsPerLane();
+    j["stage_ms"] = best_stages;
+  } else {
+    j["voxels_per_lane"] = direct->voxelsPerLane();
+    j["packs_per_lane"] = direct->packsPerLane();
+  }
   j["pipeline_build_seconds"] = build_seconds;
   j["ms"] = best;
-  j["gflop_per_s"] = op.flopPerSample() * o.batch / (best * 1e6);
+  j["gflop_per_s"] = flop * o.batch / (best * 1e6);  // of the direct convolution on either path
   // On a shared machine wall time depends on the neighbours; CPU time much less so.
   j["cpu_seconds"] = best_cpu;
-  j["gflop_per_cpu_s"] = op.flopPerSample() * o.batch / (best_cpu * 1e9);
+  j["gflop_per_cpu_s"] = flop * o.batch / (best_cpu * 1e9);
   std::cout << j.dump() << std::endl;
 }
 
@@ -235,6 +283,8 @@ const Registrar conv_bench([](CLI::App& app) {
   cmd->add_option("--voxels-per-lane", o->voxels_per_lane, "tile along W (0 = default)");
   cmd->add_option("--packs-per-lane", o->packs_per_lane, "output packs per lane (0 = default)");
   cmd->add_flag("--upsampled", o->upsampled, "input A at half resolution");
+  cmd->add_flag("--winograd", o->winograd, "the Winograd F(4x4x4, 3x3x3) path instead of the direct conv");
+  cmd->add_option("--tiles-per-lane", o->tiles_per_lane, "Winograd GEMM tiles per lane (0 = default)");
   cmd->callback([o] { runConvBench(*o); });
 });
 

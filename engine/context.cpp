@@ -263,9 +263,14 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;
+  VkPhysicalDeviceFeatures supported{}, enabled{};
+  vkGetPhysicalDeviceFeatures(ctx->physical_, &supported);
+  enabled.shaderInt64 = supported.shaderInt64;
+  dci.pEnabledFeatures = &enabled;
   NVD_VK(vkCreateDevice(ctx->physical_, &dci, nullptr, &ctx->device_));
   vkGetDeviceQueue(ctx->device_, ctx->queue_family_, 0, &ctx->queue_);
   ctx->info_ = describe(ctx->physical_, index, ctx->queue_family_);
+  ctx->info_.shader_int64 = enabled.shaderInt64 == VK_TRUE;
   ctx->initCommon(options);
   return ctx;
 }
@@ -285,6 +290,7 @@ std::unique_ptr<Context> Context::borrow(const BorrowedDevice& h, const ContextO
   for (size_t i = 0; i < devices.size(); ++i)
     if (devices[i] == h.physical_device) index = int(i);
   ctx->info_ = describe(ctx->physical_, index, ctx->queue_family_);
+  ctx->info_.shader_int64 = h.shader_int64_enabled;
   ctx->initCommon(options);
   return ctx;
 }

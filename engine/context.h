@@ -34,6 +34,9 @@ struct DeviceInfo {
   float timestamp_period_ns = 0.0f;
   bool has_timestamps = false;
   bool host_visible_device_local = false;  // the fast path: map device memory directly
+  // shaderInt64 enabled on the device: shaders may store a vec4 as two 64-bit words, half
+  // the per-lane scalar stores on llvmpipe. Borrowed devices: as BorrowedDevice says.
+  bool shader_int64 = false;
 };
 
 struct ContextOptions {
@@ -53,6 +56,7 @@ struct BorrowedDevice {
   VkDevice device = VK_NULL_HANDLE;
   VkQueue queue = VK_NULL_HANDLE;
   uint32_t queue_family = 0;
+  bool shader_int64_enabled = false;  // the application enabled VkPhysicalDeviceFeatures::shaderInt64
 };
 
 class Pipeline;

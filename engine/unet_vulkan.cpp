@@ -196,14 +196,23 @@ void VulkanUNetBackend::runChunk(const float* patches, int count, float* logits)
   for (int n = 0; n < count; ++n)
     ops::unpackNcdhw(staging_.data() + size_t(n) * out_packed, output.shape, logits + size_t(n) * out_floats);
 
-  // Accumulate GPU time per step label (a conv may be several dispatches).
+  // Accumulate GPU time per step label; an op of several dispatches labels them
+  // "<step label>/<stage>".
   if (profile_.empty())
     for (const Step& s : steps_)
       profile_.push_back(
-          {s.label, s.conv ? s.conv->flopPerSample() : s.winograd ? s.winograd->flopPerSample() : 0.0, 0.0});
+          {s.label, s.conv ? s.conv->flopPerSample() : s.winograd ? s.winograd->flopPerSample() : 0.0, 0.0, {}});
   std::map<std::string, double> ms;
-  for (const OpTiming& t : recorder_.timings()) ms[t.label] += t.milliseconds;
-  for (UNetLayerProfile& p : profile_) p.milliseconds += ms[p.label];
+  std::map<std::string, std::map<std::string, double>> stage_ms;
+  for (const OpTiming& t : recorder_.timings()) {
+    const size_t slash = t.label.find('/');
+    ms[t.label.substr(0, slash)] += t.milliseconds;
+    if (slash != std::string::npos) stage_ms[t.label.substr(0, slash)][t.label.substr(slash + 1)] += t.milliseconds;
+  }
+  for (UNetLayerProfile& p : profile_) {
+    p.milliseconds += ms[p.label];
+    for (const auto& [stage, v] : stage_ms[p.label]) p.stage_milliseconds[stage] += v;
+  }
 }
 
 std::vector<UNetLayerProfile> VulkanUNetBackend::layerProfile() const {

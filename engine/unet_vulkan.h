@@ -4,6 +4,7 @@
 // forward() packs NCDHW patches to pack4, records the whole network into one command buffer
 // per chunk of patches, and unpacks the logits. Chunks are sized so that no activation
 // binding exceeds maxStorageBufferRange and the activations stay within a memory budget.
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,7 +26,7 @@ struct VulkanUNetOptions {
   int packs_per_lane = 0;
   // 3x3x3 convs (not reading an upsampled input) whose output edges are all >= this run as
   // Winograd F(4x4x4, 3x3x3) (engine/ops/winograd_conv3d_op.h); 0 keeps every conv direct.
-  int winograd_min_edge = 0;
+  int winograd_min_edge = 8;
   int winograd_packs_per_lane = 0;  // output packs per Winograd GEMM lane (0 = op default)
   int winograd_tiles_per_lane = 0;  // tiles per Winograd GEMM lane (0 = op default)
 };
@@ -34,6 +35,7 @@ struct UNetLayerProfile {
   std::string label;
   double flop_per_patch = 0.0;  // 0 for max-pool
   double milliseconds = 0.0;    // GPU time of the last forward() (profiling contexts only)
+  std::map<std::string, double> stage_milliseconds;  // ops of several dispatches: per stage
 };
 
 class VulkanUNetBackend : public net::UNetBackend {

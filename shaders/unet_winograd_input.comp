@@ -1,71 +1,7 @@
 #version 450
 #extension GL_EXT_control_flow_attributes : require
-// Winograd F(4x4x4, 3x3x3), stage 1 of 3: the input transform. Per axis the 6 inputs
-// d_0..d_5 starting at 4t-1 become B^T d; in 3D B^T applies along W, H and D of the 6x6x6
-// block, so each 4x4x4 output tile becomes 216 transform-domain points per input channel.
-// Interpolation points 0, 1, -1, 2, -1/2 and infinity (with 2 instead of -1/2 the 3D error
-// in fp32 reached 1.6e-4 at 256 channels, against 2.8e-5 with this set); the rows of B^T
-// are scaled to integers, their reciprocal scales live in the host's G.
-//
-// One lane: one tile of one input pack. The dispatch covers one source tensor (A, or the
-// concatenated B) at pack offset `first_pack` of the concatenated input. Output layout
-// [point q][input pack c][tile] vec4, tile = sample * TILES + tile in sample, padded to
-// `tile_stride` tiles so the GEMM's lanes read whole blocks.
-layout(local_size_x_id = 0) in;
-layout(constant_id = 1) const int D = 1;
-layout(constant_id = 2) const int H = 1;
-layout(constant_id = 3) const int W = 1;
-
-const int TD = (D + 3) / 4, TH = (H + 3) / 4, TW = (W + 3) / 4;
-const int TILES = TD * TH * TW;
-
-layout(binding = 0, rgba32f) uniform readonly imageBuffer source;
-layout(std430, binding = 1) writeonly buffer Transformed { vec4 transformed[]; };
-layout(push_constant) uniform Push {
-  uint tile_stride;  // tiles per (point, pack) row of the output
-  uint source_packs;
-  uint first_pack;   // of this source within the concatenated input
-  uint in_packs;     // of the concatenated input
-} pc;
-
-vec4 block[216];  // [a][b][c] over (d, h, w)
-
-// B^T of the 6-point transform.
-void transformLine(int base, int stride) {
-  const vec4 x0 = block[base], x1 = block[base + stride], x2 = block[base + 2 * stride];
-  const vec4 x3 = block[base + 3 * stride], x4 = block[base + 4 * stride], x5 = block[base + 5 * stride];
-  block[base] = 2.0 * (x0 + x4 - 2.0 * x2) + 3.0 * (x1 - x3);
-  block[base + stride] = 2.0 * (x1 - x4) + 5.0 * x2 + x3;
-  block[base + 2 * stride] = 2.0 * (x1 + x4) + x2 - 5.0 * x3;
-  block[base + 3 * stride] = 2.0 * (x4 - x2) + x3 - x1;
-  block[base + 4 * stride] = 2.0 * (x3 - x1) + x2 - x4;
-  block[base + 5 * stride] = 2.0 * (x1 + x5 - 2.0 * x3) + 3.0 * (x2 - x4);
-}
-
-void main() {
-  const uint t = gl_GlobalInvocationID.x;
-  if (t >= uint(TILES)) return;
-  const uint pack = gl_WorkGroupID.y, n = gl_WorkGroupID.z;
-  const int tw = int(t % uint(TW)), th = int((t / uint(TW)) % uint(TH)), td = int(t / uint(TW * TH));
-  const int d0 = 4 * td - 1, h0 = 4 * th - 1, w0 = 4 * tw - 1;
-  const int plane = int((n * pc.source_packs + pack) * uint(D));
-  [[unroll]] for (int a = 0; a < 6; ++a) {
-    const int sd = d0 + a;
-    [[unroll]] for (int b = 0; b < 6; ++b) {
-      const int sh = h0 + b;
-      const bool dh_in = sd >= 0 && sd < D && sh >= 0 && sh < H;
-      const int line = ((plane + sd) * H + sh) * W;
-      [[unroll]] for (int c = 0; c < 6; ++c) {
-        const int sw = w0 + c;
-        block[(a * 6 + b) * 6 + c] = (dh_in && sw >= 0 && sw < W) ? imageLoad(source, line + sw) : vec4(0.0);
-      }
-    }
-  }
-  [[unroll]] for (int i = 0; i < 36; ++i) transformLine(i * 6, 1);
-  [[unroll]] for (int i = 0; i < 36; ++i) transformLine((i / 6) * 36 + i % 6, 6);
-  [[unroll]] for (int i = 0; i < 36; ++i) transformLine(i, 36);
-
-  const uint tile = n * uint(TILES) + t;
-  const uint row = pc.first_pack + pack;
-  [[unroll]] for (int q = 0; q < 216; ++q) transformed[(uint(q) * pc.in_packs + row) * pc.tile_stride + tile] = block[q];
-}
+#extension GL_GOOGLE_include_directive : require
+// The input stage of the Winograd conv (unet_vec4_store.glsl).
+#define NVD_WIDE_STORES 0
+#include "unet_vec4_store.glsl"
+#include "unet_winograd_input.glsl"

@@ -22,6 +22,32 @@ int largestDivisorAtMost(int value, int limit) {
 
 uint32_t groupsFor(uint32_t lanes) { return (lanes + kLocalSize - 1) / kLocalSize; }
 
+// Row pitch (texels) of a [point][pack][tile] tensor, at least `tiles`. A lane of the input
+// transform writes, and one of the output transform reads, its tile's 216 points one row
+// group (packs rows) apart; with a power-of-two distance all 216 fall into one cache set and
+// evict each other (measured: the input transform of enc0.conv2 at 32^3 ran 5x slower than
+// with the stores removed). So pick the pitch, among the next 64, whose 216 addresses
+// cover the most 64-byte sets of a 4 KiB way.
+uint32_t spreadPitch(uint32_t tiles, int packs) {
+  uint32_t best = tiles;
+  int best_sets = -1;
+  for (uint32_t pitch = tiles; pitch < tiles + 64; ++pitch) {
+    const uint64_t step = uint64_t(pitch) * uint64_t(packs) * 16;
+    bool used[64] = {};
+    int sets = 0;
+    for (uint64_t q = 0; q < uint64_t(kPoints); ++q) {
+      const size_t set = size_t((q * step / 64) % 64);
+      sets += used[set] ? 0 : 1;
+      used[set] = true;
+    }
+    if (sets > best_sets) {
+      best_sets = sets;
+      best = pitch;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 void winogradTransformKernel(const float* g, float* u) {
@@ -58,7 +84,7 @@ void winogradTransformKernel(const float* g, float* u) {
 }
 
 WinogradConv3dOp::WinogradConv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& layer,
-                                   const Conv3dSpec& spec, int tiles_per_lane)
+                                   const Conv3dSpec& spec, int tiles_per_lane, bool wide_stores)
     : ctx_(context), spec_(spec), in_channels_(layer.in_channels), out_channels_(layer.out_channels) {
   const std::string what = "winograd conv " + layer.name;
   if (!supports(layer, spec))
@@ -105,26 +131,28 @@ WinogradConv3dOp::WinogradConv3dOp(Context& context, Arena& weight_arena, const 
   upload(ctx_, *bias_, bias.data(), bias.size() * sizeof(float));
   dummy_ = &weight_arena.allocate(16);
 
+  wide_stores_ = wide_stores && ctx_.info().shader_int64;
+  const std::string suffix = wide_stores_ ? "_wide" : "";
   const uint32_t d = uint32_t(spec.depth), h = uint32_t(spec.height), w = uint32_t(spec.width);
   PipelineDesc input;
-  input.shader = "unet_winograd_input";
+  input.shader = "unet_winograd_input" + suffix;
   input.spec = {kLocalSize, d, h, w};
   input.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
   input.push_constant_bytes = 16;
   input_ = &ctx_.pipeline(input);
 
   PipelineDesc gemm;
-  gemm.shader = "unet_winograd_gemm";
+  gemm.shader = "unet_winograd_gemm" + suffix;
   gemm.spec = {kLocalSize, uint32_t(in_packs), uint32_t(out_packs_), uint32_t(tiles_per_lane_),
                uint32_t(packs_per_lane_)};
   gemm.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER,
                    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
-  gemm.push_constant_bytes = 12;
+  gemm.push_constant_bytes = 16;
   gemm_ = &ctx_.pipeline(gemm);
 
   const uint32_t activation = spec.activation == Epilogue::ReLU ? 1 : spec.activation == Epilogue::Sigmoid ? 2 : 0;
   PipelineDesc output;
-  output.shader = "unet_winograd_output";
+  output.shader = "unet_winograd_output" + suffix;
   output.spec = {kLocalSize, d, h, w, uint32_t(out_packs_), activation, spec.residual ? 1u : 0u};
   output.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                      VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
@@ -145,12 +173,18 @@ uint32_t WinogradConv3dOp::paddedTiles(uint32_t batch) const {
   return (tiles + block - 1) / block * block;
 }
 
+uint32_t WinogradConv3dOp::transformedPitch(uint32_t batch) const {
+  return spreadPitch(paddedTiles(batch), a_packs_ + b_packs_);
+}
+
+uint32_t WinogradConv3dOp::productPitch(uint32_t batch) const { return spreadPitch(paddedTiles(batch), out_packs_); }
+
 VkDeviceSize WinogradConv3dOp::transformedBytes(uint32_t batch) const {
-  return VkDeviceSize(kPoints) * VkDeviceSize(a_packs_ + b_packs_) * paddedTiles(batch) * 16;
+  return VkDeviceSize(kPoints) * VkDeviceSize(a_packs_ + b_packs_) * transformedPitch(batch) * 16;
 }
 
 VkDeviceSize WinogradConv3dOp::productBytes(uint32_t batch) const {
-  return VkDeviceSize(kPoints) * VkDeviceSize(out_packs_) * paddedTiles(batch) * 16;
+  return VkDeviceSize(kPoints) * VkDeviceSize(out_packs_) * productPitch(batch) * 16;
 }
 
 void WinogradConv3dOp::record(Recorder& recorder, const Conv3dIo& io, const WinogradScratch& scratch, uint32_t batch,
@@ -172,24 +206,27 @@ void WinogradConv3dOp::record(Recorder& recorder, const Conv3dIo& io, const Wino
   const BufferRange transformed(*scratch.transformed.buffer, scratch.transformed.offset, transformedBytes(batch));
   const BufferRange products(*scratch.products.buffer, scratch.products.offset, productBytes(batch));
 
-  const uint32_t stride = paddedTiles(batch), in_packs = uint32_t(a_packs_ + b_packs_);
-  const uint32_t a_push[4] = {stride, uint32_t(a_packs_), 0, in_packs};
+  // Stage labels "<label>/<stage>": profiles sum them per layer and can show the stages.
+  const std::string input_label = label + "/input", gemm_label = label + "/gemm", output_label = label + "/output";
+  const uint32_t v_pitch = transformedPitch(batch), m_pitch = productPitch(batch);
+  const uint32_t in_packs = uint32_t(a_packs_ + b_packs_);
+  const uint32_t a_push[4] = {v_pitch, uint32_t(a_packs_), 0, in_packs};
   recorder.dispatch(*input_, {{io.a, Access::Read}, {transformed, Access::Write}}, a_push, 16,
-                    groupsFor(tiles_per_sample_), uint32_t(a_packs_), batch, label.c_str());
+                    groupsFor(tiles_per_sample_), uint32_t(a_packs_), batch, input_label.c_str());
   if (b_packs_) {
-    const uint32_t b_push[4] = {stride, uint32_t(b_packs_), uint32_t(a_packs_), in_packs};
+    const uint32_t b_push[4] = {v_pitch, uint32_t(b_packs_), uint32_t(a_packs_), in_packs};
     recorder.dispatch(*input_, {{io.b, Access::Read}, {transformed, Access::Write}}, b_push, 16,
-                      groupsFor(tiles_per_sample_), uint32_t(b_packs_), batch, label.c_str());
+                      groupsFor(tiles_per_sample_), uint32_t(b_packs_), batch, input_label.c_str());
   }
-  const uint32_t blocks = stride / uint32_t(tiles_per_lane_);
-  const uint32_t gemm_push[3] = {stride, blocks, tiles_per_sample_ * batch};
+  const uint32_t blocks = paddedTiles(batch) / uint32_t(tiles_per_lane_);
+  const uint32_t gemm_push[4] = {v_pitch, m_pitch, blocks, tiles_per_sample_ * batch};
   recorder.dispatch(*gemm_, {{transformed, Access::Read}, {*weights_, Access::Read}, {products, Access::Write}},
-                    gemm_push, 12, groupsFor(blocks * kPoints), uint32_t(out_packs_ / packs_per_lane_), 1,
-                    label.c_str());
+                    gemm_push, 16, groupsFor(blocks * kPoints), uint32_t(out_packs_ / packs_per_lane_), 1,
+                    gemm_label.c_str());
   const BufferRange residual = spec_.residual ? io.residual : BufferRange(*dummy_);
   recorder.dispatch(*output_,
                     {{products, Access::Read}, {*bias_, Access::Read}, {residual, Access::Read}, {io.output, Access::Write}},
-                    &stride, 4, groupsFor(tiles_per_sample_), uint32_t(out_packs_), batch, label.c_str());
+                    &m_pitch, 4, groupsFor(tiles_per_sample_), uint32_t(out_packs_), batch, output_label.c_str());
 }
 
 }  // namespace nvd::gpu::ops

@@ -36,9 +36,11 @@ struct WinogradScratch {
 class WinogradConv3dOp {
  public:
   // spec.packs_per_lane: output packs per GEMM lane (0: the default, 4, or the largest divisor
-  // of the output packs below it); tiles_per_lane: tiles per GEMM lane (0: the default, 32).
+  // of the output packs below it); tiles_per_lane: tiles per GEMM lane (0: the default, 32);
+  // wide_stores: store vec4 as 64-bit pairs where the device has shaderInt64
+  // (shaders/unet_vec4_store.glsl; false: always vec4, e.g. to test that path).
   WinogradConv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& layer, const Conv3dSpec& spec,
-                   int tiles_per_lane = 0);
+                   int tiles_per_lane = 0, bool wide_stores = true);
 
   // Whether a conv can take this path: kernel 3 and an input not read upsampled.
   static bool supports(const net::ConvLayer& layer, const Conv3dSpec& spec) {
@@ -57,9 +59,12 @@ class WinogradConv3dOp {
   const Conv3dSpec& spec() const { return spec_; }
   int packsPerLane() const { return packs_per_lane_; }
   int tilesPerLane() const { return tiles_per_lane_; }
+  bool wideStores() const { return wide_stores_; }
 
  private:
   uint32_t paddedTiles(uint32_t batch) const;
+  uint32_t transformedPitch(uint32_t batch) const;
+  uint32_t productPitch(uint32_t batch) const;
 
   Context& ctx_;
   Conv3dSpec spec_;
@@ -67,6 +72,7 @@ class WinogradConv3dOp {
   int a_packs_ = 0, b_packs_ = 0, out_packs_ = 0;
   int packs_per_lane_ = 4, tiles_per_lane_ = 32;
   uint32_t tiles_per_sample_ = 0;
+  bool wide_stores_ = false;
   const Pipeline* input_ = nullptr;
   const Pipeline* gemm_ = nullptr;
   const Pipeline* output_ = nullptr;
