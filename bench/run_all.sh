@@ -13,6 +13,8 @@ run() {
 }
 run unet --json
 run unet-layers --batch 4
+run unet-conv --in 32 --out 32 --edge 32 --batch 4 --repeats 3
+run unet-conv --in 32 --out 32 --edge 32 --batch 4 --repeats 3 --winograd
 run loads
 run udf --resolution 256
 run cells --resolution 256

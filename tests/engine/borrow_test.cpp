@@ -84,6 +84,7 @@ TEST(EngineBorrow, UsesAndNeverDestroysBorrowedHandles) {
   {
     auto ctx = nvd::gpu::Context::borrow({instance, pd, device, queue, family});
     EXPECT_FALSE(ctx->ownsDevice());
+    EXPECT_FALSE(ctx->info().shader_int64);  // the application did not say it enabled shaderInt64
     nvd::gpu::Arena arena(*ctx, nvd::gpu::MemoryClass::Activations);
     const size_t count = 256;
     std::vector<float> x(count, 2.f), y(count, 1.f);

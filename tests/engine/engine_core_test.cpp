@@ -43,6 +43,10 @@ TEST_F(EngineCore, DeviceInfoIsFilled) {
   EXPECT_GT(info.subgroup_size, 0u);
   EXPECT_GE(info.max_storage_buffer_range, 1u << 20);
   EXPECT_FALSE(listDevices().empty());
+  // An engine-created device enables shaderInt64 exactly where the device has it.
+  VkPhysicalDeviceFeatures features{};
+  vkGetPhysicalDeviceFeatures(context().physicalDevice(), &features);
+  EXPECT_EQ(info.shader_int64, features.shaderInt64 == VK_TRUE);
 }
 
 TEST_F(EngineCore, UploadDownloadRoundTrip) {

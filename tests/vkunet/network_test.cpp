@@ -21,7 +21,7 @@ class VkUNetNetwork : public nvd::testing::GpuTest {
  protected:
   // Runs `count` random patches through both backends; returns the NMSE.
   double networkNmse(const net::UNetArchitecture& arch, int count, const gpu::VulkanUNetOptions& options,
-                     int* max_batch = nullptr) {
+                     int* max_batch = nullptr, int* winograd_layers = nullptr) {
     const net::FoldedUNet folded = net::foldBatchNorm(net::randomUNetWeights(arch, 11));
     const size_t in_floats = size_t(arch.input_channels) * net::kPatchVoxels;
     const size_t out_floats = size_t(arch.output_channels) * net::kPatchVoxels;
@@ -35,11 +35,13 @@ class VkUNetNetwork : public nvd::testing::GpuTest {
     }
     gpu::VulkanUNetBackend backend(folded, context(), options);
     if (max_batch) *max_batch = backend.maxBatch();
+    if (winograd_layers) *winograd_layers = backend.winogradLayerCount();
     EXPECT_EQ(backend.architecture(), arch);
     std::vector<float> logits(out_floats * count, std::nanf(""));
     backend.forward(patches.data(), count, logits.data());
     const double error = nvd::testing::nmse(logits, expected);
-    std::printf("  %s, %d patches: NMSE %.3g\n", arch.describe().c_str(), count, error);
+    std::printf("  %s, %d patches, %d Winograd layers: NMSE %.3g\n", arch.describe().c_str(), count,
+                backend.winogradLayerCount(), error);
     return error;
   }
 };
@@ -55,11 +57,29 @@ static gpu::VulkanUNetOptions smallTiles() {
   return options;
 }
 
+// The default layer choice: 3x3x3 convs at edges >= 8 on the Winograd path (levels 32, 16
+// and 8: 12 of them), the rest direct.
 TEST_F(VkUNetNetwork, MatchesCpuReferenceDepth4) {
   net::UNetArchitecture arch;
   arch.base_width = 4;
   arch.depth = 4;
-  EXPECT_LE(networkNmse(arch, 2, smallTiles()), kMaxNmse);
+  int winograd_layers = 0;
+  EXPECT_LE(networkNmse(arch, 2, smallTiles(), nullptr, &winograd_layers), kMaxNmse);
+  EXPECT_EQ(winograd_layers, 12);
+}
+
+// Every conv on the direct path (winograd_min_edge 0).
+TEST_F(VkUNetNetwork, MatchesCpuReferenceAllDirect) {
+  net::UNetArchitecture arch;
+  arch.base_width = 2;
+  arch.depth = 3;
+  arch.input_channels = 3;
+  arch.output_channels = 2;
+  gpu::VulkanUNetOptions options = smallTiles();
+  options.winograd_min_edge = 0;
+  int winograd_layers = -1;
+  EXPECT_LE(networkNmse(arch, 2, options, nullptr, &winograd_layers), kMaxNmse);
+  EXPECT_EQ(winograd_layers, 0);
 }
 
 // max_batch 2 with 3 patches: two submissions, the second one a partial chunk.

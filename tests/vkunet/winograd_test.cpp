@@ -1,8 +1,8 @@
 // The Winograd F(4x4x4, 3x3x3) conv (engine/ops/winograd_conv3d_op) against the CPU reference
 // (net/cpu_ops.h conv3d) on odd shapes: channels 3, 5, 13, 256, edges 11x10x9 (partial tiles
 // at every far edge) and 1, every fusion it takes, batches > 1 with tile blocks spanning
-// samples. Bound: max relative error |gpu - cpu| / max(1, |cpu|) <= 1e-4. The whole network
-// with Winograd on is checked against the CPU reference in NetworkWithWinograd (NMSE <= 1e-7).
+// samples, vec4 and 64-bit-pair stores. Bound: max relative error |gpu - cpu| / max(1, |cpu|)
+// <= 1e-4. The whole network (Winograd on by default) is checked in network_test.cpp.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -13,7 +13,6 @@
 #include "engine/memory.h"
 #include "engine/ops/winograd_conv3d_op.h"
 #include "engine/recorder.h"
-#include "engine/unet_vulkan.h"
 #include "tests/support/gpu_test.h"
 #include "tests/vkunet/compare.h"
 #include "tests/vkunet/conv_case.h"
@@ -33,6 +32,7 @@ struct WinogradCase {
   ops::Epilogue activation = ops::Epilogue::ReLU;
   int packs_per_lane = 0;
   int tiles_per_lane = 0;
+  bool wide_stores = true;
   int batch = 1;
 };
 
@@ -45,7 +45,8 @@ class VkUNetWinograd : public nvd::testing::GpuTest {
     Arena weights(context(), MemoryClass::Weights);
     Arena activations(context(), MemoryClass::Activations);
     const ops::Conv3dSpec spec = nvd::testing::convSpec(c);
-    ops::WinogradConv3dOp op(context(), weights, layer, spec, c.tiles_per_lane);
+    ops::WinogradConv3dOp op(context(), weights, layer, spec, c.tiles_per_lane, c.wide_stores);
+    EXPECT_EQ(op.wideStores(), c.wide_stores && context().info().shader_int64);
     ops::Conv3dIo io = nvd::testing::uploadConvInputs(context(), activations, in);
     const ops::PackedShape shape = op.outputShape();
     const Buffer& out = activations.allocate(shape.bytesPerSample() * c.batch);
@@ -147,6 +148,19 @@ TEST_F(VkUNetWinograd, ConcatenatedInputs) {
   EXPECT_LE(convError(c, 8), kMaxRelativeError);
 }
 
+// The vec4-store shaders (devices without shaderInt64; lavapipe has it, so the other cases
+// run the 64-bit-pair variants).
+TEST_F(VkUNetWinograd, Vec4Stores) {
+  WinogradCase c;
+  c.wide_stores = false;
+  c.a_channels = 5;
+  c.b_channels = 3;
+  c.out_channels = 13;
+  c.residual = true;
+  c.batch = 2;
+  EXPECT_LE(convError(c, 12), kMaxRelativeError);
+}
+
 TEST_F(VkUNetWinograd, BatchOfSamples) {
   WinogradCase c;
   c.a_channels = 5;
@@ -167,39 +181,4 @@ TEST_F(VkUNetWinograd, RejectsBadLayers) {
   spec.a_upsampled = true;  // stays on the direct conv's folded upsample
   spec.depth = spec.height = spec.width = 8;
   EXPECT_THROW(ops::WinogradConv3dOp(context(), weights, nvd::testing::randomConv(4, 4, 3, 1), spec), nvd::Error);
-}
-
-// The whole network with every 3x3x3 conv at edge >= 16 on the Winograd path (levels 32 and
-// 16 of a depth-3 net, as the backend would pick; narrow, so that every pipeline is small
-// and compiles quickly) against the CPU reference.
-TEST_F(VkUNetWinograd, NetworkWithWinograd) {
-  net::UNetArchitecture arch;
-  arch.base_width = 2;
-  arch.depth = 3;
-  arch.input_channels = 3;
-  arch.output_channels = 2;
-  const net::FoldedUNet folded = net::foldBatchNorm(net::randomUNetWeights(arch, 11));
-  const int count = 2;
-  const size_t in_floats = size_t(arch.input_channels) * net::kPatchVoxels;
-  const size_t out_floats = size_t(arch.output_channels) * net::kPatchVoxels;
-  std::vector<float> patches(in_floats * count), expected;
-  nvd::testing::fillRandom(patches, 12);
-  for (int n = 0; n < count; ++n) {
-    net::Volume input(arch.input_channels, net::kPatchSize, net::kPatchSize, net::kPatchSize);
-    std::copy_n(patches.begin() + std::ptrdiff_t(n * in_floats), in_floats, input.data.begin());
-    const net::Volume out = net::unetForward(folded, input);
-    expected.insert(expected.end(), out.data.begin(), out.data.end());
-  }
-  gpu::VulkanUNetOptions options;
-  options.voxels_per_lane = 4;  // direct convs (the 1x1 head, edges < 4): small tiles, fast JIT
-  options.packs_per_lane = 1;
-  options.winograd_min_edge = 16;
-  gpu::VulkanUNetBackend backend(folded, context(), options);
-  EXPECT_GT(backend.winogradLayerCount(), 0);
-  std::vector<float> logits(out_floats * count, std::nanf(""));
-  backend.forward(patches.data(), count, logits.data());
-  const double error = nvd::testing::nmse(logits, expected);
-  std::printf("  %s, %d patches, %d Winograd layers: NMSE %.3g\n", arch.describe().c_str(), count,
-              backend.winogradLayerCount(), error);
-  EXPECT_LE(error, kMaxNmse);
 }

@@ -1,6 +1,6 @@
-// `nvd-bench unet` runner "vulkan_winograd": the Vulkan U-Net backend with its 3x3x3 convs at
-// edges >= 16 on the Winograd F(2x2x2, 3x3x3) path, timed in the same run as "vulkan" (the
-// backend's defaults) so that the two compare on the same machine load.
+// `nvd-bench unet` runner "vulkan_direct": the Vulkan U-Net backend with every conv on the
+// direct path (no Winograd), timed in the same run as "vulkan" (the backend's defaults,
+// Winograd F(4x4x4, 3x3x3) at edges >= 8) so that the two compare on the same machine load.
 #include <memory>
 
 #include "bench/unet_runners.h"
@@ -10,11 +10,11 @@
 namespace nvd::bench {
 namespace {
 
-class OwningWinogradBackend : public net::UNetBackend {
+class OwningDirectBackend : public net::UNetBackend {
  public:
-  OwningWinogradBackend(const net::FoldedUNet& net, const gpu::VulkanUNetOptions& options)
+  OwningDirectBackend(const net::FoldedUNet& net, const gpu::VulkanUNetOptions& options)
       : context_(gpu::Context::create(gpu::ContextOptions{})), backend_(net, *context_, options) {}
-  std::string name() const override { return "vulkan_winograd"; }
+  std::string name() const override { return "vulkan_direct"; }
   std::string device() const override { return backend_.device(); }
   const net::UNetArchitecture& architecture() const override { return backend_.architecture(); }
   int maxBatch() const override { return backend_.maxBatch(); }
@@ -25,12 +25,12 @@ class OwningWinogradBackend : public net::UNetBackend {
   gpu::VulkanUNetBackend backend_;
 };
 
-const UNetRunnerRegistrar winograd_runner({"vulkan_winograd", [](const UNetRunnerContext& ctx, std::string& why)
+const UNetRunnerRegistrar direct_runner({"vulkan_direct", [](const UNetRunnerContext& ctx, std::string& why)
                                                                   -> std::unique_ptr<net::UNetBackend> {
                                              try {
                                                gpu::VulkanUNetOptions options;
-                                               options.winograd_min_edge = 16;
-                                               return std::make_unique<OwningWinogradBackend>(ctx.folded, options);
+                                               options.winograd_min_edge = 0;
+                                               return std::make_unique<OwningDirectBackend>(ctx.folded, options);
                                              } catch (const std::exception& e) {
                                                why = e.what();
                                                return nullptr;
