@@ -9,12 +9,17 @@
 //
 // One lane: one tile of one input pack. The dispatch covers one source tensor (A, or the
 // concatenated B) at pack offset `first_pack` of the concatenated input. Output layout
-// [point q][input pack c][tile] vec4, tile = sample * TILES + tile in sample, each row
-// `pitch` texels long (see WinogradConv3dOp: not a multiple of a large power of two).
+// [tile block][input pack c][q / 4][tile in block][q % 4] vec4, tile = sample * TILES + tile
+// in sample, blocks of MR tiles (the GEMM's register tile). So a lane writes its points
+// four at a time into one whole 64-byte line, and a GEMM lane reads its MR tiles of one
+// point 64 bytes apart. (With [q][c][tile] the 8 lanes of a store filled 2 lines and every
+// store began new ones: this stage ran 1.8x slower, store-bound; with [tile][c][q] the GEMM
+// ran 2x slower.)
 layout(local_size_x_id = 0) in;
 layout(constant_id = 1) const int D = 1;
 layout(constant_id = 2) const int H = 1;
 layout(constant_id = 3) const int W = 1;
+layout(constant_id = 4) const int MR = 1;  // tiles per GEMM lane block
 
 const int TD = (D + 3) / 4, TH = (H + 3) / 4, TW = (W + 3) / 4;
 const int TILES = TD * TH * TW;
@@ -22,7 +27,6 @@ const int TILES = TD * TH * TW;
 layout(binding = 0, rgba32f) uniform readonly imageBuffer source;
 layout(std430, binding = 1) writeonly buffer Transformed { Vec4Store transformed[]; };
 layout(push_constant) uniform Push {
-  uint pitch;  // texels per (point, pack) row of the output
   uint source_packs;
   uint first_pack;   // of this source within the concatenated input
   uint in_packs;     // of the concatenated input
@@ -79,7 +83,8 @@ void main() {
     [[unroll]] for (int b = 0; b < 6; ++b) {
       [[unroll]] for (int c = 0; c < 6; ++c) {
         const int q = (a * 6 + b) * 6 + c;
-        transformed[(uint(q) * pc.in_packs + row) * pc.pitch + tile] = toStored(block[q]);
+        transformed[(((tile / uint(MR) * pc.in_packs + row) * 54u + uint(q / 4)) * uint(MR) + tile % uint(MR)) * 4u + uint(q % 4)] =
+            toStored(block[q]);
       }
     }
   }

@@ -22,12 +22,11 @@ int largestDivisorAtMost(int value, int limit) {
 
 uint32_t groupsFor(uint32_t lanes) { return (lanes + kLocalSize - 1) / kLocalSize; }
 
-// Row pitch (texels) of a [point][pack][tile] tensor, at least `tiles`. A lane of the input
-// transform writes, and one of the output transform reads, its tile's 216 points one row
-// group (packs rows) apart; with a power-of-two distance all 216 fall into one cache set and
-// evict each other (measured: the input transform of enc0.conv2 at 32^3 ran 5x slower than
-// with the stores removed). So pick the pitch, among the next 64, whose 216 addresses
-// cover the most 64-byte sets of a 4 KiB way.
+// Row pitch (texels) of the [point][pack][tile] products, at least `tiles`. A lane of the
+// output transform reads its tile's 216 points one row group (packs rows) apart; with a
+// power-of-two distance all 216 would fall into one cache set and evict each other. So pick
+// the pitch, among the next 64, whose 216 addresses cover the most 64-byte sets of a 4 KiB
+// way.
 uint32_t spreadPitch(uint32_t tiles, int packs) {
   uint32_t best = tiles;
   int best_sets = -1;
@@ -136,9 +135,9 @@ WinogradConv3dOp::WinogradConv3dOp(Context& context, Arena& weight_arena, const 
   const uint32_t d = uint32_t(spec.depth), h = uint32_t(spec.height), w = uint32_t(spec.width);
   PipelineDesc input;
   input.shader = "unet_winograd_input" + suffix;
-  input.spec = {kLocalSize, d, h, w};
+  input.spec = {kLocalSize, d, h, w, uint32_t(tiles_per_lane_)};
   input.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
-  input.push_constant_bytes = 16;
+  input.push_constant_bytes = 12;
   input_ = &ctx_.pipeline(input);
 
   PipelineDesc gemm;
@@ -147,7 +146,7 @@ WinogradConv3dOp::WinogradConv3dOp(Context& context, Arena& weight_arena, const 
                uint32_t(packs_per_lane_)};
   gemm.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER,
                    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
-  gemm.push_constant_bytes = 16;
+  gemm.push_constant_bytes = 12;
   gemm_ = &ctx_.pipeline(gemm);
 
   const uint32_t activation = spec.activation == Epilogue::ReLU ? 1 : spec.activation == Epilogue::Sigmoid ? 2 : 0;
@@ -173,14 +172,10 @@ uint32_t WinogradConv3dOp::paddedTiles(uint32_t batch) const {
   return (tiles + block - 1) / block * block;
 }
 
-uint32_t WinogradConv3dOp::transformedPitch(uint32_t batch) const {
-  return spreadPitch(paddedTiles(batch), a_packs_ + b_packs_);
-}
-
 uint32_t WinogradConv3dOp::productPitch(uint32_t batch) const { return spreadPitch(paddedTiles(batch), out_packs_); }
 
 VkDeviceSize WinogradConv3dOp::transformedBytes(uint32_t batch) const {
-  return VkDeviceSize(kPoints) * VkDeviceSize(a_packs_ + b_packs_) * transformedPitch(batch) * 16;
+  return VkDeviceSize(kPoints) * VkDeviceSize(a_packs_ + b_packs_) * paddedTiles(batch) * 16;
 }
 
 VkDeviceSize WinogradConv3dOp::productBytes(uint32_t batch) const {
@@ -208,20 +203,19 @@ void WinogradConv3dOp::record(Recorder& recorder, const Conv3dIo& io, const Wino
 
   // Stage labels "<label>/<stage>": profiles sum them per layer and can show the stages.
   const std::string input_label = label + "/input", gemm_label = label + "/gemm", output_label = label + "/output";
-  const uint32_t v_pitch = transformedPitch(batch), m_pitch = productPitch(batch);
-  const uint32_t in_packs = uint32_t(a_packs_ + b_packs_);
-  const uint32_t a_push[4] = {v_pitch, uint32_t(a_packs_), 0, in_packs};
-  recorder.dispatch(*input_, {{io.a, Access::Read}, {transformed, Access::Write}}, a_push, 16,
+  const uint32_t m_pitch = productPitch(batch), in_packs = uint32_t(a_packs_ + b_packs_);
+  const uint32_t a_push[3] = {uint32_t(a_packs_), 0, in_packs};
+  recorder.dispatch(*input_, {{io.a, Access::Read}, {transformed, Access::Write}}, a_push, 12,
                     groupsFor(tiles_per_sample_), uint32_t(a_packs_), batch, input_label.c_str());
   if (b_packs_) {
-    const uint32_t b_push[4] = {v_pitch, uint32_t(b_packs_), uint32_t(a_packs_), in_packs};
-    recorder.dispatch(*input_, {{io.b, Access::Read}, {transformed, Access::Write}}, b_push, 16,
+    const uint32_t b_push[3] = {uint32_t(b_packs_), uint32_t(a_packs_), in_packs};
+    recorder.dispatch(*input_, {{io.b, Access::Read}, {transformed, Access::Write}}, b_push, 12,
                       groupsFor(tiles_per_sample_), uint32_t(b_packs_), batch, input_label.c_str());
   }
   const uint32_t blocks = paddedTiles(batch) / uint32_t(tiles_per_lane_);
-  const uint32_t gemm_push[4] = {v_pitch, m_pitch, blocks, tiles_per_sample_ * batch};
+  const uint32_t gemm_push[3] = {m_pitch, blocks, tiles_per_sample_ * batch};
   recorder.dispatch(*gemm_, {{transformed, Access::Read}, {*weights_, Access::Read}, {products, Access::Write}},
-                    gemm_push, 16, groupsFor(blocks * kPoints), uint32_t(out_packs_ / packs_per_lane_), 1,
+                    gemm_push, 12, groupsFor(blocks * kPoints), uint32_t(out_packs_ / packs_per_lane_), 1,
                     gemm_label.c_str());
   const BufferRange residual = spec_.residual ? io.residual : BufferRange(*dummy_);
   recorder.dispatch(*output_,

@@ -63,7 +63,6 @@ class WinogradConv3dOp {
 
  private:
   uint32_t paddedTiles(uint32_t batch) const;
-  uint32_t transformedPitch(uint32_t batch) const;
   uint32_t productPitch(uint32_t batch) const;
 
   Context& ctx_;
