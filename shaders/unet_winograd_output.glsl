@@ -1,7 +1,7 @@
 // Winograd F(4x4x4, 3x3x3), stage 3 of 3: the output transform and the conv epilogue. Per
 // axis the 6 products m_0..m_5 of a tile give its 4 outputs A^T m with
 //   A^T = [1 1 1 1 1 0; 0 1 -1 2 -1/2 0; 0 1 1 4 1/4 0; 0 1 -1 8 -1/8 1]
-// (points 0, 1, -1, 2, -1/2, infinity; see unet_winograd_input.comp), along W, H, then D.
+// (points 0, 1, -1, 2, -1/2, infinity; see unet_winograd_input.glsl), along W, H and D.
 // Then out = act(y + bias) + residual, written where the tile lies inside the output.
 // Included by unet_winograd_output.comp and unet_winograd_output_wide.comp (unet_vec4_store.glsl).
 //
@@ -23,9 +23,7 @@ layout(binding = 2, rgba32f) uniform readonly imageBuffer residual;
 layout(std430, binding = 3) writeonly buffer Output { Vec4Store outputs[]; };
 layout(push_constant) uniform Push { uint pitch; } pc;  // texels per (point, pack) row
 
-vec4 m[216];      // [a][b][c] over (d, h, w), 6 points each
-vec4 along_w[144];  // [a][b][z]
-vec4 along_h[96];   // [a][y][z]
+vec4 result[64];  // [x][y][z] over (d, h, w)
 
 void inverse(vec4 x0, vec4 x1, vec4 x2, vec4 x3, vec4 x4, vec4 x5, out vec4 y0, out vec4 y1, out vec4 y2, out vec4 y3) {
   const vec4 s = x1 + x2, d = x1 - x2;
@@ -35,54 +33,67 @@ void inverse(vec4 x0, vec4 x1, vec4 x2, vec4 x3, vec4 x4, vec4 x5, out vec4 y0, 
   y3 = d + 8.0 * x3 - 0.125 * x4 + x5;
 }
 
+// A^T[x][a]: the weight of point a in output x along one axis.
+float inverseWeight(int x, int a) {
+  return a == 0 ? (x == 0 ? 1.0 : 0.0)
+       : a == 1 ? 1.0
+       : a == 2 ? (x % 2 == 0 ? 1.0 : -1.0)
+       : a == 3 ? (x == 0 ? 1.0 : x == 1 ? 2.0 : x == 2 ? 4.0 : 8.0)
+       : a == 4 ? (x == 0 ? 1.0 : x == 1 ? -0.5 : x == 2 ? 0.25 : -0.125)
+       : (x == 3 ? 1.0 : 0.0);
+}
+
 void main() {
   const uint t = gl_GlobalInvocationID.x;
   if (t >= uint(TILES)) return;
   const uint pack = gl_WorkGroupID.y, n = gl_WorkGroupID.z;
   const uint tile = n * uint(TILES) + t;
-  // Loops of at most 6 iterations (see unet_winograd_input.comp): constant array indices.
+  // One D-plane a of points at a time: transform it along W and H, then add it into the
+  // outputs with its A^T column (the D transform is a sum over a). 64 + 24 live vec4
+  // instead of the 216 + 144 + 96 of three whole passes, which overflowed L1 as stack.
+  // Loops of at most 6 iterations (see unet_winograd_input.glsl): constant array indices.
+  [[unroll]] for (int e = 0; e < 64; ++e) result[e] = vec4(0.0);
   [[unroll]] for (int a = 0; a < 6; ++a) {
+    vec4 along_w[24];  // [b][z]
     [[unroll]] for (int b = 0; b < 6; ++b) {
+      vec4 m[6];
       [[unroll]] for (int c = 0; c < 6; ++c) {
         const int q = (a * 6 + b) * 6 + c;
-        m[q] = imageLoad(products, int((uint(q) * uint(OUT_PACKS) + pack) * pc.pitch + tile));
+        m[c] = imageLoad(products, int((uint(q) * uint(OUT_PACKS) + pack) * pc.pitch + tile));
+      }
+      inverse(m[0], m[1], m[2], m[3], m[4], m[5], along_w[b * 4], along_w[b * 4 + 1], along_w[b * 4 + 2],
+              along_w[b * 4 + 3]);
+    }
+    [[unroll]] for (int z = 0; z < 4; ++z) {
+      vec4 h[4];
+      inverse(along_w[z], along_w[4 + z], along_w[8 + z], along_w[12 + z], along_w[16 + z], along_w[20 + z], h[0],
+              h[1], h[2], h[3]);
+      [[unroll]] for (int x = 0; x < 4; ++x) {
+        const float weight = inverseWeight(x, a);
+        if (weight != 0.0) {
+          [[unroll]] for (int y = 0; y < 4; ++y) result[(x * 4 + y) * 4 + z] += weight * h[y];
+        }
       }
     }
   }
-  [[unroll]] for (int a = 0; a < 6; ++a) {
-    [[unroll]] for (int b = 0; b < 6; ++b) {  // the line runs over c (W)
-      const int i = a * 6 + b, l = i * 6;
-      inverse(m[l], m[l + 1], m[l + 2], m[l + 3], m[l + 4], m[l + 5], along_w[i * 4], along_w[i * 4 + 1],
-              along_w[i * 4 + 2], along_w[i * 4 + 3]);
-    }
-  }
-  [[unroll]] for (int a = 0; a < 6; ++a) {
-    [[unroll]] for (int z = 0; z < 4; ++z) {  // the line runs over b (H)
-      const int l = a * 24 + z;
-      inverse(along_w[l], along_w[l + 4], along_w[l + 8], along_w[l + 12], along_w[l + 16], along_w[l + 20],
-              along_h[a * 16 + z], along_h[a * 16 + 4 + z], along_h[a * 16 + 8 + z], along_h[a * 16 + 12 + z]);
-    }
-  }
+
   const int tw = int(t % uint(TW)), th = int((t / uint(TW)) % uint(TH)), td = int(t / uint(TW * TH));
   const vec4 bias_p = bias[pack];
-  [[unroll]] for (int yz = 0; yz < 4; ++yz) {
-   [[unroll]] for (int zz = 0; zz < 4; ++zz) {  // the line runs over a (D)
-    const int i = yz * 4 + zz;
-    vec4 y[4];
-    inverse(along_h[i], along_h[16 + i], along_h[32 + i], along_h[48 + i], along_h[64 + i], along_h[80 + i], y[0], y[1],
-            y[2], y[3]);
-    const int oh = 4 * th + i / 4, ow = 4 * tw + i % 4;
-    [[unroll]] for (int x = 0; x < 4; ++x) {
-      const int od = 4 * td + x;
-      if (od < D && oh < H && ow < W) {
-        const int o = (((int(n) * OUT_PACKS + int(pack)) * D + od) * H + oh) * W + ow;
-        vec4 result = y[x] + bias_p;
-        if (ACTIVATION == 1) result = max(result, vec4(0.0));
-        if (ACTIVATION == 2) result = vec4(1.0) / (vec4(1.0) + exp(-result));
-        if (RESIDUAL != 0) result += imageLoad(residual, o);
-        outputs[o] = toStored(result);
+  [[unroll]] for (int x = 0; x < 4; ++x) {
+    const int od = 4 * td + x;
+    [[unroll]] for (int y = 0; y < 4; ++y) {
+      const int oh = 4 * th + y;
+      [[unroll]] for (int z = 0; z < 4; ++z) {
+        const int ow = 4 * tw + z;
+        if (od < D && oh < H && ow < W) {
+          const int o = (((int(n) * OUT_PACKS + int(pack)) * D + od) * H + oh) * W + ow;
+          vec4 value = result[(x * 4 + y) * 4 + z] + bias_p;
+          if (ACTIVATION == 1) value = max(value, vec4(0.0));
+          if (ACTIVATION == 2) value = vec4(1.0) / (vec4(1.0) + exp(-value));
+          if (RESIDUAL != 0) value += imageLoad(residual, o);
+          outputs[o] = toStored(value);
+        }
       }
     }
-   }
   }
 }
