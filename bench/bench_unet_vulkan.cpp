@@ -1,5 +1,6 @@
 // The Vulkan U-Net backend (engine/unet_vulkan.h) in nvd-bench:
-// - registers the "vulkan" runner of `nvd-bench unet` (vulkan_patches_per_s, ratio_vs_torch);
+// - registers the "vulkan" and "vulkan_direct" runners of `nvd-bench unet` (vulkan_patches_per_s,
+//   ratio_vs_torch);
 // - `nvd-bench unet-layers`: per-layer GPU times from timestamp queries, with GFLOP/s.
 // Built only when nvd_engine_unet exists (bench/CMakeLists.txt defines the macro).
 #ifdef NVD_BENCH_HAVE_VULKAN_UNET
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "bench/bench_registry.h"
@@ -46,16 +48,26 @@ class OwningVulkanBackend : public net::UNetBackend {
   gpu::VulkanUNetBackend backend_;
 };
 
-const UNetRunnerRegistrar vulkan_runner({"vulkan", [](const UNetRunnerContext& ctx, std::string& why)
-                                                       -> std::unique_ptr<net::UNetBackend> {
-                                           try {
-                                             return std::make_unique<OwningVulkanBackend>(
-                                                 ctx.folded, gpu::ContextOptions{}, gpu::VulkanUNetOptions{});
-                                           } catch (const std::exception& e) {
-                                             why = e.what();
-                                             return nullptr;
-                                           }
+std::unique_ptr<net::UNetBackend> makeVulkanRunner(const UNetRunnerContext& ctx, const gpu::VulkanUNetOptions& options,
+                                                   std::string& why) {
+  try {
+    return std::make_unique<OwningVulkanBackend>(ctx.folded, gpu::ContextOptions{}, options);
+  } catch (const std::exception& e) {
+    why = e.what();
+    return nullptr;
+  }
+}
+
+// "vulkan": the backend's defaults. "vulkan_direct": every conv on the direct path (no
+// Winograd), timed in the same run so that the two compare on the same machine load.
+const UNetRunnerRegistrar vulkan_runner({"vulkan", [](const UNetRunnerContext& ctx, std::string& why) {
+                                           return makeVulkanRunner(ctx, gpu::VulkanUNetOptions{}, why);
                                          }});
+const UNetRunnerRegistrar vulkan_direct_runner({"vulkan_direct", [](const UNetRunnerContext& ctx, std::string& why) {
+                                                  gpu::VulkanUNetOptions options;
+                                                  options.winograd_min_edge = 0;
+                                                  return makeVulkanRunner(ctx, options, why);
+                                                }});
 
 double processCpuSeconds() {
   rusage u{};

@@ -59,6 +59,16 @@ static gpu::VulkanUNetOptions smallTiles() {
 
 // The default layer choice: 3x3x3 convs at edges >= 8 on the Winograd path (levels 32, 16
 // and 8: 12 of them), the rest direct.
+// Base 2, depth 3, 3 inputs, 2 outputs: every kind of layer, quick to compile.
+static net::UNetArchitecture narrowArchitecture() {
+  net::UNetArchitecture arch;
+  arch.base_width = 2;
+  arch.depth = 3;
+  arch.input_channels = 3;
+  arch.output_channels = 2;
+  return arch;
+}
+
 TEST_F(VkUNetNetwork, MatchesCpuReferenceDepth4) {
   net::UNetArchitecture arch;
   arch.base_width = 4;
@@ -70,29 +80,19 @@ TEST_F(VkUNetNetwork, MatchesCpuReferenceDepth4) {
 
 // Every conv on the direct path (winograd_min_edge 0).
 TEST_F(VkUNetNetwork, MatchesCpuReferenceAllDirect) {
-  net::UNetArchitecture arch;
-  arch.base_width = 2;
-  arch.depth = 3;
-  arch.input_channels = 3;
-  arch.output_channels = 2;
   gpu::VulkanUNetOptions options = smallTiles();
   options.winograd_min_edge = 0;
   int winograd_layers = -1;
-  EXPECT_LE(networkNmse(arch, 2, options, nullptr, &winograd_layers), kMaxNmse);
+  EXPECT_LE(networkNmse(narrowArchitecture(), 2, options, nullptr, &winograd_layers), kMaxNmse);
   EXPECT_EQ(winograd_layers, 0);
 }
 
 // max_batch 2 with 3 patches: two submissions, the second one a partial chunk.
 TEST_F(VkUNetNetwork, SplitsBatchesIntoChunks) {
-  net::UNetArchitecture arch;
-  arch.base_width = 2;
-  arch.depth = 3;
-  arch.input_channels = 3;
-  arch.output_channels = 2;
   gpu::VulkanUNetOptions options = smallTiles();
   options.max_batch = 2;
   int max_batch = 0;
-  EXPECT_LE(networkNmse(arch, 3, options, &max_batch), kMaxNmse);
+  EXPECT_LE(networkNmse(narrowArchitecture(), 3, options, &max_batch), kMaxNmse);
   EXPECT_EQ(max_batch, 2);
 }
 
