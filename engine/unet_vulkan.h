@@ -26,9 +26,10 @@ struct VulkanUNetOptions {
   int packs_per_lane = 0;
   // 3x3x3 convs (not reading an upsampled input) whose output edges are all >= this run as
   // Winograd F(4x4x4, 3x3x3) (engine/ops/winograd_conv3d_op.h); 0 keeps every conv direct.
-  // 8 measured best on lavapipe (`nvd-bench unet-layers --winograd-min-edge N`): at edge 4 a
-  // sample is one tile and the Winograd layers ran 2-2.5x slower than direct.
-  int winograd_min_edge = 8;
+  // 4 (every level of the paper's net) measured best on lavapipe (`nvd-bench unet-layers
+  // --winograd-min-edge N`): even at 4^3, one tile per sample, the Winograd layers ran 2-3x
+  // faster than direct.
+  int winograd_min_edge = 4;
   int winograd_packs_per_lane = 0;  // output packs per Winograd GEMM lane (0 = op default)
   int winograd_tiles_per_lane = 0;  // tiles per Winograd GEMM lane (0 = op default)
 };

@@ -20,7 +20,7 @@ int largestDivisorAtMost(int value, int limit) {
   return 1;
 }
 
-uint32_t groupsFor(uint32_t lanes) { return (lanes + kLocalSize - 1) / kLocalSize; }
+uint32_t groupsFor(uint32_t lanes, uint32_t local_size = kLocalSize) { return (lanes + local_size - 1) / local_size; }
 
 // Row pitch (texels) of the [point][pack][tile] products, at least `tiles`. A lane of the
 // output transform reads its tile's 216 points one row group (packs rows) apart; with a
@@ -103,7 +103,10 @@ WinogradConv3dOp::WinogradConv3dOp(Context& context, Arena& weight_arena, const 
   const int in_packs = a_packs_ + b_packs_;
   tiles_per_sample_ = uint32_t((spec.depth + 3) / 4) * uint32_t((spec.height + 3) / 4) * uint32_t((spec.width + 3) / 4);
   packs_per_lane_ = largestDivisorAtMost(out_packs_, spec.packs_per_lane > 0 ? spec.packs_per_lane : 4);
-  tiles_per_lane_ = tiles_per_lane > 0 ? tiles_per_lane : 32;
+  // Default 32 tiles per GEMM lane (flat between 16 and 64 at 32^3 and 16^3 on lavapipe), but
+  // at most 4 samples' tiles: at 4^3 a sample is one tile, and 32 would leave 7/8 of every
+  // lane padding at batch 4.
+  tiles_per_lane_ = tiles_per_lane > 0 ? tiles_per_lane : int(std::min<uint32_t>(32, 4 * tiles_per_sample_));
   const int groups = out_packs_ / packs_per_lane_;
 
   // [q][input pack c][group g][pack in group p][input lane j] vec4 over the 4 output channels.
@@ -131,11 +134,13 @@ WinogradConv3dOp::WinogradConv3dOp(Context& context, Arena& weight_arena, const 
   dummy_ = &weight_arena.allocate(16);
 
   wide_stores_ = wide_stores && ctx_.info().shader_int64;
+  // The transforms' workgroups span the tiles of one sample: no wider than those (at 4^3 one).
+  transform_local_size_ = std::min<uint32_t>(kLocalSize, (tiles_per_sample_ + 7) / 8 * 8);
   const std::string suffix = wide_stores_ ? "_wide" : "";
   const uint32_t d = uint32_t(spec.depth), h = uint32_t(spec.height), w = uint32_t(spec.width);
   PipelineDesc input;
   input.shader = "unet_winograd_input" + suffix;
-  input.spec = {kLocalSize, d, h, w, uint32_t(tiles_per_lane_)};
+  input.spec = {transform_local_size_, d, h, w, uint32_t(tiles_per_lane_)};
   input.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
   input.push_constant_bytes = 12;
   input_ = &ctx_.pipeline(input);
@@ -152,7 +157,7 @@ WinogradConv3dOp::WinogradConv3dOp(Context& context, Arena& weight_arena, const 
   const uint32_t activation = spec.activation == Epilogue::ReLU ? 1 : spec.activation == Epilogue::Sigmoid ? 2 : 0;
   PipelineDesc output;
   output.shader = "unet_winograd_output" + suffix;
-  output.spec = {kLocalSize, d, h, w, uint32_t(out_packs_), activation, spec.residual ? 1u : 0u};
+  output.spec = {transform_local_size_, d, h, w, uint32_t(out_packs_), activation, spec.residual ? 1u : 0u};
   output.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                      VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
   output.push_constant_bytes = 4;
@@ -206,11 +211,11 @@ void WinogradConv3dOp::record(Recorder& recorder, const Conv3dIo& io, const Wino
   const uint32_t m_pitch = productPitch(batch), in_packs = uint32_t(a_packs_ + b_packs_);
   const uint32_t a_push[3] = {uint32_t(a_packs_), 0, in_packs};
   recorder.dispatch(*input_, {{io.a, Access::Read}, {transformed, Access::Write}}, a_push, 12,
-                    groupsFor(tiles_per_sample_), uint32_t(a_packs_), batch, input_label.c_str());
+                    groupsFor(tiles_per_sample_, transform_local_size_), uint32_t(a_packs_), batch, input_label.c_str());
   if (b_packs_) {
     const uint32_t b_push[3] = {uint32_t(b_packs_), uint32_t(a_packs_), in_packs};
     recorder.dispatch(*input_, {{io.b, Access::Read}, {transformed, Access::Write}}, b_push, 12,
-                      groupsFor(tiles_per_sample_), uint32_t(b_packs_), batch, input_label.c_str());
+                      groupsFor(tiles_per_sample_, transform_local_size_), uint32_t(b_packs_), batch, input_label.c_str());
   }
   const uint32_t blocks = paddedTiles(batch) / uint32_t(tiles_per_lane_);
   const uint32_t gemm_push[3] = {m_pitch, blocks, tiles_per_sample_ * batch};
@@ -220,7 +225,7 @@ void WinogradConv3dOp::record(Recorder& recorder, const Conv3dIo& io, const Wino
   const BufferRange residual = spec_.residual ? io.residual : BufferRange(*dummy_);
   recorder.dispatch(*output_,
                     {{products, Access::Read}, {*bias_, Access::Read}, {residual, Access::Read}, {io.output, Access::Write}},
-                    &m_pitch, 4, groupsFor(tiles_per_sample_), uint32_t(out_packs_), batch, output_label.c_str());
+                    &m_pitch, 4, groupsFor(tiles_per_sample_, transform_local_size_), uint32_t(out_packs_), batch, output_label.c_str());
 }
 
 }  // namespace nvd::gpu::ops

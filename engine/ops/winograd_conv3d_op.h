@@ -71,6 +71,7 @@ class WinogradConv3dOp {
   int a_packs_ = 0, b_packs_ = 0, out_packs_ = 0;
   int packs_per_lane_ = 4, tiles_per_lane_ = 32;
   uint32_t tiles_per_sample_ = 0;
+  uint32_t transform_local_size_ = 64;
   bool wide_stores_ = false;
   const Pipeline* input_ = nullptr;
   const Pipeline* gemm_ = nullptr;

@@ -57,8 +57,8 @@ static gpu::VulkanUNetOptions smallTiles() {
   return options;
 }
 
-// The default layer choice: 3x3x3 convs at edges >= 8 on the Winograd path (levels 32, 16
-// and 8: 12 of them), the rest direct.
+// The default layer choice: every 3x3x3 conv not reading an upsampled input on the Winograd
+// path (edges >= 4: 16 of them), the rest direct.
 // Base 2, depth 3, 3 inputs, 2 outputs: every kind of layer, quick to compile.
 static net::UNetArchitecture narrowArchitecture() {
   net::UNetArchitecture arch;
@@ -75,7 +75,7 @@ TEST_F(VkUNetNetwork, MatchesCpuReferenceDepth4) {
   arch.depth = 4;
   int winograd_layers = 0;
   EXPECT_LE(networkNmse(arch, 2, smallTiles(), nullptr, &winograd_layers), kMaxNmse);
-  EXPECT_EQ(winograd_layers, 12);
+  EXPECT_EQ(winograd_layers, 16);
 }
 
 // Every conv on the direct path (winograd_min_edge 0).
