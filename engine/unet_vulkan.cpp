@@ -79,9 +79,12 @@ VulkanUNetBackend::VulkanUNetBackend(const net::FoldedUNet& net, Context& contex
   addConv("head", net.head, spec(kEdge, arch_.levelChannels(0), ops::Epilogue::None), x, -1, -1);
   steps_.back().output = logits_;
 
-  // Chunk size: every tensor and Winograd scratch binding within maxStorageBufferRange, all
-  // activations within the budget.
-  const VkDeviceSize max_range = ctx_.info().max_storage_buffer_range;
+  // Chunk size: every tensor and Winograd scratch binding within maxStorageBufferRange and
+  // (the convs read through texel buffers) maxTexelBufferElements, all activations within the
+  // budget.
+  const DeviceInfo& info = ctx_.info();
+  const VkDeviceSize max_range =
+      std::min(info.max_storage_buffer_range, VkDeviceSize(info.max_texel_buffer_elements) * 16);
   auto bytesFor = [&](uint32_t batch) {
     VkDeviceSize largest = 0, total = 0, transformed = 0, products = 0;
     for (const Tensor& t : tensors_) {
@@ -95,7 +98,7 @@ VulkanUNetBackend::VulkanUNetBackend(const net::FoldedUNet& net, Context& contex
     return std::make_pair(std::max({largest, transformed, products}), total + transformed + products);
   };
   if (bytesFor(1).first > max_range)
-    throw Error("vulkan backend: one patch's activations exceed the device's storage buffer range");
+    throw Error("vulkan backend: one patch's activations exceed the device's storage or texel buffer range");
   chunk_ = 1;
   while (chunk_ < options.max_batch) {
     const auto [largest, total] = bytesFor(uint32_t(chunk_ + 1));
