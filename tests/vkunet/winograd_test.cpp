@@ -56,8 +56,11 @@ class VkUNetWinograd : public nvd::testing::GpuTest {
     Recorder rec(context());
     op.record(rec, io, scratch, uint32_t(c.batch), "winograd");
     rec.submitAndWait();
-    return nvd::testing::maxRelativeError(
+    const double error = nvd::testing::maxRelativeError(
         nvd::testing::downloadUnpacked(context(), out, shape, c.batch, std::nanf("")), in.expected);
+    std::printf("  %d+%d -> %d channels, %dx%dx%d x%d: max relative error %.3g\n", c.a_channels, c.b_channels,
+                c.out_channels, c.depth, c.height, c.width, c.batch, error);
+    return error;
   }
 };
 
