@@ -13,8 +13,8 @@
 // in sample, blocks of MR tiles (the GEMM's register tile). So a lane writes its points
 // four at a time into one whole 64-byte line, and a GEMM lane reads its MR tiles of one
 // point 64 bytes apart. (With [q][c][tile] the 8 lanes of a store filled 2 lines and every
-// store began new ones: this stage ran 1.8x slower, store-bound; with [tile][c][q] the GEMM
-// ran 2x slower.)
+// store began new ones: this stage ran 1.4x slower, store-bound; with [tile][c][q] the GEMM
+// ran over 2x slower.)
 layout(local_size_x_id = 0) in;
 layout(constant_id = 1) const int D = 1;
 layout(constant_id = 2) const int H = 1;
