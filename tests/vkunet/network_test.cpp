@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "engine/unet_vulkan.h"
 #include "net/cpu_ops.h"
+#include "net/inference.h"
 #include "tests/support/gpu_test.h"
 #include "tests/vkunet/compare.h"
 
@@ -94,6 +95,45 @@ TEST_F(VkUNetNetwork, SplitsBatchesIntoChunks) {
   int max_batch = 0;
   EXPECT_LE(networkNmse(narrowArchitecture(), 3, options, &max_batch), kMaxNmse);
   EXPECT_EQ(max_batch, 2);
+}
+
+// Whole-grid inference (net::predictBoundary: 8 patches at R = 48, flip TTA, batches larger
+// than a chunk) with the Vulkan backend against the CPU reference backend: the same
+// probabilities, and the same mask wherever a probability is not within 1e-4 of the threshold.
+TEST_F(VkUNetNetwork, WholeGridMatchesCpuBackend) {
+  net::UNetArchitecture arch;  // the paper's inputs (d, g) and output, narrow
+  arch.base_width = 2;
+  arch.depth = 3;
+  const net::FoldedUNet folded = net::foldBatchNorm(net::randomUNetWeights(arch, 21));
+  UdfGrid udf(48, 4);
+  for (size_t n = 0; n < udf.nodeCount(); ++n) {
+    udf.data[n * 4 + 0] = 0.05f + 0.05f * std::sin(0.37f * float(n));
+    udf.data[n * 4 + 1] = std::sin(1.3f * float(n) + 0.2f);
+    udf.data[n * 4 + 2] = std::cos(0.7f * float(n));
+    udf.data[n * 4 + 3] = std::sin(2.9f * float(n) + 1.f);
+  }
+  net::InferenceOptions options;
+  options.keep_probabilities = true;
+  options.batch_size = 12;
+  gpu::VulkanUNetOptions vulkan_options = smallTiles();
+  vulkan_options.max_batch = 5;
+  gpu::VulkanUNetBackend vulkan(folded, context(), vulkan_options);
+  net::CpuReferenceBackend cpu(folded);
+  const net::InferenceResult a = net::predictBoundary(udf, vulkan, options);
+  const net::InferenceResult b = net::predictBoundary(udf, cpu, options);
+  ASSERT_EQ(a.probability.data.size(), b.probability.data.size());
+  double worst = 0.0;
+  size_t mask_differs = 0;
+  for (size_t n = 0; n < b.probability.data.size(); ++n) {
+    const double diff = std::abs(double(a.probability.data[n]) - double(b.probability.data[n]));
+    if (!(diff <= worst)) worst = diff;
+    if (a.mask.data[n] != b.mask.data[n] && std::abs(b.probability.data[n] - options.threshold) > 1e-4f) ++mask_differs;
+  }
+  std::printf("  R=48, %lld patch evaluations: max probability difference %.3g\n",
+              (long long)a.stats.network_patch_evaluations, worst);
+  EXPECT_EQ(a.stats.network_patch_evaluations, 8 * 4);
+  EXPECT_LE(worst, 1e-5);
+  EXPECT_EQ(mask_differs, 0u);
 }
 
 TEST_F(VkUNetNetwork, RejectsBadOptions) {
