@@ -9,16 +9,6 @@
 
 namespace nvd::gpu::ops {
 
-namespace {
-
-int largestDivisorAtMost(int value, int limit) {
-  for (int d = std::min(value, limit); d > 1; --d)
-    if (value % d == 0) return d;
-  return 1;
-}
-
-}  // namespace
-
 Conv3dOp::Conv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& layer, const Conv3dSpec& spec)
     : ctx_(context), spec_(spec), kernel_(layer.kernel), in_channels_(layer.in_channels),
       out_channels_(layer.out_channels) {
@@ -130,6 +120,12 @@ Conv3dOp::Conv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& 
   const VkDescriptorType texels = VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   desc.bindings = {texels, texels, texels, storage, storage, storage};
   pipeline_ = &ctx_.pipeline(desc);
+}
+
+int largestDivisorAtMost(int value, int limit) {
+  for (int d = std::min(value, limit); d > 1; --d)
+    if (value % d == 0) return d;
+  return 1;
 }
 
 PackedShape Conv3dOp::aShape() const { return spec_.aShape(); }

@@ -23,6 +23,10 @@ namespace nvd::gpu::ops {
 
 enum class Epilogue { None, ReLU, Sigmoid };
 
+// The largest divisor of `value` that is at most `limit` (>= 1): how both conv ops cut their
+// output packs into per-lane groups.
+int largestDivisorAtMost(int value, int limit);
+
 struct Conv3dSpec {
   int depth = 0, height = 0, width = 0;  // output edges (A's edges are half when upsampled)
   int a_channels = 0;

@@ -14,12 +14,6 @@ namespace {
 constexpr int kPoints = 216;  // 6x6x6 transform-domain points per tile
 constexpr uint32_t kLocalSize = 64;
 
-int largestDivisorAtMost(int value, int limit) {
-  for (int d = std::min(value, limit); d > 1; --d)
-    if (value % d == 0) return d;
-  return 1;
-}
-
 uint32_t groupsFor(uint32_t lanes, uint32_t local_size = kLocalSize) { return (lanes + local_size - 1) / local_size; }
 
 // Row pitch (texels) of the [point][pack][tile] products, at least `tiles`. A lane of the
