@@ -185,3 +185,25 @@ TEST_F(VkUNetWinograd, RejectsBadLayers) {
   spec.depth = spec.height = spec.width = 8;
   EXPECT_THROW(ops::WinogradConv3dOp(context(), weights, nvd::testing::randomConv(4, 4, 3, 1), spec), nvd::Error);
 }
+
+// record() refuses buffers smaller than the batch needs, scratch included, with an error.
+TEST_F(VkUNetWinograd, RejectsShortBuffers) {
+  Arena weights(context(), MemoryClass::Weights);
+  Arena activations(context(), MemoryClass::Activations);
+  ops::Conv3dSpec spec;
+  spec.depth = spec.height = spec.width = 8;  // 8 tiles per sample, blocks of 32
+  spec.a_channels = 4;
+  ops::WinogradConv3dOp op(context(), weights, nvd::testing::randomConv(4, 4, 3, 1), spec);
+  ASSERT_LT(op.productBytes(1), op.productBytes(5));
+  ops::Conv3dIo io;
+  io.a = activations.allocate(op.aShape().bytesPerSample() * 5);
+  io.output = activations.allocate(op.outputShape().bytesPerSample() * 5);
+  const Buffer& transformed = activations.allocate(op.transformedBytes(5));
+  const Buffer& products = activations.allocate(op.productBytes(5));
+  const Buffer& short_products = activations.allocate(op.productBytes(1));
+  Recorder rec(context());
+  EXPECT_THROW(op.record(rec, io, {transformed, short_products}, 5, "short"), nvd::Error);
+  EXPECT_THROW(op.record(rec, io, {transformed, products}, 6, "short"), nvd::Error);  // input for 5 samples
+  EXPECT_NO_THROW(op.record(rec, io, {transformed, products}, 5, "fits"));
+  rec.submitAndWait();
+}
