@@ -6,8 +6,9 @@
 //   shaders/unet_winograd_gemm.comp    per point: U (host-transformed weights) x transformed -> products
 //   shaders/unet_winograd_output.comp  A^T m A per tile, bias, activation, residual -> output
 // 216 products per 64 outputs and input channel instead of 64 x 27 (8x fewer multiply-adds),
-// paid for with the transforms and two scratch tensors (transformed, products) that the
-// caller provides, sized by transformedBytes()/productBytes() for a batch.
+// paid for with the transforms, two scratch tensors (transformed, products) that the caller
+// provides, sized by transformedBytes()/productBytes() for a batch, and weights 8x the
+// kernel's size (216 transformed values per 27 taps).
 //
 // Same Conv3dSpec and Conv3dIo as Conv3dOp (fused bias + activation, residual after the
 // activation, the input as the concatenation A ++ B), except that A cannot be read
@@ -36,7 +37,8 @@ struct WinogradScratch {
 class WinogradConv3dOp {
  public:
   // spec.packs_per_lane: output packs per GEMM lane (0: the default, 4, or the largest divisor
-  // of the output packs below it); tiles_per_lane: tiles per GEMM lane (0: the default, 32);
+  // of the output packs below it); tiles_per_lane: tiles per GEMM lane (0: the default, 32 or
+  // 4 samples' tiles if fewer);
   // wide_stores: store vec4 as 64-bit pairs where the device has shaderInt64
   // (shaders/unet_vec4_store.glsl; false: always vec4, e.g. to test that path).
   WinogradConv3dOp(Context& context, Arena& weight_arena, const net::ConvLayer& layer, const Conv3dSpec& spec,
