@@ -28,8 +28,9 @@ struct VulkanUNetOptions {
   // Winograd F(4x4x4, 3x3x3) (engine/ops/winograd_conv3d_op.h); 0 keeps every conv direct.
   // 4 (every level of the paper's net) measured best on lavapipe (`nvd-bench unet-layers
   // --winograd-min-edge N`): even at 4^3, one tile per sample, the Winograd layers ran 2-3x
-  // faster than direct. The price is memory: Winograd weights are 8x the kernels' (about
-  // 205 MB instead of 26 for base 16, most of it the 4^3 level's), plus two scratch tensors.
+  // faster than direct. The price is memory: Winograd weights are 8x the kernels' (base 16:
+  // 169 MB instead of 21, 127 MB of it at the 4^3 level), plus two scratch tensors; 8 keeps
+  // the 4^3 level direct.
   int winograd_min_edge = 4;
   int winograd_packs_per_lane = 0;  // output packs per Winograd GEMM lane (0 = op default)
   int winograd_tiles_per_lane = 0;  // tiles per Winograd GEMM lane (0 = op default)
