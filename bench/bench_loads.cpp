@@ -4,6 +4,7 @@
 // through the (vectorised) texture path. Prints one JSON object: ns per lane-access per mode.
 #include <chrono>
 #include <iostream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "bench/bench_registry.h"
@@ -67,7 +68,7 @@ void runLoadsBench(const LoadsOptions& o) {
                            {"subgroup_size", ctx->info().subgroup_size},
                            {"lanes", o.lanes},
                            {"accesses_per_lane", o.accesses}};
-  for (int mode = 0; mode < 9; ++mode) {
+  for (int mode = 0; mode < int(std::size(names)); ++mode) {
     if (o.mode >= 0 && mode != o.mode) continue;
     const double empty = timeOnce(mode, 0), full = timeOnce(mode, o.accesses);
     result["ns_per_lane_access"][names[mode]] = (full - empty) * 1e9 / (double(o.lanes) * o.accesses);

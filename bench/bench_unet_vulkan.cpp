@@ -245,11 +245,12 @@ void runConvBench(const ConvBenchOptions& o) {
     rec.submitAndWait();
     double ms = 0.0;
     std::map<std::string, double> stages;
-    for (const auto& t : rec.timings())
-      if (t.label.rfind("conv", 0) == 0) {
-        ms += t.milliseconds;
-        if (t.label.size() > 5) stages[t.label.substr(5)] += t.milliseconds;
-      }
+    for (const auto& t : rec.timings()) {
+      const gpu::StageLabel l = gpu::splitStageLabel(t.label);
+      if (l.op != "conv") continue;
+      ms += t.milliseconds;
+      if (!l.stage.empty()) stages[l.stage] += t.milliseconds;
+    }
     if (r > 0 && ms < best) {
       best = ms;
       best_stages = stages;

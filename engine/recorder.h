@@ -27,6 +27,17 @@ struct OpTiming {
   double milliseconds = 0.0;
 };
 
+// An op of several dispatches labels them "<op label>/<stage>" (a single dispatch: just the op
+// label), so that timings sum per op and can still be shown per stage.
+struct StageLabel {
+  std::string op, stage;  // stage empty for a single-dispatch op
+};
+inline StageLabel splitStageLabel(const std::string& label) {
+  const size_t slash = label.find('/');
+  if (slash == std::string::npos) return {label, ""};
+  return {label.substr(0, slash), label.substr(slash + 1)};
+}
+
 class Recorder {
  public:
   explicit Recorder(Context& context);

@@ -86,15 +86,12 @@ VulkanUNetBackend::VulkanUNetBackend(const net::FoldedUNet& net, Context& contex
   const VkDeviceSize max_range =
       std::min(info.max_storage_buffer_range, VkDeviceSize(info.max_texel_buffer_elements) * 16);
   auto bytesFor = [&](uint32_t batch) {
-    VkDeviceSize largest = 0, total = 0, transformed = 0, products = 0;
+    VkDeviceSize largest = 0, total = 0;
     for (const Tensor& t : tensors_) {
       largest = std::max(largest, t.shape.bytesPerSample() * batch);
       total += t.shape.bytesPerSample() * batch + 256;
     }
-    for (const auto& w : winograds_) {
-      transformed = std::max(transformed, w->transformedBytes(batch));
-      products = std::max(products, w->productBytes(batch));
-    }
+    const auto [transformed, products] = winogradScratchBytes(batch);
     return std::make_pair(std::max({largest, transformed, products}), total + transformed + products);
   };
   if (bytesFor(1).first > max_range)
@@ -135,15 +132,20 @@ void VulkanUNetBackend::addConv(const std::string& label, const net::ConvLayer& 
   steps_.push_back({label, convs_.back().get(), nullptr, a, b, residual, -1});
 }
 
+std::pair<VkDeviceSize, VkDeviceSize> VulkanUNetBackend::winogradScratchBytes(uint32_t batch) const {
+  VkDeviceSize transformed = 0, products = 0;
+  for (const auto& w : winograds_) {
+    transformed = std::max(transformed, w->transformedBytes(batch));
+    products = std::max(products, w->productBytes(batch));
+  }
+  return {transformed, products};
+}
+
 void VulkanUNetBackend::allocateActivations(int batch) {
   if (batch <= allocated_batch_) return;
   activations_.reset();
   for (Tensor& t : tensors_) t.buffer = &activations_.allocate(t.shape.bytesPerSample() * VkDeviceSize(batch));
-  VkDeviceSize transformed = 0, products = 0;
-  for (const auto& w : winograds_) {
-    transformed = std::max(transformed, w->transformedBytes(uint32_t(batch)));
-    products = std::max(products, w->productBytes(uint32_t(batch)));
-  }
+  const auto [transformed, products] = winogradScratchBytes(uint32_t(batch));
   if (transformed) winograd_scratch_ = {activations_.allocate(transformed), activations_.allocate(products)};
   allocated_batch_ = batch;
 }
@@ -199,8 +201,7 @@ void VulkanUNetBackend::runChunk(const float* patches, int count, float* logits)
   for (int n = 0; n < count; ++n)
     ops::unpackNcdhw(staging_.data() + size_t(n) * out_packed, output.shape, logits + size_t(n) * out_floats);
 
-  // Accumulate GPU time per step label; an op of several dispatches labels them
-  // "<step label>/<stage>".
+  // Accumulate GPU time per step label, and per stage for ops of several dispatches.
   if (profile_.empty())
     for (const Step& s : steps_)
       profile_.push_back(
@@ -208,9 +209,9 @@ void VulkanUNetBackend::runChunk(const float* patches, int count, float* logits)
   std::map<std::string, double> ms;
   std::map<std::string, std::map<std::string, double>> stage_ms;
   for (const OpTiming& t : recorder_.timings()) {
-    const size_t slash = t.label.find('/');
-    ms[t.label.substr(0, slash)] += t.milliseconds;
-    if (slash != std::string::npos) stage_ms[t.label.substr(0, slash)][t.label.substr(slash + 1)] += t.milliseconds;
+    const StageLabel l = splitStageLabel(t.label);
+    ms[l.op] += t.milliseconds;
+    if (!l.stage.empty()) stage_ms[l.op][l.stage] += t.milliseconds;
   }
   for (UNetLayerProfile& p : profile_) {
     p.milliseconds += ms[p.label];

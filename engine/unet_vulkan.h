@@ -2,11 +2,13 @@
 // The NVD-Net U-Net on the Vulkan engine: net::UNetBackend over the ops in engine/ops/.
 // Built once from a FoldedUNet (pipelines created and weights uploaded in the constructor);
 // forward() packs NCDHW patches to pack4, records the whole network into one command buffer
-// per chunk of patches, and unpacks the logits. Chunks are sized so that no activation
-// binding exceeds maxStorageBufferRange and the activations stay within a memory budget.
+// per chunk of patches, and unpacks the logits. Chunks are sized so that no activation or
+// Winograd scratch binding exceeds maxStorageBufferRange or maxTexelBufferElements and the
+// activations stay within a memory budget.
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/context.h"
@@ -75,6 +77,8 @@ class VulkanUNetBackend : public net::UNetBackend {
   int addTensor(const ops::PackedShape& shape);
   void addConv(const std::string& label, const net::ConvLayer& layer, const ops::Conv3dSpec& spec, int a, int b,
                int residual);
+  // Bytes of the shared (transformed, products) scratch pair for `batch` patches.
+  std::pair<VkDeviceSize, VkDeviceSize> winogradScratchBytes(uint32_t batch) const;
   void allocateActivations(int batch);
   void runChunk(const float* patches, int count, float* logits);
 

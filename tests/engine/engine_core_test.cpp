@@ -240,3 +240,12 @@ TEST_F(EngineCore, ProfilingReportsPerOpTimes) {
   EXPECT_EQ(rec.timings()[3].label, "axpy-2");
   for (const auto& t : rec.timings()) EXPECT_GE(t.milliseconds, 0.0);
 }
+
+TEST(EngineLabels, StageLabelSplitsAtTheFirstSlash) {
+  const StageLabel single = splitStageLabel("enc0.conv1");
+  EXPECT_EQ(single.op, "enc0.conv1");
+  EXPECT_EQ(single.stage, "");
+  const StageLabel staged = splitStageLabel("dec0.conv2/gemm");
+  EXPECT_EQ(staged.op, "dec0.conv2");
+  EXPECT_EQ(staged.stage, "gemm");
+}
