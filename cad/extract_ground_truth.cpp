@@ -240,16 +240,6 @@ GroundTruth extract(const TopoDS_Shape& user_shape) {
 
 }  // namespace
 
-const char* surfaceTypeName(SurfaceType type) {
-  static const char* names[] = {"plane", "cylinder", "cone", "sphere", "torus", "other"};
-  return names[int(type)];
-}
-
-const char* curveTypeName(CurveType type) {
-  static const char* names[] = {"line", "circle", "ellipse", "other"};
-  return names[int(type)];
-}
-
 size_t GroundTruth::feCount() const {
   size_t n = 0;
   for (const auto& l : surface_curves) n += l.size();

@@ -17,14 +17,12 @@
 
 #include "core/frame.h"
 #include "core/geometry.h"
+#include "core/primitive_types.h"
 
 namespace nvd::cad {
 
-enum class SurfaceType { Plane, Cylinder, Cone, Sphere, Torus, Other };
-enum class CurveType { Line, Circle, Ellipse, Other };
-
-const char* surfaceTypeName(SurfaceType type);
-const char* curveTypeName(CurveType type);
+using nvd::CurveType;
+using nvd::SurfaceType;
 
 // Parameters are those of OpenCASCADE's gp_ elementary types, in canonical coordinates.
 struct GtSurface {

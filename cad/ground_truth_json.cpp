@@ -81,6 +81,11 @@ nlohmann::json groundTruthToJson(const GroundTruth& gt, const std::string& sourc
   j["frame"] = {{"center", vec(gt.frame.center)},
                 {"scale", gt.frame.scale},
                 {"rule", "canonical = (user - center) * scale; bbox diagonal 1.6"}};
+  // points.ply, the layout files and labels.npy are all in the canonical frame already: a
+  // reconstruction of points.ply uses the identity, so its grid is the labels' grid.
+  j["grid_frame"] = {{"center", {0.0, 0.0, 0.0}},
+                     {"scale", 1.0},
+                     {"applies_to", "points.ply, labels.npy, nearest.npy and the layout files of this folder"}};
   j["id_convention"] = "curves [0,Nc), surfaces [Nc,Nc+Ns), corners [Nc+Ns,Nc+Ns+Nv)";
   j["counts"] = {{"surfaces", gt.surfaces.size()}, {"curves", gt.curves.size()}, {"corners", gt.corners.size()},
                  {"fe", gt.feCount()},          {"ev", gt.evCount()},       {"seam_edges", gt.seam_edges},

@@ -4,6 +4,7 @@
 // (R,R,R,4) float32 .npy UDF grid written by `nvd udf`.
 #include <string>
 
+#include "core/frame.h"
 #include "core/grid.h"
 #include "grid/udf.h"
 
@@ -15,12 +16,16 @@ namespace nvd::grid {
 
 struct UdfInput {
   UdfGrid udf;
+  CanonicalFrame frame;  // input units -> the grid's canonical frame (identity for a grid)
+  PointCloud points;     // the input's points (a mesh's vertices) in the canonical frame; empty for a grid
   std::string kind;  // "point cloud", "mesh" or "udf grid"
   size_t elements = 0;  // points or triangles (0 for a grid)
   double seconds = 0;   // UDF computation time
 };
 
+// `given_frame` replaces the input's bounding-box frame (ignored for a grid, which is already
+// canonical).
 UdfInput loadOrComputeUdf(gpu::Context& context, const std::string& path, int resolution,
-                          const UdfOptions& options = {});
+                          const UdfOptions& options = {}, const CanonicalFrame* given_frame = nullptr);
 
 }  // namespace nvd::grid

@@ -15,4 +15,4 @@ add_library(nvd_io STATIC
   npy.cpp
   grid_npy.cpp
 )
-target_link_libraries(nvd_io PUBLIC nvd_core nvd_options)
+target_link_libraries(nvd_io PUBLIC nvd_core nvd_options PRIVATE nlohmann_json::nlohmann_json)

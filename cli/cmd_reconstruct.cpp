@@ -1,0 +1,175 @@
+// nvd reconstruct INPUT -o OUTDIR: the whole Split-and-Fit pipeline on a point cloud, mesh or
+// (R,R,R,4) UDF grid: UDF, boundary, cells, fitting and topology; writes the evaluation
+// layout, model.json and segmentation.ply (fit/write_reconstruction.h) in the user's units.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli/command.h"
+#include "core/error.h"
+#include "engine/context.h"
+#include "fit/reconstruct.h"
+#include "fit/write_reconstruction.h"
+#include "grid/boundary.h"
+#include "grid/cells.h"
+#include "grid/udf_input.h"
+#include "io/canonical.h"
+#include "io/input_file.h"
+#include "io/npy.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct ReconstructArguments {
+  std::string input, output, boundary, weights, frame;
+  int resolution = 256;
+  bool resolution_given = false;
+  bool quiet = false, json = false, no_residue = false, no_input_points = false;
+  uint64_t seed = 0;
+};
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The frame the grid uses: --frame, else the gt.json that `nvd gt` wrote beside points.ply
+// (its labels.npy is in that frame), else the input's bounding box.
+std::string chooseFrame(const ReconstructArguments& a, nvd::CanonicalFrame& frame, bool& given) {
+  given = false;
+  if (!a.frame.empty()) {
+    frame = nvd::io::readFrameJson(a.frame);
+    given = true;
+    return a.frame;
+  }
+  const fs::path gt = fs::path(a.input).parent_path() / "gt.json";
+  if (fs::path(a.input).filename() == "points.ply" && fs::exists(gt)) {
+    try {
+      frame = nvd::io::readFrameJson(gt.string());
+      given = true;
+      return gt.string();
+    } catch (const nvd::Error&) {
+      // An older gt.json without a grid frame: use the bounding box.
+    }
+  }
+  return "bounding box";
+}
+
+std::string summary(const nvd::fit::Reconstruction& r) {
+  std::map<std::string, int> st, ct;
+  for (const auto& s : r.surfaces) ++st[nvd::surfaceTypeName(s.surface.type)];
+  for (const auto& c : r.curves) ++ct[nvd::curveTypeName(c.curve.type)];
+  auto list = [](const std::map<std::string, int>& m) {
+    std::string s;
+    for (const auto& [k, n] : m) s += (s.empty() ? "" : " ") + k + "=" + std::to_string(n);
+    return s.empty() ? std::string("none") : s;
+  };
+  size_t fe = 0, ev = 0;
+  for (const auto& c : r.curves) fe += c.surfaces.size(), ev += c.vertices.size();
+  return std::to_string(r.surfaces.size()) + " surfaces (" + list(st) + "), " + std::to_string(r.curves.size()) +
+         " curves (" + list(ct) + "), " + std::to_string(r.vertices.size()) + " vertices, FE " + std::to_string(fe) +
+         ", EV " + std::to_string(ev);
+}
+
+void run(const ReconstructArguments& a) {
+  auto progress = [&](const char* stage, double seconds, const std::string& detail) {
+    if (!a.quiet) std::fprintf(stderr, "nvd reconstruct: %-15s %6.2f s  %s\n", stage, seconds, detail.c_str());
+  };
+  // Boundary source: the network once weights ship (the training issue), the analytic rule
+  // until then; a .npy names a ground-truth mask or labels.
+  std::string boundary_flag = a.boundary;
+  if (boundary_flag.empty()) boundary_flag = (nvd::grid::networkBoundaryAvailable() && !a.weights.empty()) ? "nvd" : "analytic";
+  nvd::grid::BoundaryOptions boundary = nvd::grid::boundaryOptionsFromFlag(boundary_flag);
+  if (boundary.source == nvd::grid::BoundarySource::Network) {
+    if (a.weights.empty())
+      throw nvd::Error("--boundary nvd: no trained weights ship with this build yet; pass --weights FILE or use --boundary analytic");
+    boundary.path = a.weights;
+  }
+  int resolution = a.resolution;
+  if (boundary.source == nvd::grid::BoundarySource::File && !a.resolution_given &&
+      nvd::io::fileExtension(a.input) != ".npy") {
+    const nvd::io::NpyArray mask = nvd::io::readNpy(boundary.path);
+    if (mask.shape.size() != 3) throw nvd::Error(boundary.path + ": a boundary grid must have shape (R,R,R)");
+    resolution = int(mask.shape[0]);
+  }
+
+  nvd::fit::ReconstructionInfo info;
+  info.input = a.input;
+  info.seed = a.seed;
+  bool frame_given = false;
+  nvd::CanonicalFrame frame;
+  info.frame_source = chooseFrame(a, frame, frame_given);
+  info.boundary = boundary.source == nvd::grid::BoundarySource::Network    ? "network"
+                  : boundary.source == nvd::grid::BoundarySource::Analytic ? "analytic"
+                                                                           : boundary.path;
+
+  auto context = nvd::gpu::Context::create();
+  auto t0 = Clock::now();
+  const auto in = nvd::grid::loadOrComputeUdf(*context, a.input, resolution, {}, frame_given ? &frame : nullptr);
+  info.frame = in.frame;
+  info.input_kind = in.kind;
+  info.times.push_back({"udf", in.seconds});
+  progress("udf", in.seconds,
+           in.kind + (in.elements ? ", " + std::to_string(in.elements) + " elements" : std::string()) + ", " +
+               std::to_string(in.udf.resolution) + "^3, frame: " + info.frame_source);
+
+  t0 = Clock::now();
+  const nvd::BoundaryMask mask = nvd::grid::computeBoundary(*context, in.udf, boundary);
+  info.times.push_back({"boundary", since(t0)});
+  progress("boundary", since(t0), info.boundary);
+
+  t0 = Clock::now();
+  const nvd::grid::CellsResult cells = nvd::grid::extractCells(*context, in.udf, mask);
+  info.times.push_back({"cells", since(t0)});
+  progress("cells", since(t0), std::to_string(cells.graph.cell_voxels.size()) + " cells");
+
+  nvd::fit::ReconstructOptions options;
+  options.seed = a.seed;
+  options.residue_ransac = !a.no_residue;
+  options.use_input_points = !a.no_input_points;
+  const nvd::fit::Reconstruction r = nvd::fit::reconstruct(in.udf, cells.labels, in.points, options);
+  for (const auto& t : r.times) progress(t.stage.c_str(), t.seconds, "");
+
+  t0 = Clock::now();
+  nvd::fit::writeReconstruction(a.output, r, in.udf, in.points, info);
+  progress("write", since(t0), a.output);
+
+  if (a.json) {
+    nlohmann::json j = nvd::fit::reconstructionJson(r, info);
+    nlohmann::json brief{{"output", a.output}, {"boundary", j["boundary"]}, {"counts", j["counts"]}, {"times", j["times"]}};
+    std::printf("%s\n", brief.dump().c_str());
+  } else {
+    std::printf("%s: %s; boundary: %s\n", a.output.c_str(), summary(r).c_str(), info.boundary.c_str());
+  }
+}
+
+nvd::cli::Registrar registrar([](CLI::App& app) {
+  auto args = std::make_shared<ReconstructArguments>();
+  auto* cmd = app.add_subcommand("reconstruct", "Point cloud / mesh / UDF grid to fitted primitives and their topology");
+  cmd->add_option("INPUT", args->input, "point cloud or mesh (any format `nvd info` reads), or a (R,R,R,4) UDF .npy")
+      ->required();
+  cmd->add_option("-o,--output", args->output, "output folder (replaced only once the new result is complete)")->required();
+  cmd->add_option("--boundary", args->boundary,
+                  "nvd (network, needs --weights), analytic, or a ground-truth (R,R,R) .npy; default: analytic until weights ship");
+  cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd");
+  auto* res = cmd->add_option("--resolution", args->resolution,
+                              "grid nodes per axis (default 256, or the --boundary .npy's; ignored for a .npy INPUT)")
+                  ->check(CLI::Range(16, 1024));
+  cmd->add_option("--frame", args->frame,
+                  "JSON with the frame {center, scale} (or gt.json's grid_frame); default: gt.json beside points.ply, "
+                  "else the input's bounding box");
+  cmd->add_option("--seed", args->seed, "seed of the RANSAC and sampling steps")->capture_default_str();
+  cmd->add_flag("--no-residue", args->no_residue, "skip the RANSAC pass over band voxels no surface explains");
+  cmd->add_flag("--no-input-points", args->no_input_points, "fit on the projected grid nodes only, not on the input points too");
+  cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
+  cmd->add_flag("--json", args->json, "print the summary as one JSON line");
+  cmd->callback([args, res] {
+    args->resolution_given = res->count() > 0;
+    run(*args);
+  });
+});
+
+}  // namespace

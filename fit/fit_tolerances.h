@@ -1,0 +1,26 @@
+#pragma once
+// The distances every stage of the fit compares against, in canonical units, derived from
+// the grid spacing and the input's noise so that one set of rules serves R = 64 .. 512 and
+// clean or noisy scans alike.
+#include <algorithm>
+
+namespace nvd::fit {
+
+struct FitTolerances {
+  double voxel = 2.0 / 255;   // grid spacing h
+  double noise = 0.0;         // estimated noise of the input (std. dev.), 0 for clean data
+  // A primitive explains a cell when its mean distance to the cell's points is below this.
+  double surface() const { return std::max(0.2 * voxel, 2.0 * noise); }
+  double curve() const { return std::max(1.0 * voxel, 2.0 * noise); }
+  // A simpler surface type wins when its error exceeds the best one's by at most 1.5x + this
+  // (the factor covers noise; this only ties exact fits).
+  double slack() const { return 0.002 * voxel; }
+  // A point is an inlier of a primitive (RANSAC, growth into the boundary layer) below this.
+  double inlier() const { return std::max(0.5 * voxel, 3.0 * noise); }
+  // A cell whose points all sit this close to their centroid is a vertex.
+  double vertexSpread() const { return 1.5 * voxel; }
+  // Curve trimming and vertex snapping work at this scale.
+  double joint() const { return std::max(2.5 * voxel, 4.0 * noise); }
+};
+
+}  // namespace nvd::fit

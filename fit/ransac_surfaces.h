@@ -1,0 +1,25 @@
+#pragma once
+// Sequential RANSAC over a point set that no single primitive explains (a cell spanning two
+// faces; the residue no fitted surface explains, reference notes 5.6's global RANSAC).
+// Each round draws seed points, fits bestSurface to the seed's neighbourhood (radii cycling
+// over 3, 6 and 12 voxels), counts inliers (distance < inlier tolerance) among the points
+// still free, and keeps the candidate with most inliers; that candidate is refit on its
+// inliers that are connected to the seed (inlier steps of at most 2 voxels), and its members
+// leave the pool. Rounds stop when the best candidate has fewer than `min_inliers` members.
+#include <cstdint>
+#include <vector>
+
+#include "fit/fit_cell.h"
+
+namespace nvd::fit {
+
+struct RansacOptions {
+  int iterations = 48;       // candidates per round
+  int max_surfaces = 12;
+  size_t min_inliers = 30;
+};
+
+std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolerances& tolerances, uint64_t seed,
+                                        const RansacOptions& options = {});
+
+}  // namespace nvd::fit

@@ -1,0 +1,318 @@
+#include "fit/reconstruct.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "core/error.h"
+#include "core/kd_tree.h"
+#include "fit/common_boundaries.h"
+#include "fit/curves_between.h"
+#include "fit/estimate_noise.h"
+#include "fit/find_vertices.h"
+#include "fit/fit_cell.h"
+#include "fit/fit_tolerances.h"
+#include "fit/grow_surfaces.h"
+#include "fit/projected_points.h"
+#include "fit/ransac_surfaces.h"
+#include "fit/regularize.h"
+#include "fit/two_sided_share.h"
+
+namespace nvd::fit {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct Instance {
+  Surface surface;
+  double error = 0;
+  std::vector<size_t> seeds;  // nodes it was fitted on (cells, RANSAC members)
+  std::vector<int> cells;
+  bool residue = false;
+  bool alive = true;
+};
+
+// Seeds of every live instance written into a fresh owner grid.
+std::vector<int32_t> seedOwners(size_t nodes, const std::vector<Instance>& instances) {
+  std::vector<int32_t> owner(nodes, -1);
+  for (size_t s = 0; s < instances.size(); ++s)
+    if (instances[s].alive)
+      for (size_t v : instances[s].seeds) owner[v] = int32_t(s);
+  return owner;
+}
+
+std::vector<Surface> surfacesOf(const std::vector<Instance>& instances) {
+  std::vector<Surface> s;
+  for (const auto& i : instances) s.push_back(i.surface);
+  return s;
+}
+
+}  // namespace
+
+const char* curveSourceName(CurveSource source) {
+  static const char* names[] = {"intersection", "common_boundary", "cell"};
+  return names[int(source)];
+}
+
+Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const PointCloud& points,
+                           const ReconstructOptions& o) {
+  if (udf.channels != 4 || labels.resolution != udf.resolution)
+    throw Error("reconstruct: the UDF grid (4 channels) and the cell labels must have the same resolution");
+  Reconstruction r;
+  const int R = udf.resolution;
+  const size_t N = udf.nodeCount();
+  FitTolerances tol;
+  tol.voxel = gridSpacing(R);
+  tol.noise = o.noise >= 0 ? o.noise : estimateNoise(points);
+  r.noise = tol.noise;
+  const double thin = 0.25 * tol.voxel;
+  const size_t min_cell_points = 10;
+
+  // 1. One fit per cell.
+  auto t0 = Clock::now();
+  int cells = 0;
+  for (int32_t l : labels.data) cells = std::max(cells, l + 1);
+  std::vector<std::vector<size_t>> cell_nodes(cells);
+  for (size_t v = 0; v < N; ++v)
+    if (labels.data[v] >= 0) cell_nodes[labels.data[v]].push_back(v);
+  // Input points by their nearest grid node, so every node set also brings the input
+  // points that fall on it (exact samples where the projected nodes carry the UDF's error).
+  std::vector<std::pair<size_t, int>> node_points;
+  if (o.use_input_points)
+    for (size_t i = 0; i < points.size(); ++i) {
+      int idx[3];
+      bool inside = true;
+      for (int a = 0; a < 3; ++a) {
+        idx[a] = int(std::lround((double(points.points[i][a]) + 1.0) * 0.5 * (R - 1)));
+        inside = inside && idx[a] >= 0 && idx[a] < R;
+      }
+      if (inside) node_points.push_back({(size_t(idx[0]) * R + idx[1]) * R + idx[2], int(i)});
+    }
+  std::sort(node_points.begin(), node_points.end());
+  // Projected points of `nodes` (thinned) plus their input points.
+  auto supportPoints = [&](const std::vector<size_t>& nodes, size_t* projected = nullptr) {
+    FitPoints fp = projectedPoints(udf, nodes, thin);
+    if (projected) *projected = fp.size();
+    if (node_points.empty()) return fp;
+    for (size_t v : nodes) {
+      auto it = std::lower_bound(node_points.begin(), node_points.end(), std::pair<size_t, int>{v, -1});
+      for (; it != node_points.end() && it->first == v; ++it) {
+        fp.points.push_back(points.points[it->second].cast<double>());
+        fp.normals.push_back(points.hasNormals() ? Vec3d(points.normals[it->second].cast<double>())
+                                                 : projectedNormal(udf, v));
+      }
+    }
+    return fp;
+  };
+  std::vector<CellFit> fits(cells);
+  tbb::parallel_for(0, cells, [&](int c) {
+    size_t projected = 0;
+    const FitPoints fp = supportPoints(cell_nodes[c], &projected);
+    if (projected >= min_cell_points)
+      fits[c] = fitCell(fp, projected, twoSidedShare(udf, cell_nodes[c]), tol, o.seed * 1000003ULL + uint64_t(c));
+  });
+  r.cells = cells;
+  std::vector<Instance> instances;
+  for (int c = 0; c < cells; ++c) {
+    const CellFit& f = fits[c];
+    switch (f.kind) {
+      case CellKind::Vertex: ++r.vertex_cells; break;
+      case CellKind::Curve: ++r.curve_cells; break;
+      case CellKind::Unfit: ++r.unfit_cells; break;
+      case CellKind::Surface: ++r.surface_cells; break;
+    }
+    if (f.kind != CellKind::Surface) continue;
+    if (f.ransac) ++r.ransac_cells;
+    if (f.surfaces.size() == 1) {
+      instances.push_back({f.surfaces[0].surface, f.surfaces[0].error, cell_nodes[c], {c}, false, true});
+      continue;
+    }
+    // Several surfaces in one cell: every node of the cell goes to the closest of them
+    // within the inlier tolerance; the rest stay free for growth.
+    const size_t first = instances.size();
+    for (const auto& cs : f.surfaces) instances.push_back({cs.surface, cs.error, {}, {c}, false, true});
+    for (size_t v : cell_nodes[c]) {
+      const Vec3d q = projectedPoint(udf, v);
+      double best = tol.inlier();
+      int which = -1;
+      for (size_t k = 0; k < f.surfaces.size(); ++k) {
+        const double d = surfaceDistance(f.surfaces[k].surface, q);
+        if (d < best) best = d, which = int(k);
+      }
+      if (which >= 0) instances[first + which].seeds.push_back(v);
+    }
+  }
+  r.times.push_back({"fit cells", since(t0)});
+
+  // 2. Grow and merge.
+  t0 = Clock::now();
+  std::vector<uint8_t> claimable(N, 0);
+  {
+    const std::vector<int32_t> seeds = seedOwners(N, instances);
+    for (size_t v = 0; v < N; ++v) claimable[v] = seeds[v] < 0 && udf.data[4 * v] <= o.band;
+  }
+  GrowthOptions growth;
+  growth.accept = tol.inlier();
+  growth.max_step = 3.0 * tol.voxel;
+  const int64_t min_contacts = 3;
+  auto grown = [&]() {
+    std::vector<int32_t> owner = seedOwners(N, instances);
+    growSurfaces(udf, surfacesOf(instances), owner, claimable, growth);
+    return owner;
+  };
+  for (int round = 0; round < o.merge_rounds; ++round) {
+    const auto owner = grown();
+    const auto boundaries = commonBoundaries(udf, owner);
+    std::vector<const CommonBoundary*> order;
+    for (const auto& b : boundaries)
+      if (b.contacts >= min_contacts && instances[b.a].surface.type == instances[b.b].surface.type) order.push_back(&b);
+    std::stable_sort(order.begin(), order.end(), [](auto* x, auto* y) { return x->contacts > y->contacts; });
+    std::vector<int> root(instances.size());
+    std::iota(root.begin(), root.end(), 0);
+    auto find = [&](int i) {
+      while (root[i] != i) i = root[i] = root[root[i]];
+      return i;
+    };
+    int merged = 0;
+    for (const CommonBoundary* b : order) {
+      const int ra = find(b->a), rb = find(b->b);
+      if (ra == rb) continue;
+      Instance& A = instances[std::min(ra, rb)];
+      Instance& B = instances[std::max(ra, rb)];
+      std::vector<size_t> nodes = A.seeds;
+      nodes.insert(nodes.end(), B.seeds.begin(), B.seeds.end());
+      size_t projected = 0;
+      const FitPoints fp = preferredFitPoints(supportPoints(nodes, &projected), projected);
+      const auto refit = fitSurfaceOfType(A.surface.type, fp);
+      if (!refit) continue;
+      const double error = meanSurfaceDistance(*refit, fp.points);
+      if (error > tol.surface() || error > 1.5 * std::max(A.error, B.error) + 0.05 * tol.voxel) continue;
+      A.surface = *refit;
+      A.error = error;
+      A.seeds = std::move(nodes);
+      A.cells.insert(A.cells.end(), B.cells.begin(), B.cells.end());
+      B.alive = false;
+      B.seeds.clear();
+      root[std::max(ra, rb)] = std::min(ra, rb);
+      ++merged;
+    }
+    r.merged_surfaces += merged;
+    if (merged == 0) break;
+  }
+  r.times.push_back({"grow and merge", since(t0)});
+
+  // 3. The residue: band nodes no surface explains.
+  t0 = Clock::now();
+  std::vector<int32_t> owner = grown();
+  if (o.residue_ransac) {
+    // Band nodes that no surface took and that no surface comes near (within the joint
+    // tolerance): nodes a few voxels off a fitted surface are its UDF's blur near edges,
+    // not a missing face.
+    std::vector<size_t> unowned;
+    for (size_t v = 0; v < N; ++v)
+      if (owner[v] < 0 && udf.data[4 * v] <= o.band) unowned.push_back(v);
+    std::vector<char> unexplained(unowned.size(), 0);
+    tbb::parallel_for(size_t(0), unowned.size(), [&](size_t i) {
+      const Vec3d q = projectedPoint(udf, unowned[i]);
+      for (const auto& inst : instances)
+        if (inst.alive && surfaceDistance(inst.surface, q) <= tol.joint()) return;
+      unexplained[i] = 1;
+    });
+    std::vector<size_t> residue;
+    for (size_t i = 0; i < unowned.size(); ++i)
+      if (unexplained[i]) residue.push_back(unowned[i]);
+    std::vector<size_t> residue_kept;
+    const FitPoints fp = projectedPoints(udf, residue, thin, &residue_kept);
+    RansacOptions ro;
+    // About a 5 x 5 voxel patch (projected nodes are about one per voxel of surface).
+    ro.min_inliers = 25;
+    ro.max_surfaces = 32;
+    const auto found = ransacSurfaces(fp, tol, o.seed ^ 0x9e3779b97f4a7c15ULL, ro);
+    for (const auto& cs : found) {
+      std::vector<size_t> nodes;
+      std::vector<Vec3d> pts;
+      for (int m : cs.members) {
+        nodes.push_back(residue_kept[m]);
+        pts.push_back(fp.points[m]);
+      }
+      // A piece of a surface we already have joins it instead of becoming a duplicate.
+      int same = -1;
+      for (size_t s = 0; s < instances.size() && same < 0; ++s)
+        if (instances[s].alive && instances[s].surface.type == cs.surface.type &&
+            meanSurfaceDistance(instances[s].surface, pts) <= tol.surface())
+          same = int(s);
+      if (same >= 0) {
+        instances[same].seeds.insert(instances[same].seeds.end(), nodes.begin(), nodes.end());
+      } else {
+        instances.push_back({cs.surface, cs.error, nodes, {}, true, true});
+        ++r.residue_surfaces;
+      }
+    }
+    for (const auto& inst : instances)
+      for (size_t v : inst.seeds) claimable[v] = 0;
+    owner = grown();
+  }
+  r.times.push_back({"residue ransac", since(t0)});
+
+  // Final surfaces: the live instances, renumbered.
+  std::vector<int> index(instances.size(), -1);
+  for (size_t s = 0; s < instances.size(); ++s) {
+    if (!instances[s].alive) continue;
+    index[s] = int(r.surfaces.size());
+    ReconstructedSurface rs;
+    rs.surface = instances[s].surface;
+    rs.cells = instances[s].cells;
+    rs.from_residue = instances[s].residue;
+    r.surfaces.push_back(std::move(rs));
+  }
+  for (size_t v = 0; v < N; ++v)
+    if (owner[v] >= 0) {
+      owner[v] = index[owner[v]];
+      r.surfaces[owner[v]].nodes.push_back(v);
+    }
+  {
+    std::vector<FitPoints> supports;
+    std::vector<Surface> surfaces;
+    for (const auto& s : r.surfaces) {
+      size_t projected = 0;
+      supports.push_back(preferredFitPoints(supportPoints(s.nodes, &projected), projected));
+      surfaces.push_back(s.surface);
+    }
+    r.snapped_axes = snapAxes(surfaces, supports);
+    for (size_t s = 0; s < r.surfaces.size(); ++s) {
+      r.surfaces[s].surface = surfaces[s];
+      r.surfaces[s].error = meanSurfaceDistance(surfaces[s], supports[s].points);
+    }
+  }
+
+  // 4. FF and curves along the common boundaries.
+  t0 = Clock::now();
+  const double joint = tol.joint();
+  const auto boundaries = commonBoundaries(udf, owner);
+  for (const auto& b : boundaries) {
+    if (b.contacts < min_contacts) continue;
+    auto curves = curvesBetween(r.surfaces[b.a].surface, r.surfaces[b.b].surface, b.points, tol);
+    if (curves.empty()) continue;
+    r.ff.push_back({b.a, b.b});
+    for (auto& c : curves) {
+      c.surfaces = {b.a, b.b};
+      r.curves.push_back(std::move(c));
+    }
+  }
+  r.times.push_back({"curves", since(t0)});
+
+  // 5. Vertices.
+  t0 = Clock::now();
+  findVertices(r, 2.0 * joint);
+  r.times.push_back({"vertices", since(t0)});
+  return r;
+}
+
+}  // namespace nvd::fit

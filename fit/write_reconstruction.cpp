@@ -1,0 +1,252 @@
+#include "fit/write_reconstruction.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "core/error.h"
+#include "eval/evaluation_layout.h"
+#include "fit/fit_cell.h"
+#include "fit/grow_surfaces.h"
+#include "fit/projected_points.h"
+#include "fit/sample_curve_points.h"
+#include "fit/sample_trimmed_surface.h"
+#include "io/npy.h"
+#include "io/output_file.h"
+#include "io/ply.h"
+
+namespace nvd::fit {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kSurfaceDensity = 10000;  // per unit area, canonical (the ground truth's)
+constexpr double kCurveDensity = 1000;     // per unit length
+
+nlohmann::json vec(const Vec3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json surfaceJson(const ReconstructedSurface& rs, const CanonicalFrame& f) {
+  const Surface& s = rs.surface;
+  nlohmann::json j{{"type", surfaceTypeName(s.type)}};
+  const Vec3d L = f.toUser(s.location);
+  switch (s.type) {
+    case SurfaceType::Plane: j["point"] = vec(L); j["normal"] = vec(s.axis); break;
+    case SurfaceType::Cylinder: j["axis_point"] = vec(L); j["axis"] = vec(s.axis); j["radius"] = f.lengthToUser(s.radius); break;
+    case SurfaceType::Cone: j["apex"] = vec(L); j["axis"] = vec(s.axis); j["semi_angle"] = s.semi_angle; break;
+    case SurfaceType::Sphere: j["center"] = vec(L); j["radius"] = f.lengthToUser(s.radius); break;
+    case SurfaceType::Torus:
+      j["center"] = vec(L);
+      j["axis"] = vec(s.axis);
+      j["major_radius"] = f.lengthToUser(s.radius);
+      j["minor_radius"] = f.lengthToUser(s.minor_radius);
+      break;
+    case SurfaceType::Other: break;
+  }
+  j["x_direction"] = vec(s.x_direction);
+  j["fit_error"] = f.lengthToUser(rs.error);
+  j["support_nodes"] = rs.nodes.size();
+  j["cells"] = rs.cells;
+  j["from_residue"] = rs.from_residue;
+  return j;
+}
+
+nlohmann::json curveJson(const ReconstructedCurve& rc, const CanonicalFrame& f) {
+  const Curve& c = rc.curve;
+  nlohmann::json j{{"type", curveTypeName(c.type)}};
+  switch (c.type) {
+    case CurveType::Line:
+      j["point"] = vec(f.toUser(c.location));
+      j["direction"] = vec(c.direction);
+      j["first"] = f.lengthToUser(c.first);
+      j["last"] = f.lengthToUser(c.last);
+      break;
+    case CurveType::Circle:
+    case CurveType::Ellipse:
+      j["center"] = vec(f.toUser(c.location));
+      j["normal"] = vec(c.direction);
+      j["x_direction"] = vec(c.x_direction);
+      j[c.type == CurveType::Circle ? "radius" : "major_radius"] = f.lengthToUser(c.radius);
+      if (c.type == CurveType::Ellipse) j["minor_radius"] = f.lengthToUser(c.minor_radius);
+      j["first"] = c.first;
+      j["last"] = c.last;
+      break;
+    case CurveType::Other: {
+      auto& pts = j["polyline"] = nlohmann::json::array();
+      for (const auto& p : c.samples) pts.push_back(vec(f.toUser(p)));
+      break;
+    }
+  }
+  j["closed"] = c.closed();
+  j["length"] = f.lengthToUser(curveLength(c));
+  j["source"] = curveSourceName(rc.source);
+  j["fit_error"] = f.lengthToUser(rc.error);
+  j["inliers"] = rc.inliers;
+  j["surfaces"] = rc.surfaces;
+  j["vertices"] = rc.vertices;
+  return j;
+}
+
+// Owner grid of the final surfaces (what segmentation reads).
+std::vector<int32_t> ownerGrid(const Reconstruction& r, size_t nodes) {
+  std::vector<int32_t> owner(nodes, -1);
+  for (size_t s = 0; s < r.surfaces.size(); ++s)
+    for (size_t v : r.surfaces[s].nodes) owner[v] = int32_t(s);
+  return owner;
+}
+
+// The surface of the grid node nearest to p; failing that, the closest surface among those
+// owning a node within two voxels; -1 when none.
+int segmentPoint(const Reconstruction& r, const std::vector<int32_t>& owner, int R, const Vec3d& p) {
+  int idx[3];
+  for (int a = 0; a < 3; ++a) {
+    idx[a] = int(std::lround((p[a] + 1.0) * 0.5 * (R - 1)));
+    if (idx[a] < 0 || idx[a] >= R) return -1;
+  }
+  const size_t v = (size_t(idx[0]) * R + idx[1]) * R + idx[2];
+  if (owner[v] >= 0) return owner[v];
+  int best = -1;
+  double best_distance = 1e30;
+  for (int dx = -2; dx <= 2; ++dx)
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dz = -2; dz <= 2; ++dz) {
+        const int x = idx[0] + dx, y = idx[1] + dy, z = idx[2] + dz;
+        if (x < 0 || y < 0 || z < 0 || x >= R || y >= R || z >= R) continue;
+        const int32_t s = owner[(size_t(x) * R + y) * R + z];
+        if (s < 0) continue;
+        const double d = surfaceDistance(r.surfaces[s].surface, p);
+        if (d < best_distance) best_distance = d, best = s;
+      }
+  return best;
+}
+
+}  // namespace
+
+nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionInfo& info) {
+  const CanonicalFrame& f = info.frame;
+  nlohmann::json j;
+  j["input"] = info.input;
+  j["input_kind"] = info.input_kind;
+  j["boundary"] = info.boundary;
+  j["frame"] = {{"center", vec(f.center)}, {"scale", f.scale}, {"source", info.frame_source},
+                {"rule", "canonical = (user - center) * scale; every value here is in user units"}};
+  j["noise_estimate"] = f.lengthToUser(r.noise);
+  j["seed"] = info.seed;
+  j["cells"] = {{"total", r.cells},          {"surface", r.surface_cells}, {"curve", r.curve_cells},
+                {"vertex", r.vertex_cells},  {"unfit", r.unfit_cells},     {"ransac_split", r.ransac_cells}};
+  j["merged_surfaces"] = r.merged_surfaces;
+  j["residue_surfaces"] = r.residue_surfaces;
+  j["snapped_axes"] = r.snapped_axes;
+  std::vector<std::vector<int>> fe(r.surfaces.size()), fv(r.surfaces.size());
+  for (size_t c = 0; c < r.curves.size(); ++c)
+    for (int s : r.curves[c].surfaces) fe[s].push_back(int(c));
+  for (size_t v = 0; v < r.vertices.size(); ++v)
+    for (int s : r.vertices[v].surfaces) fv[s].push_back(int(v));
+  auto& surfaces = j["surfaces"] = nlohmann::json::array();
+  for (size_t s = 0; s < r.surfaces.size(); ++s) {
+    nlohmann::json sj = surfaceJson(r.surfaces[s], f);
+    sj["index"] = s;
+    sj["curves"] = fe[s];
+    sj["vertices"] = fv[s];
+    surfaces.push_back(std::move(sj));
+  }
+  auto& curves = j["curves"] = nlohmann::json::array();
+  for (size_t c = 0; c < r.curves.size(); ++c) {
+    nlohmann::json cj = curveJson(r.curves[c], f);
+    cj["index"] = c;
+    curves.push_back(std::move(cj));
+  }
+  auto& vertices = j["vertices"] = nlohmann::json::array();
+  for (size_t v = 0; v < r.vertices.size(); ++v)
+    vertices.push_back({{"index", v},
+                        {"position", vec(f.toUser(r.vertices[v].position))},
+                        {"curves", r.vertices[v].curves},
+                        {"surfaces", r.vertices[v].surfaces}});
+  auto& ff = j["ff"] = nlohmann::json::array();
+  for (const auto& [a, b] : r.ff) ff.push_back({a, b});
+  size_t fe_count = 0, ev_count = 0;
+  for (const auto& c : r.curves) fe_count += c.surfaces.size(), ev_count += c.vertices.size();
+  j["counts"] = {{"surfaces", r.surfaces.size()}, {"curves", r.curves.size()}, {"vertices", r.vertices.size()},
+                 {"ff", r.ff.size()},             {"fe", fe_count},          {"ev", ev_count}};
+  auto& times = j["times"] = nlohmann::json::array();
+  for (const auto& t : info.times) times.push_back({{"stage", t.stage}, {"seconds", t.seconds}});
+  for (const auto& t : r.times) times.push_back({{"stage", t.stage}, {"seconds", t.seconds}});
+  j["finished"] = true;
+  return j;
+}
+
+void writeReconstruction(const std::string& dir, const Reconstruction& r, const UdfGrid& udf, const PointCloud& points,
+                         const ReconstructionInfo& info) {
+  const CanonicalFrame& f = info.frame;
+  const fs::path final_path = fs::path(dir).lexically_normal();
+  const fs::path parent = final_path.has_parent_path() ? final_path.parent_path() : fs::path(".");
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) throw Error(parent.string() + ": cannot create the output folder's parent: " + ec.message());
+  const fs::path temp = parent / (final_path.filename().string() + ".partial-" + std::to_string(::getpid()));
+  fs::remove_all(temp, ec);
+  try {
+    fs::create_directories(temp, ec);
+    if (ec) throw Error(temp.string() + ": cannot create: " + ec.message());
+    const double h = gridSpacing(udf.resolution);
+    eval::EvaluationLayout layout;
+    auto user = [&](const Vec3d& p) -> Vec3f { return f.toUser(p).cast<float>(); };
+    for (const auto& v : r.vertices) layout.vertices.push_back(user(v.position));
+    std::mt19937 rng(uint32_t(info.seed) + 17u);
+    for (const auto& c : r.curves) {
+      layout.curves.emplace_back();
+      for (const auto& p : sampleCurve(c.curve, kCurveDensity, rng)) layout.curves.back().push_back(user(p));
+    }
+    for (size_t s = 0; s < r.surfaces.size(); ++s) {
+      const FitPoints support = projectedPoints(udf, r.surfaces[s].nodes, 0.25 * h);
+      layout.surfaces.emplace_back();
+      for (const auto& p : sampleTrimmedSurface(r.surfaces[s].surface, support.points, h, kSurfaceDensity,
+                                                info.seed * 7919 + s))
+        layout.surfaces.back().push_back(user(p));
+    }
+    for (size_t c = 0; c < r.curves.size(); ++c) {
+      for (int s : r.curves[c].surfaces) layout.fe.push_back({s, int(c)});
+      for (int v : r.curves[c].vertices) layout.ev.push_back({int(c), v});
+    }
+    std::sort(layout.fe.begin(), layout.fe.end());
+    std::sort(layout.ev.begin(), layout.ev.end());
+    eval::writeEvaluationLayout(temp.string(), layout);
+
+    io::PlyPoints segmentation;
+    const auto owner = ownerGrid(r, udf.nodeCount());
+    auto& index = segmentation.int_props["primitive_index"];
+    for (size_t i = 0; i < points.size(); ++i) {
+      const Vec3d p = points.points[i].cast<double>();
+      segmentation.points.push_back(user(p));
+      index.push_back(segmentPoint(r, owner, udf.resolution, p));
+    }
+    if (points.hasNormals()) segmentation.normals = points.normals;
+    io::writePlyPoints((temp / "segmentation.ply").string(), segmentation);
+
+    // Developers' view of which surface owns each node (64 MB at 256^3, so not by default).
+    if (const char* debug = std::getenv("NVD_WRITE_OWNER_GRID"); debug && std::string(debug) == "1") {
+      const size_t R = size_t(udf.resolution);
+      io::writeNpy((temp / "owner.npy").string(), {R, R, R}, owner.data());
+    }
+
+    io::OutputFile json((temp / "model.json").string());
+    json.text(reconstructionJson(r, info).dump(1));
+    json.text("\n");
+    json.close();
+
+    fs::remove_all(final_path, ec);
+    if (ec) throw Error(final_path.string() + ": cannot replace the old output folder: " + ec.message());
+    fs::rename(temp, final_path, ec);
+    if (ec) throw Error(final_path.string() + ": cannot move the finished output into place: " + ec.message());
+  } catch (...) {
+    fs::remove_all(temp, ec);
+    throw;
+  }
+}
+
+}  // namespace nvd::fit

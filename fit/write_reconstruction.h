@@ -1,0 +1,39 @@
+#pragma once
+// Everything `nvd reconstruct` writes, in the user's units and coordinates (frame.toUser):
+//   vertices.ply, curves.ply, surfaces.ply, adj_matrix.txt   the evaluation layout
+//       (eval/evaluation_layout.h), surfaces sampled inside their trims and curves along their
+//       trim ranges at the ground truth's densities (10000 per unit area, 1000 per unit length,
+//       in canonical units), so `nvd eval OUTDIR GT_DIR` scores it directly;
+//   model.json        every primitive with type, parameters, trims, error and support,
+//       FF/FE/EV/FV, the boundary source, the stage times, and "finished": true;
+//   segmentation.ply  the input points with int primitive_index (surface, -1 for none).
+// The folder is written under a temporary name beside OUTDIR and renamed when complete, so
+// a failure leaves no half-written OUTDIR (an older complete one is replaced only then).
+#include <string>
+#include <vector>
+
+#include "core/frame.h"
+#include "core/grid.h"
+#include "fit/reconstruction.h"
+#include <nlohmann/json_fwd.hpp>
+
+namespace nvd::fit {
+
+struct ReconstructionInfo {
+  std::string input;
+  std::string input_kind;
+  std::string boundary;          // "network", "analytic", or the .npy path
+  std::string frame_source;      // "bounding box", or the file it came from
+  CanonicalFrame frame;
+  std::vector<StageTime> times;  // stages before fitting (udf, boundary, cells)
+  uint64_t seed = 0;
+};
+
+// The reconstruction as JSON, in user units.
+nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionInfo& info);
+
+// Writes the folder (see above). `points`: the input in the canonical frame (may be empty).
+void writeReconstruction(const std::string& dir, const Reconstruction& r, const UdfGrid& udf, const PointCloud& points,
+                         const ReconstructionInfo& info);
+
+}  // namespace nvd::fit
