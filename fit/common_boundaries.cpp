@@ -7,7 +7,7 @@
 
 namespace nvd::fit {
 
-std::vector<CommonBoundary> commonBoundaries(const UdfGrid& udf, const std::vector<int32_t>& owner) {
+std::vector<CommonBoundary> commonBoundaries(const UdfGrid& udf, const std::vector<int32_t>& owner, double max_gap) {
   const int R = udf.resolution;
   std::map<std::pair<int, int>, CommonBoundary> pairs;
   for (size_t v = 0; v < owner.size(); ++v) {
@@ -23,11 +23,13 @@ std::vector<CommonBoundary> commonBoundaries(const UdfGrid& udf, const std::vect
           const size_t u = (size_t(x) * R + y) * R + z;
           const int32_t b = owner[u];
           if (b < 0 || b == a) continue;
+          const Vec3d qv = projectedPoint(udf, v), qu = projectedPoint(udf, u);
+          if ((qv - qu).norm() > max_gap) continue;
           auto& cb = pairs[{std::min(a, b), std::max(a, b)}];
           cb.a = std::min(a, b);
           cb.b = std::max(a, b);
           ++cb.contacts;
-          cb.points.push_back(0.5 * (projectedPoint(udf, v) + projectedPoint(udf, u)));
+          cb.points.push_back(0.5 * (qv + qu));
         }
   }
   std::vector<CommonBoundary> out;

@@ -12,6 +12,8 @@ namespace nvd::fit {
 
 namespace {
 
+constexpr size_t kMinCurveInliers = 10;
+
 struct CandidateSet {
   std::vector<ReconstructedCurve> curves;
   double coverage = 0;
@@ -50,7 +52,7 @@ void score(CandidateSet& set, const std::vector<Vec3d>& boundary, double joint, 
   }
   // Pieces that explain almost nothing are slivers of a near-tangent intersection.
   set.curves.erase(std::remove_if(set.curves.begin(), set.curves.end(),
-                                  [](const ReconstructedCurve& c) { return c.inliers < 3; }),
+                                  [](const ReconstructedCurve& c) { return c.inliers < kMinCurveInliers; }),
                    set.curves.end());
   set.coverage = double(covered) / double(std::max<size_t>(boundary.size(), 1));
   set.score = set.curves.empty() ? -1 : set.coverage - 0.05 * double(set.curves.size() - 1) - (general ? 0.1 : 0.0);
@@ -70,7 +72,7 @@ std::vector<ReconstructedCurve> curvesBetween(const Surface& a, const Surface& b
   CandidateSet exact;
   for (Curve candidate : intersectSurfaces(a, b, step)) {
     snapNearCircle(candidate);
-    for (Curve& piece : trimAlongBoundary(candidate, tree, joint, step, 2.0 * tol.voxel, 2.0 * joint)) {
+    for (Curve& piece : trimAlongBoundary(candidate, tree, 0.6 * joint, step, 2.0 * tol.voxel, 2.0 * joint)) {
       ReconstructedCurve rc;
       rc.curve = std::move(piece);
       rc.source = CurveSource::Intersection;
@@ -81,7 +83,18 @@ std::vector<ReconstructedCurve> curvesBetween(const Surface& a, const Surface& b
 
   CandidateSet fitted;
   double error = 0;
-  if (auto c = bestCurve(boundary, &error); c && error <= 0.5 * joint) {
+  // A curve fitted to the boundary must lie on both surfaces (a joint), not between them.
+  auto onBoth = [&](const Curve& c) {
+    double da = 0, db = 0;
+    const int n = 32;
+    for (int i = 0; i < n; ++i) {
+      const Vec3d p = curvePoint(c, c.first + (c.last - c.first) * (i + 0.5) / n);
+      da += surfaceDistance(a, p);
+      db += surfaceDistance(b, p);
+    }
+    return da / n <= 0.25 * joint && db / n <= 0.25 * joint;
+  };
+  if (auto c = bestCurve(boundary, 0.25 * joint, &error); c && error <= 0.5 * joint && onBoth(*c)) {
     snapNearCircle(*c);
     ReconstructedCurve rc;
     rc.curve = *c;

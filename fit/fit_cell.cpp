@@ -41,7 +41,7 @@ FitPoints subset(const FitPoints& p, size_t max_points) {
 
 }  // namespace
 
-std::optional<Curve> bestCurve(const std::vector<Vec3d>& points, double* error) {
+std::optional<Curve> bestCurve(const std::vector<Vec3d>& points, double good_enough, double* error) {
   struct Candidate {
     Curve curve;
     double error;
@@ -53,7 +53,7 @@ std::optional<Curve> bestCurve(const std::vector<Vec3d>& points, double* error) 
   double best = candidates[0].error;
   for (const auto& c : candidates) best = std::min(best, c.error);
   for (const auto& c : candidates)
-    if (c.error <= kSimplerWithin * best + 1e-12) {
+    if (c.error <= std::max(kSimplerWithin * best + 1e-12, good_enough)) {
       *error = c.error;
       Curve curve = c.curve;
       trimCurveToPoints(curve, points);
@@ -138,7 +138,7 @@ CellFit fitCell(const FitPoints& points, size_t projected, double two_sided, con
   const bool one_sided = two_sided < kMaxCurveTwoSided && double(input_points) <= 2.0 + 0.002 * double(projected);
   if (std::getenv("NVD_DEBUG_CELLS")) {
     double e = -1;
-    auto c = bestCurve(nodes, &e);
+    auto c = bestCurve(nodes, 0.5 * tol.curve(), &e);
     std::fprintf(stderr, "cell %llu: %zu nodes %zu input, two-sided %.2f, curve %s %.2f h\n", (unsigned long long)seed,
                  projected, points.size() - projected, two_sided, c ? curveTypeName(c->type) : "-", e / tol.voxel);
   }
@@ -150,7 +150,7 @@ CellFit fitCell(const FitPoints& points, size_t projected, double two_sided, con
   const FitPoints surface_points = preferredFitPoints(points, projected);
   if (one_sided) {
     double error = 0;
-    if (auto curve = bestCurve(nodes, &error); curve && error <= tol.curve()) {
+    if (auto curve = bestCurve(nodes, 0.5 * tol.curve(), &error); curve && error <= tol.curve()) {
       fit.kind = CellKind::Curve;
       fit.curve = *curve;
       fit.error = error;

@@ -35,9 +35,11 @@ std::optional<SurfaceFit> bestSurface(const FitPoints& points, double slack);
 // The fitter of one type (merging refits a union with the type it already has).
 std::optional<Surface> fitSurfaceOfType(SurfaceType type, const FitPoints& points);
 
-// Line, circle or ellipse: the simplest within 25 % of the best mean error, trimmed to the
-// points; nullopt when none fits. *error receives its mean distance.
-std::optional<Curve> bestCurve(const std::vector<Vec3d>& points, double* error);
+// Line, circle or ellipse: the simplest whose mean error is within 25 % of the best one or
+// below `good_enough`, trimmed to the points; nullopt when none fits. *error receives its
+// mean distance. Why `good_enough`: a flat ellipse follows the wiggles of a straight joint's
+// boundary points better than the line does, and by more than 25 %.
+std::optional<Curve> bestCurve(const std::vector<Vec3d>& points, double good_enough, double* error);
 
 double meanSurfaceDistance(const Surface& s, const std::vector<Vec3d>& points);
 double meanCurveDistance(const Curve& c, const std::vector<Vec3d>& points);

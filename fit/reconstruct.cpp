@@ -169,7 +169,7 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
   };
   for (int round = 0; round < o.merge_rounds; ++round) {
     const auto owner = grown();
-    const auto boundaries = commonBoundaries(udf, owner);
+    const auto boundaries = commonBoundaries(udf, owner, growth.max_step);
     std::vector<const CommonBoundary*> order;
     for (const auto& b : boundaries)
       if (b.contacts >= min_contacts && instances[b.a].surface.type == instances[b.b].surface.type) order.push_back(&b);
@@ -295,7 +295,7 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
   // 4. FF and curves along the common boundaries.
   t0 = Clock::now();
   const double joint = tol.joint();
-  const auto boundaries = commonBoundaries(udf, owner);
+  const auto boundaries = commonBoundaries(udf, owner, growth.max_step);
   for (const auto& b : boundaries) {
     if (b.contacts < min_contacts) continue;
     auto curves = curvesBetween(r.surfaces[b.a].surface, r.surfaces[b.b].surface, b.points, tol);

@@ -35,10 +35,33 @@ double areaElement(const Surface& s, double u, double v) {
   return 0.0;
 }
 
+// The closest point of the trimmed curve to p, and the curve's unit tangent there; false when
+// the closest point of the untrimmed curve lies outside the trim.
+bool closestTrimmedPoint(const Curve& c, const Vec3d& p, Vec3d& point, Vec3d& tangent) {
+  double t = curveParameter(c, p);
+  if (c.type == CurveType::Circle || c.type == CurveType::Ellipse) {
+    if (!c.closed()) {
+      while (t < c.first) t += 2 * M_PI;
+      while (t > c.first + 2 * M_PI) t -= 2 * M_PI;
+      if (t > c.last) return false;
+    }
+  } else if (t < c.first || t > c.last) {
+    return false;
+  }
+  point = curvePoint(c, t);
+  const double dt = c.type == CurveType::Other ? 0.5 : 1e-4 * std::max(1.0, std::abs(c.last - c.first));
+  tangent = curvePoint(c, t + dt) - curvePoint(c, t - dt);
+  const double n = tangent.norm();
+  if (!(n > 0)) return false;
+  tangent /= n;
+  return true;
+}
+
 }  // namespace
 
-std::vector<Vec3d> sampleTrimmedSurface(const Surface& s, const std::vector<Vec3d>& support, double reach,
-                                        double density, uint64_t seed) {
+std::vector<Vec3d> sampleTrimmedSurface(const Surface& s, const std::vector<Vec3d>& support,
+                                        const std::vector<const Curve*>& curves, double reach, double density,
+                                        uint64_t seed) {
   std::vector<Vec3d> out;
   if (support.empty() || !(density > 0)) return out;
   std::vector<double> us, vs;
@@ -95,6 +118,28 @@ std::vector<Vec3d> sampleTrimmedSurface(const Surface& s, const std::vector<Vec3
   for (const auto& p : support) pf.push_back(p.cast<float>());
   const KdTree tree(pf);
   const float reach2 = float(reach * reach);
+  // Which side of its nearest curve a sample is on, against the support near that curve.
+  auto onSupportSide = [&](const Vec3d& p) {
+    double best = 2 * reach;
+    Vec3d c, t;
+    for (const Curve* curve : curves) {
+      Vec3d cp, ct;
+      if (!closestTrimmedPoint(*curve, p, cp, ct)) continue;
+      const double d = (cp - p).norm();
+      if (d < best) best = d, c = cp, t = ct;
+    }
+    if (best >= 2 * reach) return true;
+    const Vec3d across = surfaceNormal(s, c).cross(t);
+    Vec3d mean = Vec3d::Zero();
+    int count = 0;
+    tree.forEachWithin(c.cast<float>(), float(3 * reach), [&](int i) {
+      mean += support[i];
+      ++count;
+    });
+    if (count == 0) return true;
+    const double side = across.dot(mean / count - c);
+    return side * across.dot(p - c) >= 0;
+  };
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (long i = 0; i < nu; ++i)
@@ -102,7 +147,8 @@ std::vector<Vec3d> sampleTrimmedSurface(const Surface& s, const std::vector<Vec3
       const double u = u0 + (double(i) + unit(rng)) * cu, v = v0 + (double(j) + unit(rng)) * cv;
       if (unit(rng) >= areaElement(s, u, v) * cu * cv * density) continue;
       const Vec3d p = surfacePoint(s, u, v);
-      if (tree.nearest(p.cast<float>()).first <= reach2) out.push_back(p);
+      if (tree.nearest(p.cast<float>()).first > reach2) continue;
+      if (onSupportSide(p)) out.push_back(p);
     }
   return out;
 }

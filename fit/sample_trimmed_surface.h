@@ -6,14 +6,21 @@
 // of the sample spacing wide in space; each cell gets one uniform point, kept with
 // probability area(cell) x density, which is area-uniform for every parametrisation
 // (the area element |dP/du x dP/dv| is analytic per type).
+// The support stops within a voxel of the surface's edges but not exactly there, so the
+// samples are also clipped by the surface's trimmed curves: a sample whose closest curve
+// point c (inside the curve's trim) is within `reach` keeps only the side of the curve the
+// support lies on, i.e. sign(b.(p - c)) = sign(b.(s - c)) with b = n x t the in-surface
+// direction across the curve at c and s the mean of the support points near c.
 #include <cstdint>
 #include <vector>
 
+#include "fit/curve.h"
 #include "fit/surface.h"
 
 namespace nvd::fit {
 
-std::vector<Vec3d> sampleTrimmedSurface(const Surface& s, const std::vector<Vec3d>& support, double reach,
-                                        double density, uint64_t seed);
+std::vector<Vec3d> sampleTrimmedSurface(const Surface& s, const std::vector<Vec3d>& support,
+                                        const std::vector<const Curve*>& curves, double reach, double density,
+                                        uint64_t seed);
 
 }  // namespace nvd::fit

@@ -127,6 +127,36 @@ int segmentPoint(const Reconstruction& r, const std::vector<int32_t>& owner, int
 
 }  // namespace
 
+eval::EvaluationLayout reconstructionLayout(const Reconstruction& r, const UdfGrid& udf, const CanonicalFrame& f,
+                                            uint64_t seed) {
+  const double h = gridSpacing(udf.resolution);
+  eval::EvaluationLayout layout;
+  auto user = [&](const Vec3d& p) -> Vec3f { return f.toUser(p).cast<float>(); };
+  for (const auto& v : r.vertices) layout.vertices.push_back(user(v.position));
+  std::mt19937 rng(uint32_t(seed) + 17u);
+  for (const auto& c : r.curves) {
+    layout.curves.emplace_back();
+    for (const auto& p : sampleCurve(c.curve, kCurveDensity, rng)) layout.curves.back().push_back(user(p));
+  }
+  std::vector<std::vector<const Curve*>> surface_curves(r.surfaces.size());
+  for (const auto& c : r.curves)
+    for (int s : c.surfaces) surface_curves[s].push_back(&c.curve);
+  for (size_t s = 0; s < r.surfaces.size(); ++s) {
+    const FitPoints support = projectedPoints(udf, r.surfaces[s].nodes, 0.25 * h);
+    layout.surfaces.emplace_back();
+    for (const auto& p : sampleTrimmedSurface(r.surfaces[s].surface, support.points, surface_curves[s], h,
+                                              kSurfaceDensity, seed * 7919 + s))
+      layout.surfaces.back().push_back(user(p));
+  }
+  for (size_t c = 0; c < r.curves.size(); ++c) {
+    for (int s : r.curves[c].surfaces) layout.fe.push_back({s, int(c)});
+    for (int v : r.curves[c].vertices) layout.ev.push_back({int(c), v});
+  }
+  std::sort(layout.fe.begin(), layout.fe.end());
+  std::sort(layout.ev.begin(), layout.ev.end());
+  return layout;
+}
+
 nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionInfo& info) {
   const CanonicalFrame& f = info.frame;
   nlohmann::json j;
@@ -193,36 +223,14 @@ void writeReconstruction(const std::string& dir, const Reconstruction& r, const 
   try {
     fs::create_directories(temp, ec);
     if (ec) throw Error(temp.string() + ": cannot create: " + ec.message());
-    const double h = gridSpacing(udf.resolution);
-    eval::EvaluationLayout layout;
-    auto user = [&](const Vec3d& p) -> Vec3f { return f.toUser(p).cast<float>(); };
-    for (const auto& v : r.vertices) layout.vertices.push_back(user(v.position));
-    std::mt19937 rng(uint32_t(info.seed) + 17u);
-    for (const auto& c : r.curves) {
-      layout.curves.emplace_back();
-      for (const auto& p : sampleCurve(c.curve, kCurveDensity, rng)) layout.curves.back().push_back(user(p));
-    }
-    for (size_t s = 0; s < r.surfaces.size(); ++s) {
-      const FitPoints support = projectedPoints(udf, r.surfaces[s].nodes, 0.25 * h);
-      layout.surfaces.emplace_back();
-      for (const auto& p : sampleTrimmedSurface(r.surfaces[s].surface, support.points, h, kSurfaceDensity,
-                                                info.seed * 7919 + s))
-        layout.surfaces.back().push_back(user(p));
-    }
-    for (size_t c = 0; c < r.curves.size(); ++c) {
-      for (int s : r.curves[c].surfaces) layout.fe.push_back({s, int(c)});
-      for (int v : r.curves[c].vertices) layout.ev.push_back({int(c), v});
-    }
-    std::sort(layout.fe.begin(), layout.fe.end());
-    std::sort(layout.ev.begin(), layout.ev.end());
-    eval::writeEvaluationLayout(temp.string(), layout);
+    eval::writeEvaluationLayout(temp.string(), reconstructionLayout(r, udf, f, info.seed));
 
     io::PlyPoints segmentation;
     const auto owner = ownerGrid(r, udf.nodeCount());
     auto& index = segmentation.int_props["primitive_index"];
     for (size_t i = 0; i < points.size(); ++i) {
       const Vec3d p = points.points[i].cast<double>();
-      segmentation.points.push_back(user(p));
+      segmentation.points.push_back(f.toUser(p).cast<float>());
       index.push_back(segmentPoint(r, owner, udf.resolution, p));
     }
     if (points.hasNormals()) segmentation.normals = points.normals;

@@ -14,6 +14,7 @@
 
 #include "core/frame.h"
 #include "core/grid.h"
+#include "eval/evaluation_layout.h"
 #include "fit/reconstruction.h"
 #include <nlohmann/json_fwd.hpp>
 
@@ -28,6 +29,11 @@ struct ReconstructionInfo {
   std::vector<StageTime> times;  // stages before fitting (udf, boundary, cells)
   uint64_t seed = 0;
 };
+
+// The evaluation layout of the reconstruction in user units (what the writer puts in
+// vertices/curves/surfaces.ply and adj_matrix.txt).
+eval::EvaluationLayout reconstructionLayout(const Reconstruction& r, const UdfGrid& udf, const CanonicalFrame& frame,
+                                            uint64_t seed);
 
 // The reconstruction as JSON, in user units.
 nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionInfo& info);

@@ -4,3 +4,5 @@ foreach(t surface_fitters curve_fitters levenberg_marquardt fit_cell)
     nvd_add_test(test_fit_${t} SOURCES test_${t}.cpp LIBS nvd_fit)
   endif()
 endforeach()
+# End to end on CAD parts: GPU UDF and cells under lavapipe, the ground-truth boundary.
+nvd_add_test(test_fit_reconstruct_parts GPU SOURCES test_reconstruct_parts.cpp LIBS nvd_fit nvd_grid nvd_cad nvd_eval)

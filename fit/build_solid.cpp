@@ -1,0 +1,757 @@
+#include "fit/build_solid.h"
+
+#include <BOPAlgo_CellsBuilder.hxx>
+#include <BOPAlgo_MakerVolume.hxx>
+#include <BOPTools_AlgoTools3D.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepAlgoAPI_Common.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepCheck_Analyzer.hxx>
+#include <BRepClass3d_SolidClassifier.hxx>
+#include <BRepGProp.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <GProp_GProps.hxx>
+#include <IntTools_Context.hxx>
+#include <Precision.hxx>
+#include <ShapeUpgrade_UnifySameDomain.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
+#include <TopoDS_Solid.hxx>
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <queue>
+#include <unordered_map>
+
+#include "fit/occ_geometry.h"
+
+namespace nvd::fit {
+
+double surfaceSide(const Surface& s, const Vec3d& p) {
+  const Vec3d q = p - s.location;
+  switch (s.type) {
+    case SurfaceType::Plane: return s.axis.dot(q);
+    case SurfaceType::Cylinder: return (q - q.dot(s.axis) * s.axis).norm() - s.radius;
+    case SurfaceType::Sphere: return q.norm() - s.radius;
+    case SurfaceType::Torus: {
+      const double z = q.dot(s.axis);
+      const double rho = (q - z * s.axis).norm();
+      return std::hypot(rho - s.radius, z) - s.minor_radius;
+    }
+    case SurfaceType::Cone: {
+      const bool inside = q.dot(s.axis) > q.norm() * std::cos(s.semi_angle);
+      const double d = surfaceDistance(s, p);
+      return inside ? -d : d;
+    }
+    case SurfaceType::Other: break;
+  }
+  return 0.0;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+gp_Pnt pnt(const Vec3d& v) { return gp_Pnt(v.x(), v.y(), v.z()); }
+Vec3d vec(const gp_Pnt& p) { return Vec3d(p.X(), p.Y(), p.Z()); }
+
+double areaOf(const TopoDS_Shape& s) {
+  GProp_GProps g;
+  BRepGProp::SurfaceProperties(s, g);
+  return g.Mass();
+}
+
+double volumeOf(const TopoDS_Shape& s) {
+  GProp_GProps g;
+  BRepGProp::VolumeProperties(s, g);
+  return g.Mass();
+}
+
+// ---- snapping near-tangent pairs --------------------------------------------------------
+
+// Moves cylinders, tori and spheres into exact tangency with the planes (and tori onto the
+// cylinders) they nearly touch. Planes are the anchors and never move.
+int snapTangencies(std::vector<Surface>& s, double tol, double angle) {
+  const double sin_angle = std::sin(angle);
+  int snapped = 0;
+  auto moved = [&](const Surface& a, const Surface& b) {
+    return (a.location - b.location).norm() > 1e-12 || (a.axis - b.axis).norm() > 1e-12 ||
+           std::abs(a.radius - b.radius) > 1e-12;
+  };
+  for (size_t i = 0; i < s.size(); ++i) {
+    Surface c = s[i];
+    if (c.type == SurfaceType::Cylinder) {
+      // Planes parallel to the axis whose distance from it is r within tol.
+      std::vector<std::pair<Vec3d, double>> rows;  // n . x = t
+      std::vector<Vec3d> normals;
+      for (size_t p = 0; p < s.size(); ++p) {
+        if (s[p].type != SurfaceType::Plane) continue;
+        const Vec3d& n = s[p].axis;
+        if (std::abs(n.dot(c.axis)) > sin_angle) continue;
+        const double dist = n.dot(c.location - s[p].location);
+        if (std::abs(std::abs(dist) - c.radius) > tol) continue;
+        const double side = dist >= 0 ? 1.0 : -1.0;
+        rows.push_back({n, n.dot(s[p].location) + side * c.radius});
+        normals.push_back(n);
+      }
+      if (rows.empty()) continue;
+      // Axis exactly parallel to the planes: perpendicular to their normals.
+      Vec3d a = c.axis;
+      for (const Vec3d& n : normals) a = (a - a.dot(n) * n).normalized();
+      for (const Vec3d& n : normals)
+        if (std::abs(a.dot(n)) > 1e-9) a = (a - a.dot(n) * n).normalized();  // second pass (2 planes)
+      if (std::abs(a.dot(c.axis)) < std::cos(angle)) continue;
+      c.axis = a;
+      Eigen::MatrixXd N(rows.size(), 3);
+      Eigen::VectorXd r(rows.size());
+      for (size_t k = 0; k < rows.size(); ++k) {
+        N.row(k) = rows[k].first.transpose();
+        r[k] = rows[k].second - rows[k].first.dot(c.location);
+      }
+      const Eigen::Vector3d delta = N.completeOrthogonalDecomposition().solve(r);
+      if (delta.norm() > 2 * tol) continue;
+      c.location += delta;
+      orthonormalizeFrame(c);
+    } else if (c.type == SurfaceType::Sphere) {
+      for (size_t p = 0; p < s.size(); ++p) {
+        if (s[p].type != SurfaceType::Plane) continue;
+        const Vec3d& n = s[p].axis;
+        const double dist = n.dot(c.location - s[p].location);
+        if (std::abs(std::abs(dist) - c.radius) > tol) continue;
+        c.location += ((dist >= 0 ? 1.0 : -1.0) * c.radius - dist) * n;
+      }
+    } else if (c.type == SurfaceType::Torus) {
+      for (size_t p = 0; p < s.size(); ++p) {
+        if (s[p].type != SurfaceType::Plane) continue;
+        const Vec3d& n = s[p].axis;
+        if (n.cross(c.axis).norm() > sin_angle) continue;
+        const double dist = n.dot(c.location - s[p].location);
+        if (std::abs(std::abs(dist) - c.minor_radius) > tol) continue;
+        c.axis = c.axis.dot(n) >= 0 ? n : Vec3d(-n);
+        c.location += ((dist >= 0 ? 1.0 : -1.0) * c.minor_radius - dist) * n;
+        orthonormalizeFrame(c);
+      }
+      for (size_t q = 0; q < s.size(); ++q) {
+        if (s[q].type != SurfaceType::Cylinder) continue;
+        const Surface& y = s[q];
+        if (y.axis.cross(c.axis).norm() > sin_angle) continue;
+        const Vec3d off = c.location - y.location;
+        const Vec3d radial = off - off.dot(y.axis) * y.axis;
+        if (radial.norm() > tol) continue;
+        const double outer = y.radius + c.minor_radius, inner = y.radius - c.minor_radius;
+        const double R = std::abs(c.radius - outer) < std::abs(c.radius - inner) ? outer : inner;
+        if (std::abs(c.radius - R) > tol) continue;
+        c.location -= radial;
+        c.axis = c.axis.dot(y.axis) >= 0 ? y.axis : Vec3d(-y.axis);
+        c.radius = R;
+        orthonormalizeFrame(c);
+      }
+    } else {
+      continue;
+    }
+    if (moved(c, s[i])) {
+      s[i] = c;
+      ++snapped;
+    }
+  }
+  return snapped;
+}
+
+bool sameSurface(const Surface& a, const Surface& b, double tol, double angle) {
+  if (a.type != b.type) return false;
+  const double cos_angle = std::cos(angle);
+  const bool parallel = std::abs(a.axis.dot(b.axis)) >= cos_angle;
+  const bool same_axis = a.axis.dot(b.axis) >= cos_angle;
+  auto axisGap = [&]() {
+    const Vec3d d = b.location - a.location;
+    return (d - d.dot(a.axis) * a.axis).norm();
+  };
+  switch (a.type) {
+    case SurfaceType::Plane: return parallel && std::abs(a.axis.dot(b.location - a.location)) < tol;
+    case SurfaceType::Cylinder: return parallel && axisGap() < tol && std::abs(a.radius - b.radius) < tol;
+    case SurfaceType::Sphere: return (a.location - b.location).norm() < tol && std::abs(a.radius - b.radius) < tol;
+    case SurfaceType::Cone:
+      return same_axis && (a.location - b.location).norm() < tol && std::abs(a.semi_angle - b.semi_angle) < angle;
+    case SurfaceType::Torus:
+      return parallel && (a.location - b.location).norm() < tol && std::abs(a.radius - b.radius) < tol &&
+             std::abs(a.minor_radius - b.minor_radius) < tol;
+    case SurfaceType::Other: break;
+  }
+  return false;
+}
+
+// ---- max-flow (Dinic) --------------------------------------------------------------------
+
+class MaxFlow {
+ public:
+  explicit MaxFlow(int n) : head_(n, -1), level_(n), it_(n) {}
+  void add(int a, int b, double cap_ab, double cap_ba) {
+    to_.push_back(b), cap_.push_back(cap_ab), next_.push_back(head_[a]), head_[a] = int(to_.size()) - 1;
+    to_.push_back(a), cap_.push_back(cap_ba), next_.push_back(head_[b]), head_[b] = int(to_.size()) - 1;
+  }
+  double run(int s, int t) {
+    double flow = 0;
+    while (bfs(s, t)) {
+      it_ = head_;
+      for (double f; (f = dfs(s, t, std::numeric_limits<double>::infinity())) > 0;) flow += f;
+    }
+    return flow;
+  }
+  // Nodes reachable from s in the residual graph (after run): the source side of the cut.
+  std::vector<bool> sourceSide(int s) const {
+    std::vector<bool> seen(head_.size(), false);
+    std::vector<int> stack{s};
+    seen[s] = true;
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (int e = head_[v]; e >= 0; e = next_[e])
+        if (cap_[e] > kEps && !seen[to_[e]]) seen[to_[e]] = true, stack.push_back(to_[e]);
+    }
+    return seen;
+  }
+
+ private:
+  static constexpr double kEps = 1e-12;
+  bool bfs(int s, int t) {
+    std::fill(level_.begin(), level_.end(), -1);
+    std::queue<int> q;
+    level_[s] = 0;
+    q.push(s);
+    while (!q.empty()) {
+      const int v = q.front();
+      q.pop();
+      for (int e = head_[v]; e >= 0; e = next_[e])
+        if (cap_[e] > kEps && level_[to_[e]] < 0) level_[to_[e]] = level_[v] + 1, q.push(to_[e]);
+    }
+    return level_[t] >= 0;
+  }
+  double dfs(int v, int t, double f) {
+    if (v == t) return f;
+    for (int& e = it_[v]; e >= 0; e = next_[e]) {
+      const int w = to_[e];
+      if (cap_[e] <= kEps || level_[w] != level_[v] + 1) continue;
+      const double got = dfs(w, t, std::min(f, cap_[e]));
+      if (got > 0) {
+        cap_[e] -= got;
+        cap_[e ^ 1] += got;
+        return got;
+      }
+    }
+    return 0;
+  }
+  std::vector<int> head_, level_, it_, to_, next_;
+  std::vector<double> cap_;
+};
+
+// ---- the cell arrangement ---------------------------------------------------------------
+
+struct Cell {
+  TopoDS_Solid solid;
+  Bnd_Box box;
+  double volume = 0;
+  bool has_point = false;
+  std::string key;          // sign vector of an interior point
+  double vote_in = 0, vote_out = 0;
+  double box_area = 0;      // area of its faces on the bounding box
+  std::vector<std::pair<int, double>> neighbours;  // (cell, shared area)
+  std::unique_ptr<BRepClass3d_SolidClassifier> classifier;
+};
+
+std::string signKey(const std::vector<Surface>& s, const Vec3d& p) {
+  std::string key(s.size(), '-');
+  for (size_t i = 0; i < s.size(); ++i)
+    if (surfaceSide(s[i], p) > 0) key[i] = '+';
+  return key;
+}
+
+// A point strictly inside the cell: just behind a point inside one of its largest faces.
+bool interiorPoint(Cell& cell, const Handle(IntTools_Context)& context, double step, Vec3d& out) {
+  std::vector<std::pair<double, TopoDS_Face>> faces;
+  for (TopExp_Explorer ex(cell.solid, TopAbs_FACE); ex.More(); ex.Next())
+    faces.push_back({areaOf(ex.Current()), TopoDS::Face(ex.Current())});
+  std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  if (!cell.classifier) cell.classifier = std::make_unique<BRepClass3d_SolidClassifier>(cell.solid);
+  for (size_t f = 0; f < faces.size() && f < 4; ++f) {
+    const TopoDS_Face& face = faces[f].second;
+    gp_Pnt P;
+    gp_Pnt2d uv;
+    try {
+      if (BOPTools_AlgoTools3D::PointInFace(face, P, uv, context) != 0) continue;
+    } catch (const Standard_Failure&) {
+      continue;
+    }
+    BRepAdaptor_Surface surface(face);
+    gp_Pnt Q;
+    gp_Vec du, dv;
+    surface.D1(uv.X(), uv.Y(), Q, du, dv);
+    gp_Vec n = du.Crossed(dv);
+    if (n.Magnitude() < 1e-12) continue;
+    n.Normalize();
+    if (face.Orientation() == TopAbs_REVERSED) n.Reverse();
+    for (double eps = step; eps > step * 1e-3; eps *= 0.3) {
+      const gp_Pnt X = P.Translated(-eps * n);
+      cell.classifier->Perform(X, 1e-9);
+      if (cell.classifier->State() == TopAbs_IN) {
+        out = vec(X);
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+struct Arrangement {
+  std::vector<Cell> cells;
+  std::unordered_map<std::string, std::vector<int>> by_key;
+  TopTools_IndexedMapOfShape cell_map;  // solid -> index + 1
+  TopTools_IndexedDataMapOfShapeListOfShape face_cells;
+
+  int locate(const std::vector<Surface>& s, const Vec3d& p) {
+    const auto it = by_key.find(signKey(s, p));
+    if (it == by_key.end()) return -1;
+    if (it->second.size() == 1) return it->second[0];
+    const gp_Pnt P = pnt(p);
+    int found = -1, in_box = 0;
+    for (int c : it->second)
+      if (!cells[c].box.IsOut(P)) ++in_box, found = c;
+    if (in_box <= 1) return found;
+    for (int c : it->second) {
+      if (cells[c].box.IsOut(P)) continue;
+      if (!cells[c].classifier) cells[c].classifier = std::make_unique<BRepClass3d_SolidClassifier>(cells[c].solid);
+      cells[c].classifier->Perform(P, 1e-9);
+      if (cells[c].classifier->State() == TopAbs_IN) return c;
+    }
+    return -1;
+  }
+};
+
+// Boundary faces (with multiplicity of distinct faces) at every edge of the arrangement.
+struct EdgeFaces {
+  std::vector<std::vector<int>> faces;  // per edge, distinct face indices (into face_cells)
+};
+
+bool isBoundaryFace(const Arrangement& a, int f, const std::vector<bool>& inside) {
+  const TopTools_ListOfShape& sol = a.face_cells(f + 1);
+  int c[2] = {-1, -1}, n = 0;
+  for (TopTools_ListIteratorOfListOfShape it(sol); it.More(); it.Next()) {
+    const int idx = a.cell_map.FindIndex(it.Value()) - 1;
+    if (idx < 0 || (n == 1 && idx == c[0])) continue;
+    if (n < 2) c[n++] = idx;
+  }
+  if (n == 0) return false;
+  if (n == 1) return inside[c[0]];
+  return inside[c[0]] != inside[c[1]];
+}
+
+int boundaryCount(const Arrangement& a, const std::vector<int>& faces, const std::vector<bool>& inside) {
+  int k = 0;
+  for (int f : faces) k += isBoundaryFace(a, f, inside) ? 1 : 0;
+  return k;
+}
+
+std::vector<int> cellsOfFaces(const Arrangement& a, const std::vector<int>& faces) {
+  std::vector<int> out;
+  for (int f : faces)
+    for (TopTools_ListIteratorOfListOfShape it(a.face_cells(f + 1)); it.More(); it.Next()) {
+      const int idx = a.cell_map.FindIndex(it.Value()) - 1;
+      if (idx >= 0) out.push_back(idx);
+    }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+SolidCheck checkSolid(const TopoDS_Shape& shape) {
+  SolidCheck c;
+  if (shape.IsNull()) {
+    c.problem = "no shape";
+    return c;
+  }
+  TopTools_IndexedMapOfShape faces, edges, vertices;
+  TopExp::MapShapes(shape, TopAbs_FACE, faces);
+  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  TopExp::MapShapes(shape, TopAbs_VERTEX, vertices);
+  c.faces = faces.Extent();
+  c.edges = edges.Extent();
+  c.vertices = vertices.Extent();
+  for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) ++c.solids;
+  TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
+  TopExp::MapShapesAndAncestors(shape, TopAbs_EDGE, TopAbs_FACE, edge_faces);
+  int free_edges = 0, nonmanifold = 0;
+  for (int e = 1; e <= edge_faces.Extent(); ++e) {
+    if (BRep_Tool::Degenerated(TopoDS::Edge(edge_faces.FindKey(e)))) continue;
+    const int n = edge_faces(e).Extent();
+    if (n == 1) ++free_edges;
+    if (n > 2) ++nonmanifold;
+  }
+  c.closed = c.faces > 0 && free_edges == 0;
+  c.manifold = nonmanifold == 0;
+  bool brep_valid = false;
+  try {
+    brep_valid = BRepCheck_Analyzer(shape).IsValid();
+    if (c.solids > 0) c.volume = volumeOf(shape);
+  } catch (const Standard_Failure&) {
+    brep_valid = false;
+  }
+  if (c.solids == 0) c.problem = "no solid";
+  else if (c.solids > 1) c.problem = std::to_string(c.solids) + " solids";
+  else if (!brep_valid) c.problem = "BRepCheck_Analyzer reports an invalid shape";
+  else if (!c.closed) c.problem = std::to_string(free_edges) + " free edges";
+  else if (!c.manifold) c.problem = std::to_string(nonmanifold) + " non-manifold edges";
+  else if (!(c.volume > 0)) c.problem = "volume " + fmt(c.volume) + " is not positive";
+  c.valid = c.problem.empty();
+  return c;
+}
+
+SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& occupancy, const PointCloud& points,
+                       const SolidOptions& o) {
+  const auto t0 = Clock::now();
+  SolidResult result;
+  auto finish = [&](const std::string& status) {
+    result.status = status;
+    result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return result;
+  };
+  const int R = occupancy.resolution;
+  if (R < 2 || occupancy.data.size() < occupancy.nodeCount()) return finish("no occupancy grid");
+  const double h = gridSpacing(R);
+
+  // 1. The box: non-outside nodes and the input points, padded.
+  BoundingBox extent;
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < R; ++j)
+      for (int k = 0; k < R; ++k)
+        if (occupancy.at(i, j, k) >= 0) extent.extend(occupancy.position(i, j, k));
+  for (const Vec3f& p : points.points) extent.extend(p.cast<double>());
+  if (extent.empty()) return finish("the occupancy grid has no inside or unknown node");
+  const Vec3d lo = extent.min - Vec3d::Constant(o.pad_voxels * h), hi = extent.max + Vec3d::Constant(o.pad_voxels * h);
+
+  // 2. Snapping.
+  std::vector<Surface> surfaces;
+  for (const Surface& s : input)
+    if (s.type != SurfaceType::Other) surfaces.push_back(s);
+  std::vector<int> surface_index;  // into input
+  for (size_t i = 0; i < input.size(); ++i)
+    if (input[i].type != SurfaceType::Other) surface_index.push_back(int(i));
+  // Near-identical surfaces (one face split in two, a surface found twice) would give
+  // sliver cells: keep the first of each group.
+  {
+    std::vector<Surface> unique;
+    std::vector<int> unique_index;
+    for (size_t i = 0; i < surfaces.size(); ++i) {
+      bool dup = false;
+      for (const Surface& u : unique) dup = dup || sameSurface(u, surfaces[i], 0.05 * h, 1e-4);
+      if (dup) {
+        ++result.duplicates;
+        continue;
+      }
+      unique.push_back(surfaces[i]);
+      unique_index.push_back(surface_index[i]);
+    }
+    surfaces.swap(unique);
+    surface_index.swap(unique_index);
+  }
+  if (o.snap_voxels > 0) result.snapped = snapTangencies(surfaces, o.snap_voxels * h, o.snap_angle);
+  result.snapped_surfaces = input;
+  for (size_t i = 0; i < surfaces.size(); ++i) result.snapped_surfaces[surface_index[i]] = surfaces[i];
+
+  // 3. Faces bounded by the box.
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(pnt(lo), pnt(hi)).Shape();
+  TopTools_ListOfShape arguments;
+  arguments.Append(box);
+  TopoDS_Compound all_faces;
+  BRep_Builder builder;
+  builder.MakeCompound(all_faces);
+  for (size_t i = 0; i < surfaces.size(); ++i) {
+    try {
+      Handle(Geom_Surface) g = toBoundedOccSurface(surfaces[i]);
+      if (g.IsNull()) continue;
+      BRepBuilderAPI_MakeFace mf(g, Precision::Confusion());
+      if (!mf.IsDone()) continue;
+      BRepAlgoAPI_Common common(mf.Face(), box);
+      if (common.HasErrors()) continue;
+      bool any = false;
+      for (TopExp_Explorer ex(common.Shape(), TopAbs_FACE); ex.More(); ex.Next()) {
+        arguments.Append(ex.Current());
+        builder.Add(all_faces, ex.Current());
+        any = true;
+      }
+      if (any) ++result.input_faces;
+    } catch (const Standard_Failure&) {
+    }
+  }
+  result.shape = all_faces;
+  if (result.input_faces == 0) return finish("no surface crosses the part's box");
+
+  // 4. The arrangement.
+  BOPAlgo_MakerVolume maker;
+  maker.SetArguments(arguments);
+  maker.SetIntersect(true);
+  maker.SetAvoidInternalShapes(true);
+  maker.SetRunParallel(o.parallel);
+  if (o.fuzzy > 0) maker.SetFuzzyValue(o.fuzzy);
+  try {
+    maker.Perform();
+  } catch (const Standard_Failure& e) {
+    return finish(std::string("BOPAlgo_MakerVolume raised ") + e.GetMessageString());
+  }
+  if (maker.HasErrors()) return finish("BOPAlgo_MakerVolume failed on " + std::to_string(result.input_faces) + " faces");
+  const TopoDS_Shape arrangement = maker.Shape();
+
+  Arrangement a;
+  TopExp::MapShapes(arrangement, TopAbs_SOLID, a.cell_map);
+  const int nc = a.cell_map.Extent();
+  result.cells = nc;
+  if (nc == 0) return finish("the arrangement has no cell");
+  a.cells.resize(nc);
+  Handle(IntTools_Context) context = new IntTools_Context();
+  for (int c = 0; c < nc; ++c) {
+    Cell& cell = a.cells[c];
+    cell.solid = TopoDS::Solid(a.cell_map(c + 1));
+    BRepBndLib::Add(cell.solid, cell.box);
+    cell.box.Enlarge(1e-7);
+    cell.volume = volumeOf(cell.solid);
+    Vec3d p;
+    if (interiorPoint(cell, context, 0.3 * h, p)) {
+      cell.has_point = true;
+      cell.key = signKey(surfaces, p);
+      a.by_key[cell.key].push_back(c);
+    }
+  }
+  // Adjacency and box faces.
+  TopExp::MapShapesAndUniqueAncestors(arrangement, TopAbs_FACE, TopAbs_SOLID, a.face_cells);
+  const double inv_h2 = 1.0 / (h * h);
+  std::map<std::pair<int, int>, double> shared;
+  for (int f = 1; f <= a.face_cells.Extent(); ++f) {
+    std::vector<int> cs;
+    for (TopTools_ListIteratorOfListOfShape it(a.face_cells(f)); it.More(); it.Next()) {
+      const int idx = a.cell_map.FindIndex(it.Value()) - 1;
+      if (idx >= 0 && std::find(cs.begin(), cs.end(), idx) == cs.end()) cs.push_back(idx);
+    }
+    if (cs.empty()) continue;
+    const double area = areaOf(a.face_cells.FindKey(f)) * inv_h2;  // in voxel face areas
+    if (cs.size() == 1) a.cells[cs[0]].box_area += area;
+    else shared[{std::min(cs[0], cs[1]), std::max(cs[0], cs[1])}] += area;
+  }
+  for (const auto& [pair, area] : shared) {
+    a.cells[pair.first].neighbours.push_back({pair.second, area});
+    a.cells[pair.second].neighbours.push_back({pair.first, area});
+  }
+
+  // 5. Votes: occupancy nodes (strided to max_vote_nodes) and oriented points.
+  int stride = 1;
+  while (double(R / stride) * (R / stride) * (R / stride) > double(o.max_vote_nodes)) ++stride;
+  const double node_weight = double(stride) * stride * stride;
+  for (int i = 0; i < R; i += stride)
+    for (int j = 0; j < R; j += stride)
+      for (int k = 0; k < R; k += stride) {
+        const int8_t v = occupancy.at(i, j, k);
+        if (v == 0) continue;
+        const Vec3d p = occupancy.position(i, j, k);
+        if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
+        const int c = a.locate(surfaces, p);
+        if (c < 0) continue;
+        (v > 0 ? a.cells[c].vote_in : a.cells[c].vote_out) += node_weight;
+      }
+  if (points.hasNormals() && o.point_weight > 0) {
+    const double delta = o.point_offset_voxels * h;
+    for (size_t n = 0; n < points.size(); ++n) {
+      const Vec3d p = points.points[n].cast<double>();
+      int best = -1;
+      double best_d = 2 * h;
+      for (size_t s = 0; s < surfaces.size(); ++s) {
+        const double d = surfaceDistance(surfaces[s], p);
+        if (d < best_d) best_d = d, best = int(s);
+      }
+      if (best < 0) continue;
+      const Vec3d foot = closestSurfacePoint(surfaces[best], p);
+      Vec3d ns = surfaceNormal(surfaces[best], p);
+      if (ns.dot(points.normals[n].cast<double>()) < 0) ns = -ns;
+      const int cin = a.locate(surfaces, foot - delta * ns), cout = a.locate(surfaces, foot + delta * ns);
+      if (cin >= 0) a.cells[cin].vote_in += o.point_weight;
+      if (cout >= 0) a.cells[cout].vote_out += o.point_weight;
+    }
+  }
+
+  // 6. Minimum cut: source = inside.
+  const double w = o.area_weight;
+  auto costIn = [&](int c) { return a.cells[c].vote_out + w * a.cells[c].box_area; };
+  auto costOut = [&](int c) { return a.cells[c].vote_in; };
+  MaxFlow flow(nc + 2);
+  const int S = nc, T = nc + 1;
+  for (int c = 0; c < nc; ++c) {
+    if (costOut(c) > 0) flow.add(S, c, costOut(c), 0);
+    if (costIn(c) > 0) flow.add(c, T, costIn(c), 0);
+    if (a.cells[c].vote_in + a.cells[c].vote_out == 0) ++result.unlabelled_cells;
+  }
+  for (const auto& [pair, area] : shared) flow.add(pair.first, pair.second, w * area, w * area);
+  flow.run(S, T);
+  const std::vector<bool> side = flow.sourceSide(S);
+  std::vector<bool> inside(nc);
+  for (int c = 0; c < nc; ++c) inside[c] = side[c];
+
+  // 7. Non-manifold edges: flip the cheapest cell around each.
+  {
+    TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
+    TopExp::MapShapesAndUniqueAncestors(arrangement, TopAbs_EDGE, TopAbs_FACE, edge_faces);
+    std::vector<std::vector<int>> ef(edge_faces.Extent());
+    for (int e = 1; e <= edge_faces.Extent(); ++e) {
+      if (BRep_Tool::Degenerated(TopoDS::Edge(edge_faces.FindKey(e)))) continue;
+      for (TopTools_ListIteratorOfListOfShape it(edge_faces(e)); it.More(); it.Next()) {
+        const int f = a.face_cells.FindIndex(it.Value()) - 1;
+        if (f >= 0) ef[e - 1].push_back(f);
+      }
+    }
+    auto flipCost = [&](int c) {
+      double d = inside[c] ? costOut(c) - costIn(c) : costIn(c) - costOut(c);
+      for (const auto& [n, area] : a.cells[c].neighbours)
+        d += w * area * ((inside[c] == inside[n]) ? 1.0 : -1.0);
+      return d;
+    };
+    bool changed = true;
+    while (changed && result.repairs < o.max_repairs) {
+      changed = false;
+      for (const auto& faces : ef) {
+        if (faces.size() < 4 || boundaryCount(a, faces, inside) <= 2) continue;
+        int best = -1;
+        double best_cost = std::numeric_limits<double>::infinity();
+        for (int c : cellsOfFaces(a, faces)) {
+          inside[c] = !inside[c];
+          const bool ok = boundaryCount(a, faces, inside) <= 2;
+          inside[c] = !inside[c];
+          if (!ok) continue;
+          const double cost = flipCost(c);
+          if (cost < best_cost) best_cost = cost, best = c;
+        }
+        if (best < 0) continue;
+        inside[best] = !inside[best];
+        ++result.repairs;
+        changed = true;
+        if (result.repairs >= o.max_repairs) break;
+      }
+    }
+  }
+  TopTools_ListOfShape kept;
+  for (int c = 0; c < nc; ++c)
+    if (inside[c]) kept.Append(a.cells[c].solid), ++result.inside_cells;
+  if (result.inside_cells == 0) return finish("no cell of " + std::to_string(nc) + " is inside");
+
+  // 8. Merge the inside cells.
+  TopoDS_Shape merged;
+  if (result.inside_cells == 1) {
+    merged = kept.First();
+  } else {
+    BOPAlgo_CellsBuilder cells;
+    cells.SetArguments(kept);
+    cells.SetRunParallel(o.parallel);
+    try {
+      cells.Perform();
+      if (cells.HasErrors()) return finish("BOPAlgo_CellsBuilder failed on " + std::to_string(result.inside_cells) + " cells");
+      cells.AddAllToResult(1, Standard_False);
+      cells.RemoveInternalBoundaries();
+      merged = cells.Shape();
+    } catch (const Standard_Failure& e) {
+      return finish(std::string("BOPAlgo_CellsBuilder raised ") + e.GetMessageString());
+    }
+  }
+  // Several solids (touching at a vertex, or apart): keep the largest.
+  std::vector<std::pair<double, TopoDS_Shape>> solids;
+  for (TopExp_Explorer ex(merged, TopAbs_SOLID); ex.More(); ex.Next())
+    solids.push_back({volumeOf(ex.Current()), ex.Current()});
+  result.solids = int(solids.size());
+  std::string note;
+  if (solids.empty()) {
+    result.shape = merged;
+    return finish("merging " + std::to_string(result.inside_cells) + " inside cells gave no solid");
+  }
+  std::sort(solids.begin(), solids.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  TopoDS_Shape solid = solids[0].second;
+  if (solids.size() > 1) {
+    double rest = 0;
+    for (size_t i = 1; i < solids.size(); ++i) rest += solids[i].first;
+    note = "; kept the largest of " + std::to_string(solids.size()) + " solids (dropped volume " + fmt(rest) + ")";
+  }
+  SolidCheck check = checkSolid(solid);
+
+  // 9. Unify faces of one surface; kept only when it still checks with the same volume.
+  if (o.unify && check.valid) {
+    try {
+      ShapeUpgrade_UnifySameDomain unify(solid, Standard_True, Standard_True, Standard_False);
+      unify.Build();
+      TopoDS_Shape u = unify.Shape();
+      SolidCheck uc = checkSolid(u);
+      if (uc.valid && std::abs(uc.volume - check.volume) <= 1e-6 * std::max(1e-12, std::abs(check.volume))) {
+        solid = u;
+        check = uc;
+        result.unified = true;
+      } else {
+        note += "; UnifySameDomain's result failed the check (" + (uc.valid ? "volume changed" : uc.problem) + "), kept the split faces";
+      }
+    } catch (const Standard_Failure&) {
+      note += "; UnifySameDomain raised, kept the split faces";
+    }
+  }
+  // A single solid shape, not a compound around it.
+  TopExp_Explorer first(solid, TopAbs_SOLID);
+  if (first.More() && check.solids == 1) solid = first.Current();
+  result.shape = solid;
+  result.is_solid = check.solids >= 1;
+  result.closed = check.closed;
+  result.valid = check.valid;
+  result.volume = check.volume;
+  result.faces = check.faces;
+  result.edges = check.edges;
+  result.vertices = check.vertices;
+  if (result.repairs > 0) note += "; flipped " + std::to_string(result.repairs) + " cells at non-manifold edges";
+
+  // Surface of every face: the nearest input surface at a point inside it (-1: the box).
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(solid, TopAbs_FACE, faces);
+  for (int f = 1; f <= faces.Extent(); ++f) {
+    gp_Pnt P;
+    gp_Pnt2d uv;
+    int best = -1;
+    try {
+      if (BOPTools_AlgoTools3D::PointInFace(TopoDS::Face(faces(f)), P, uv, context) == 0) {
+        double best_d = 1e-5;
+        for (size_t s = 0; s < surfaces.size(); ++s) {
+          const double d = surfaceDistance(surfaces[s], vec(P));
+          if (d < best_d) best_d = d, best = surface_index[s];
+        }
+      }
+    } catch (const Standard_Failure&) {
+    }
+    result.face_surfaces.push_back(best);
+  }
+  for (int s : result.face_surfaces)
+    if (s < 0) {
+      note += "; the solid touches the padded box (a surface is missing)";
+      break;
+    }
+  if (!check.valid) return finish("the merged cells are not a valid solid: " + check.problem + note);
+  return finish("ok" + note);
+}
+
+}  // namespace nvd::fit

@@ -1,0 +1,89 @@
+#pragma once
+// A closed B-Rep solid from fitted surfaces by arrangement and selection (PolyFit / Kinetic
+// Shape Reconstruction, extended to quadrics):
+//   0. near-identical surfaces are kept once;
+//   1. near-tangent neighbours are snapped into exact contact (a fillet that misses its
+//      plane by a gap would otherwise vanish from the arrangement);
+//   2. every surface becomes one face bounded by a padded box around the part (its full
+//      extent, periodic faces whole, clipped to the box), and BOPAlgo_MakerVolume splits the
+//      box into closed cells;
+//   3. each cell is labelled inside or outside by a minimum cut (Dinic max-flow) of
+//        E = sum_cells data(c) + sum_faces between differently labelled cells  w * area,
+//      data(c) = votes from the occupancy grid nodes in c (each node is mapped to its cell by
+//      the side of every surface it lies on, the cell's "sign vector") plus, for input points
+//      with normals, an inside vote just behind and an outside vote just in front of the
+//      point's foot on its surface (this is what labels walls thinner than the band); the
+//      area term decides cells without votes (fillet corners, slivers) and the box faces
+//      count as boundary of an inside cell;
+//   4. edges where more than two labelled boundaries meet (two inside cells touching along an
+//      edge only) are repaired by flipping the cheapest cell around them;
+//   5. the inside cells are merged (BOPAlgo_CellsBuilder, RemoveInternalBoundaries), faces of
+//      one surface unified (ShapeUpgrade_UnifySameDomain, kept only when the result still
+//      checks), and the result is checked: one solid, BRepCheck_Analyzer valid, no free or
+//      non-manifold edges, positive volume (an empty compound is "valid" to BRepCheck).
+// Everything is in the canonical frame. Never reports a solid that is not one.
+#include <TopoDS_Shape.hxx>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+#include "core/grid.h"
+#include "fit/surface.h"
+
+namespace nvd::fit {
+
+struct SolidOptions {
+  double pad_voxels = 3.0;        // box padding around the non-outside nodes (and points)
+  double snap_voxels = 1.0;       // snap near-tangent pairs within this gap; <= 0: no snapping
+  double snap_angle = 0.02;       // radians: axis parallel / perpendicular within this to snap
+  double area_weight = 0.5;       // area penalty: a face of one voxel face area costs this many voxel votes
+  double point_weight = 1.0;      // one oriented input point's vote, in voxel votes
+  double point_offset_voxels = 0.2;  // inside/outside probes this far from the point's foot
+  size_t max_vote_nodes = 400000; // occupancy nodes used (strided beyond)
+  bool unify = true;              // ShapeUpgrade_UnifySameDomain after the merge (checked)
+  bool parallel = false;          // OCC's parallel mode in the booleans
+  double fuzzy = 0.0;             // boolean fuzzy value; 0: OCC's default (Precision::Confusion)
+  int max_repairs = 32;           // non-manifold edge repairs (cell flips)
+};
+
+struct SolidResult {
+  TopoDS_Shape shape;             // canonical frame: the solid, else the best shell / faces
+  bool valid = false;             // one solid, BRepCheck valid, closed, manifold, volume > 0
+  bool closed = false;            // no free edges
+  bool is_solid = false;          // shape is (or holds) a TopoDS_Solid
+  bool unified = false;           // UnifySameDomain's result was kept
+  double volume = 0;              // canonical units^3 (0 unless a solid came out)
+  int faces = 0, edges = 0, vertices = 0;
+  int solids = 0;                 // solids the merge produced before keeping the largest
+  int cells = 0, inside_cells = 0, unlabelled_cells = 0;  // unlabelled: no vote reached it
+  int snapped = 0;                // surfaces moved into tangency
+  int duplicates = 0;             // near-identical surfaces dropped
+  int repairs = 0;                // cells flipped to repair non-manifold edges
+  int input_faces = 0;            // surfaces that gave a face inside the box
+  std::string construction = "arrangement";
+  double seconds = 0;
+  std::string status;             // "ok", or one line saying what failed
+  std::vector<int> face_surfaces; // per face of shape (TopExp::MapShapes order): surface index, -1: box
+  std::vector<Surface> snapped_surfaces;  // the surfaces after snapping (what the faces lie on)
+};
+
+// occupancy: -1 outside / +1 inside / 0 unknown (fit/solid_occupancy.h), any resolution >= 2.
+// points: the input cloud in the canonical frame; may be empty. Its normals, when present,
+// must point out of the material (oriented); they add the point votes.
+SolidResult buildSolid(const std::vector<Surface>& surfaces, const Grid3<int8_t>& occupancy,
+                       const PointCloud& points, const SolidOptions& options = {});
+
+// The checks buildSolid applies, for any shape (e.g. one read back from STEP).
+struct SolidCheck {
+  bool valid = false, closed = false, manifold = false;
+  int solids = 0, faces = 0, edges = 0, vertices = 0;
+  double volume = 0;
+  std::string problem;  // empty when valid
+};
+SolidCheck checkSolid(const TopoDS_Shape& shape);
+
+// Signed side of p with respect to s: > 0 on the side the surface normal points to (plane:
+// along its axis; cylinder, cone, sphere, torus: outside), < 0 on the other, ~distance.
+double surfaceSide(const Surface& s, const Vec3d& p);
+
+}  // namespace nvd::fit

@@ -1,0 +1,157 @@
+// End to end with the ground-truth boundary: CAD part -> 10k Poisson points (no normals) ->
+// UDF on the GPU -> the part's Voronoi labels as the boundary -> cells -> fit::reconstruct ->
+// the evaluation layout, scored by eval::evaluateShape against the part's ground truth.
+// Parts: a box, a cylinder, a box with its four vertical edges filleted (tangent joints), and
+// a plate with four through holes. Asserted: exact surface and curve counts by type, exact
+// vertex count, FE and EV as exact as the metric sees them (F1 = 1), curve and vertex F1 >=
+// 0.95, and surface F1 within 0.03 of the ground truth scored against its own resampling
+// (the metric's ceiling, shared/notes/peers-and-data.md §6).
+//
+// R = 128 keeps the suite short; the fillets (r = 0.12) are 10 voxels, the holes 5.
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <gp_Ax2.hxx>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "../cad/cad_test_shapes.h"
+#include "../support/gpu_test.h"
+#include "cad/ground_truth.h"
+#include "cad/poisson_points.h"
+#include "cad/voronoi_labels.h"
+#include "cad/write_evaluation_layout.h"
+#include "eval/evaluation_layout.h"
+#include "eval/metrics.h"
+#include "fit/reconstruct.h"
+#include "fit/write_reconstruction.h"
+#include "grid/cells.h"
+#include "grid/udf.h"
+
+namespace nvd {
+namespace {
+
+constexpr int kResolution = 128;
+
+struct PartResult {
+  fit::Reconstruction reconstruction;
+  eval::ShapeMetrics metrics;
+  eval::ShapeMetrics ceiling;  // the ground truth against its own resampling
+};
+
+std::map<std::string, int> surfaceTypes(const fit::Reconstruction& r) {
+  std::map<std::string, int> m;
+  for (const auto& s : r.surfaces) ++m[surfaceTypeName(s.surface.type)];
+  return m;
+}
+std::map<std::string, int> curveTypes(const fit::Reconstruction& r) {
+  std::map<std::string, int> m;
+  for (const auto& c : r.curves) ++m[curveTypeName(c.curve.type)];
+  return m;
+}
+
+class ReconstructParts : public testing::GpuTest {
+ protected:
+  PartResult run(const TopoDS_Shape& shape, const std::string& name) {
+    const cad::GroundTruth gt = cad::extractGroundTruth(shape);
+    const cad::PoissonPoints poisson = cad::poissonDiskPoints(gt, 10000, 1);
+    PointCloud cloud;  // canonical already; no normals, as from a scanner
+    for (const auto& p : poisson.samples.points) cloud.points.push_back(p.cast<float>());
+    const UdfGrid udf = grid::computePointUdf(context(), cloud, kResolution);
+    const cad::VoronoiLabels labels = cad::computeVoronoiLabels(gt, kResolution);
+    const grid::CellsResult cells = grid::extractCells(context(), udf, labels.boundary);
+    PartResult out;
+    out.reconstruction = fit::reconstruct(udf, cells.labels, cloud);
+    const std::string dir = (std::filesystem::temp_directory_path() / ("nvd_parts_" + name)).string();
+    std::filesystem::remove_all(dir);
+    cad::writeEvaluationLayout(gt, dir + "/gt", 0);
+    cad::writeEvaluationLayout(gt, dir + "/resampled", 99);
+    const eval::EvaluationLayout truth = eval::readEvaluationLayout(dir + "/gt");
+    const eval::EvaluationLayout resampled = eval::readEvaluationLayout(dir + "/resampled");
+    const eval::EvaluationLayout predicted =
+        eval::removeEmptyPrimitives(fit::reconstructionLayout(out.reconstruction, udf, CanonicalFrame{}, 0));
+    out.metrics = eval::evaluateShape(predicted, truth);
+    out.ceiling = eval::evaluateShape(resampled, truth);
+    std::filesystem::remove_all(dir);
+    if (std::getenv("NVD_TEST_VERBOSE"))
+      for (const auto& c : out.reconstruction.curves)
+        std::printf("  curve %s %s surfaces %d-%d (%s/%s) length %.3f inliers %zu error %.4f r %.4f/%.4f vertices %zu\n",
+                    curveTypeName(c.curve.type), fit::curveSourceName(c.source), c.surfaces[0], c.surfaces[1],
+                    surfaceTypeName(out.reconstruction.surfaces[c.surfaces[0]].surface.type),
+                    surfaceTypeName(out.reconstruction.surfaces[c.surfaces[1]].surface.type), fit::curveLength(c.curve),
+                    c.inliers, c.error, c.curve.radius, c.curve.minor_radius, c.vertices.size());
+    const auto& m = out.metrics;
+    std::printf("%s: %zu surfaces, %zu curves, %zu vertices; F1 V %.3f C %.3f S %.3f (ceiling %.3f), FE %.3f EV %s\n",
+                name.c_str(), out.reconstruction.surfaces.size(), out.reconstruction.curves.size(),
+                out.reconstruction.vertices.size(), m.vertices.f1.value_or(-1), m.curves.f1.value_or(-1),
+                m.surfaces.f1.value_or(-1), out.ceiling.surfaces.f1.value_or(-1), m.fe.f1.value_or(-1),
+                m.ev.f1 ? std::to_string(*m.ev.f1).c_str() : "-");
+    return out;
+  }
+
+  static void expectScores(const PartResult& p) {
+    const auto& m = p.metrics;
+    if (m.curves.f1) EXPECT_GE(*m.curves.f1, 0.95);
+    if (m.vertices.f1) EXPECT_GE(*m.vertices.f1, 0.95);
+    ASSERT_TRUE(m.surfaces.f1 && p.ceiling.surfaces.f1);
+    EXPECT_GE(*m.surfaces.f1, *p.ceiling.surfaces.f1 - 0.03);
+    if (m.fe.f1) EXPECT_NEAR(*m.fe.f1, 1.0, 1e-3);
+    if (m.ev.f1) EXPECT_NEAR(*m.ev.f1, 1.0, 1e-3);
+  }
+};
+
+TEST_F(ReconstructParts, Box) {
+  const PartResult p = run(cad::test::makeBox(1.0, 0.8, 0.6), "box");
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"plane", 6}}));
+  EXPECT_EQ(curveTypes(p.reconstruction), (std::map<std::string, int>{{"line", 12}}));
+  EXPECT_EQ(p.reconstruction.vertices.size(), 8u);
+  expectScores(p);
+}
+
+TEST_F(ReconstructParts, Cylinder) {
+  const PartResult p = run(cad::test::makeCylinder(0.4, 0.9), "cylinder");
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"cylinder", 1}, {"plane", 2}}));
+  EXPECT_EQ(curveTypes(p.reconstruction), (std::map<std::string, int>{{"circle", 2}}));
+  for (const auto& c : p.reconstruction.curves) EXPECT_TRUE(c.curve.closed());
+  EXPECT_EQ(p.reconstruction.vertices.size(), 0u);
+  expectScores(p);
+}
+
+TEST_F(ReconstructParts, BoxWithFilletedVerticalEdges) {
+  const TopoDS_Shape box = cad::test::makeBox(1.0, 0.8, 0.6);
+  BRepFilletAPI_MakeFillet fillet(box);
+  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const TopoDS_Edge e = TopoDS::Edge(ex.Current());
+    TopExp_Explorer v(e, TopAbs_VERTEX);
+    const gp_Pnt a = BRep_Tool::Pnt(TopoDS::Vertex(v.Current()));
+    v.Next();
+    const gp_Pnt b = BRep_Tool::Pnt(TopoDS::Vertex(v.Current()));
+    if (std::abs(a.Z() - b.Z()) > 1e-9) fillet.Add(0.12, e);  // the four vertical edges
+  }
+  fillet.Build();
+  const PartResult p = run(fillet.Shape(), "filleted_box");
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"cylinder", 4}, {"plane", 6}}));
+  // 8 tangent lines along the fillets, 8 lines and 8 arcs around the top and bottom faces.
+  EXPECT_EQ(curveTypes(p.reconstruction), (std::map<std::string, int>{{"circle", 8}, {"line", 16}}));
+  EXPECT_EQ(p.reconstruction.vertices.size(), 16u);
+  expectScores(p);
+}
+
+TEST_F(ReconstructParts, PlateWithFourHoles) {
+  TopoDS_Shape plate = cad::test::makeBox(1.2, 0.9, 0.2);
+  for (const auto& [x, y] : {std::pair{0.25, 0.25}, {0.95, 0.25}, {0.25, 0.65}, {0.95, 0.65}}) {
+    const TopoDS_Shape hole = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x, y, -0.1), gp::DZ()), 0.08, 0.4).Shape();
+    plate = BRepAlgoAPI_Cut(plate, hole).Shape();
+  }
+  const PartResult p = run(plate, "plate_with_holes");
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"cylinder", 4}, {"plane", 6}}));
+  EXPECT_EQ(curveTypes(p.reconstruction), (std::map<std::string, int>{{"circle", 8}, {"line", 12}}));
+  EXPECT_EQ(p.reconstruction.vertices.size(), 8u);
+  expectScores(p);
+}
+
+}  // namespace
+}  // namespace nvd
