@@ -92,6 +92,8 @@ def main(work, result_path):
                       if times.get((method, s, sh["name"]), (None,))[0] is not None]
         failed = [sh["name"] for sh in shapes if times.get((method, s, sh["name"]), (0, "ok"))[1] == "failed"]
         empty = sum(1 for sh in shapes if not sh.get("n_pred_s"))
+        notes = [f"{empty} empty"] if empty else []
+        notes += [f"{len(failed)} failed"] if failed else []
         return {
             "cd": [cat("cd", c) for c in "vcs"], "f1": [cat("f1", c) for c in "vcs"],
             "p": [cat("p", c) for c in "vcs"], "r": [cat("r", c) for c in "vcs"],
@@ -101,7 +103,7 @@ def main(work, result_path):
                       for c in "vcs"],
             "gt": "/".join(f"{avg.get(f'n_gt_{c}') or 0:.1f}" for c in "vcs"),
             "time": fmt(mean(part_times), 2) if part_times else "-",
-            "parts": str(len(shapes)) + (f" ({empty} empty)" if empty else ""),
+            "parts": str(len(shapes)) + (f" ({', '.join(notes)})" if notes else ""),
             "failed": failed,
         }
 
@@ -215,8 +217,8 @@ def main(work, result_path):
     method_notes = [n for n in read_lines(os.path.join(work, "method_notes.txt")).splitlines() if n]
     now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     legend = (f"`{NP}`: the method predicts no primitive of that category (RANSAC has no curves, vertices "
-              "or topology; `nvd eval` still scores such a category as CD 1, F1 0). \"(k empty)\" after the part "
-              "count: k parts got no surface at all, and each enters the means with CD S = 1, F1 S = 0 (the "
+              "or topology; `nvd eval` still scores such a category as CD 1, F1 0). \"(k empty, j failed)\" after the part "
+              "count: k parts got no surface at all (j of them because the method's run failed, listed below), and each enters the means with CD S = 1, F1 S = 0 (the "
               "reference evaluation's convention). CD is the sum of the two "
               "one-way mean distances on pooled samples (lower is better); F1/P/R are averaged over the "
               "thresholds 0.005..0.1; good = predicted primitives matched with cost < 0.01; counts are means "
@@ -234,7 +236,9 @@ def main(work, result_path):
                     f"R = {resolution}). fit+topology = the sum of the stages after `cells` "
                     f"({', '.join(after_cells) or '-'}), max = its worst part, <= {GOAL_SECONDS:g} s = parts "
                     f"within the {goal_note}. stages = the sum of all stages; wall s/part minus stages is process "
-                    "start, reading, the frame and writing the layout.")
+                    "start, reading, the frame and writing the layout."
+                    + (f" Measured with {run['jobs']} runs at once on {run['nproc']} cores: each part's times include "
+                       "the others' contention." if run["jobs"] > 1 else ""))
     worst_legend = (f"The {WORST} parts with the lowest surface F1 per set and nvd method (ties by name). "
                     "# pred/gt: the counts `nvd eval` scored (empty primitives removed); model S/C/V and "
                     "FE/EV/FF: model.json \"counts\"; cells: model.json \"cells\" (surface, curve, unfit); "
@@ -292,7 +296,7 @@ def main(work, result_path):
            f"Date: {now}. Machine: {machine}. Commit: {run['rev']}{dirty}; build/nvd built {run.get('nvd_built', '?')}. "
            f"Grid resolution R = {resolution}; {run['jobs']} job(s) at once. "
            f"Total run time: {run['total_seconds']:.0f} s ({phase_text}).", "",
-           "Commands (`$BUILD` = build folder, `$WORK` = $BUILD/compare; `nvd` and `nvd-ransac` are copies of "
+           "Commands (`$BUILD` = build folder, `$WORK` = the work folder, by default $BUILD/compare; `nvd` and `nvd-ransac` are copies of "
            "$BUILD's taken at the start of the run, in $WORK/bin):", "", "```", commands, "```", "",
            markdown(header, rows), "", legend, ""]
     if stage_rows:

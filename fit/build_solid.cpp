@@ -429,6 +429,12 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
                        const SolidOptions& o) {
   const auto t0 = Clock::now();
   SolidResult result;
+  auto stage_start = t0;
+  auto stage = [&](const char* name) {
+    const auto now = Clock::now();
+    result.stage_seconds.push_back({name, std::chrono::duration<double>(now - stage_start).count()});
+    stage_start = now;
+  };
   auto finish = [&](const std::string& status) {
     result.status = status;
     result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -505,6 +511,7 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
   result.shape = all_faces;
   if (result.input_faces == 0) return finish("no surface crosses the part's box");
 
+  stage("faces");
   // 4. The arrangement.
   BOPAlgo_MakerVolume maker;
   maker.SetArguments(arguments);
@@ -520,6 +527,7 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
   if (maker.HasErrors()) return finish("BOPAlgo_MakerVolume failed on " + std::to_string(result.input_faces) + " faces");
   const TopoDS_Shape arrangement = maker.Shape();
 
+  stage("arrangement");
   Arrangement a;
   TopExp::MapShapes(arrangement, TopAbs_SOLID, a.cell_map);
   const int nc = a.cell_map.Extent();
@@ -540,6 +548,7 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
       a.by_key[cell.key].push_back(c);
     }
   }
+  stage("cells");
   // Adjacency and box faces.
   TopExp::MapShapesAndUniqueAncestors(arrangement, TopAbs_FACE, TopAbs_SOLID, a.face_cells);
   const double inv_h2 = 1.0 / (h * h);
@@ -595,6 +604,7 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
     }
   }
 
+  stage("votes");
   // 6. Minimum cut: source = inside.
   const double w = o.area_weight;
   auto costIn = [&](int c) { return a.cells[c].vote_out + w * a.cells[c].box_area; };
@@ -658,6 +668,7 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
     if (inside[c]) kept.Append(a.cells[c].solid), ++result.inside_cells;
   if (result.inside_cells == 0) return finish("no cell of " + std::to_string(nc) + " is inside");
 
+  stage("cut");
   // 8. Merge the inside cells.
   TopoDS_Shape merged;
   if (result.inside_cells == 1) {
@@ -676,6 +687,7 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
       return finish(std::string("BOPAlgo_CellsBuilder raised ") + e.GetMessageString());
     }
   }
+  stage("merge");
   // Several solids (touching at a vertex, or apart): keep the largest.
   std::vector<std::pair<double, TopoDS_Shape>> solids;
   for (TopExp_Explorer ex(merged, TopAbs_SOLID); ex.More(); ex.Next())
@@ -713,6 +725,7 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
       note += "; UnifySameDomain raised, kept the split faces";
     }
   }
+  stage("unify");
   // A single solid shape, not a compound around it.
   TopExp_Explorer first(solid, TopAbs_SOLID);
   if (first.More() && check.solids == 1) solid = first.Current();

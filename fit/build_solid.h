@@ -24,6 +24,7 @@
 // Everything is in the canonical frame. Never reports a solid that is not one.
 #include <TopoDS_Shape.hxx>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/geometry.h"
@@ -62,6 +63,7 @@ struct SolidResult {
   int input_faces = 0;            // surfaces that gave a face inside the box
   std::string construction = "arrangement";
   double seconds = 0;
+  std::vector<std::pair<std::string, double>> stage_seconds;  // faces, arrangement, cells, votes, cut, merge, unify
   std::string status;             // "ok", or one line saying what failed
   std::vector<int> face_surfaces; // per face of shape (TopExp::MapShapes order): surface index, -1: box
   std::vector<Surface> snapped_surfaces;  // the surfaces after snapping (what the faces lie on)

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# `make demo`: runs every stage that exists today on a shipped sample, for real, and says where
-# the results are. The full `nvd reconstruct` (fitting, topology, STEP output) is a later stage;
-# until then the demo stops at the cell graph and scores the CGAL RANSAC baseline instead.
+# `make demo`: the main job on a shipped sample, for real. A user-style scan of the flange
+# (10k points, no normals used) goes through `nvd reconstruct` (UDF, boundary, cells,
+# fitting, topology) and the result is scored against the part's ground truth with
+# `nvd eval`; once with the default boundary (the analytic rule until trained weights
+# ship), once with the ground-truth Voronoi boundary (the fitting stage's ceiling), and the
+# CGAL RANSAC baseline for comparison.
 set -euo pipefail
 build="${1:-build}"
 nvd="$build/nvd"
@@ -16,21 +19,20 @@ step() { printf '\n== %s\n' "$*"; }
 step "devices Vulkan sees"
 "$nvd" devices
 
-step "ground truth of $sample, 10k Poisson points, Voronoi labels at R=$R"
+step "ground truth of $sample: evaluation layout, 10k Poisson points, Voronoi labels at R=$R"
 "$nvd" gt "$sample" -o "$out/gt" --points 10000 --labels --resolution "$R"
 
-step "UDF + direction field of the point cloud on the GPU"
-"$nvd" udf "$out/gt/points.ply" -o "$out/udf.npy" --resolution "$R"
+step "nvd reconstruct with the default boundary"
+"$nvd" reconstruct "$out/gt/points.ply" -o "$out/reconstruct" --resolution "$R"
+step "its score against the ground truth"
+"$nvd" eval "$out/reconstruct" "$out/gt"
 
-step "analytic Voronoi boundary (no weights needed)"
-"$nvd" boundary "$out/udf.npy" --boundary analytic -o "$out/boundary-analytic.npy"
-
-step "cells from the analytic boundary, and from the ground-truth labels"
-"$nvd" cells "$out/udf.npy" --boundary "$out/boundary-analytic.npy" -o "$out/cells-analytic"
-"$nvd" cells "$out/udf.npy" --boundary "$out/gt/labels.npy" -o "$out/cells-gt"
+step "nvd reconstruct with the ground-truth boundary (what fitting reaches with a perfect boundary)"
+"$nvd" reconstruct "$out/gt/points.ply" -o "$out/reconstruct-gt-boundary" --boundary "$out/gt/labels.npy"
+"$nvd" eval "$out/reconstruct-gt-boundary" "$out/gt"
 
 if [ -x "$build/nvd-ransac" ]; then
-  step "CGAL Efficient RANSAC baseline (tuned) and its score against the ground truth"
+  step "CGAL Efficient RANSAC baseline (tuned) and its score"
   "$build/nvd-ransac" "$out/gt/points.ply" -o "$out/ransac-tuned" --params tuned --seed 1
   "$nvd" eval "$out/ransac-tuned" "$out/gt"
 fi
@@ -38,10 +40,15 @@ fi
 cat <<MSG
 
 Results are under $out/:
-  gt/                   ground truth: vertices/curves/surfaces.ply, adj_matrix.txt, gt.json, points.ply, labels.npy
-  udf.npy               (R,R,R,4) float32 distance + direction field
-  boundary-analytic.npy (R,R,R) uint8 boundary mask
-  cells-*/              labels.npy (cell id per node) and graph.json (cell contacts)
-  ransac-tuned/         RANSAC baseline surfaces in the evaluation layout
-Inspect any .ply/.npy with: $nvd info FILE
+  reconstruct/                 the reconstruction of gt/points.ply (default boundary):
+      model.json               every surface, curve and vertex with type, parameters, trims and
+                               fit error; FF/FE/EV/FV; stage times
+      surfaces.ply curves.ply vertices.ply adj_matrix.txt
+                               samples of the trimmed primitives (the evaluation layout)
+      segmentation.ply         the input points with the surface each belongs to
+  reconstruct-gt-boundary/     the same with the ground-truth Voronoi boundary
+  gt/                          ground truth: layout, gt.json, points.ply, labels.npy
+  ransac-tuned/                CGAL RANSAC surfaces (baseline)
+Open any .ply in a point viewer (MeshLab, CloudCompare), or check it with: $nvd info FILE
+A closed B-Rep solid (model.step) is the next stage (issue 11).
 MSG

@@ -34,6 +34,11 @@ if(TARGET nvd_engine_unet AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vkunet/CMakeLis
   add_subdirectory(vkunet)
 endif()
 
+# The nvd executable itself.
+if(TARGET nvd AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
+
 # The CGAL RANSAC baseline is a bench executable (bench/ransac), not a module; its smoke
 # test is added whenever that target was configured.
 if(TARGET nvd-ransac AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ransac/CMakeLists.txt AND NOT "ransac" IN_LIST NVD_MODULES)

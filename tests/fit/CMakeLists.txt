@@ -6,3 +6,4 @@ foreach(t surface_fitters curve_fitters levenberg_marquardt fit_cell)
 endforeach()
 # End to end on CAD parts: GPU UDF and cells under lavapipe, the ground-truth boundary.
 nvd_add_test(test_fit_reconstruct_parts GPU SOURCES test_reconstruct_parts.cpp LIBS nvd_fit nvd_grid nvd_cad nvd_eval)
+nvd_add_test(test_fit_build_solid SOURCES test_build_solid.cpp LIBS nvd_fit nvd_cad TKFillet TKBO)

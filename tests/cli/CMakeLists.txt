@@ -1,0 +1,5 @@
+# The nvd executable as a user runs it (bash scripts; the GPU stages run under lavapipe
+# with the validation layer).
+add_test(NAME cli_reconstruct COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reconstruct_cli_test.sh $<TARGET_FILE:nvd>
+         ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_reconstruct PROPERTIES TIMEOUT 600)

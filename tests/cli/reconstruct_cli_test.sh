@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# `nvd reconstruct` as a user runs it, under the Vulkan validation layer (synchronization
+# validation on): a real run on the shipped flange at a small grid, the ground-truth frame
+# and labels lining up, and every bad input giving a one-line error, exit 1, and no
+# half-written output folder (an older complete result stays untouched).
+#   bash reconstruct_cli_test.sh NVD_EXECUTABLE SOURCE_DIR
+set -uo pipefail
+NVD=$1
+SRC=$2
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+export NVD_VALIDATION=1 LP_NUM_THREADS=2
+passed=0
+failed=0
+ok() { echo "ok: $1"; passed=$((passed + 1)); }
+bad() { echo "FAILED: $1"; failed=$((failed + 1)); }
+
+# expect_error NAME PATTERN ARGS...: exit 1, one stderr line starting "nvd: error:" that
+# matches PATTERN, no validation message, and no OUTDIR ($WORK/out-NAME) left behind.
+expect_error() {
+  local name=$1 pattern=$2
+  shift 2
+  local out="$WORK/out-$name"
+  "$NVD" reconstruct "$@" -o "$out" --quiet > "$WORK/$name.stdout" 2> "$WORK/$name.stderr"
+  local rc=$?
+  local lines
+  lines=$(grep -c . "$WORK/$name.stderr")
+  if [[ $rc -ne 1 ]]; then bad "$name: exit code $rc, expected 1"; return; fi
+  if [[ $lines -ne 1 ]] || ! grep -qE "^nvd: error: .*($pattern)" "$WORK/$name.stderr"; then
+    bad "$name: expected one error line matching '$pattern', got: $(cat "$WORK/$name.stderr")"
+    return
+  fi
+  if compgen -G "$out*" > /dev/null; then bad "$name: left $(ls -d "$out"*) behind"; return; fi
+  ok "$name ($(cat "$WORK/$name.stderr"))"
+}
+
+# A ground truth with labels at R = 48 and 3000 points.
+"$NVD" gt "$SRC/samples/flange-110004.step" -o "$WORK/gt" --points 3000 --labels --resolution 48 > /dev/null ||
+  { echo "FAILED: nvd gt"; exit 1; }
+
+# 1. A real run with the ground-truth boundary; the frame comes from gt.json.
+if "$NVD" reconstruct "$WORK/gt/points.ply" -o "$WORK/rec" --boundary "$WORK/gt/labels.npy" --json \
+  > "$WORK/rec.stdout" 2> "$WORK/rec.stderr"; then
+  missing=""
+  for f in vertices.ply curves.ply surfaces.ply adj_matrix.txt model.json segmentation.ply; do
+    [[ -s "$WORK/rec/$f" ]] || missing="$missing $f"
+  done
+  if [[ -n "$missing" ]]; then bad "run: missing$missing"; else ok "run wrote the layout, model.json and segmentation.ply"; fi
+  python3 - "$WORK/rec/model.json" "$WORK/rec.stdout" <<'PY' && ok "model.json: finished, gt.json frame, surfaces found, --json line" || bad "model.json content"
+import json, sys
+m = json.load(open(sys.argv[1]))
+assert m["finished"] is True
+assert m["frame"]["source"].endswith("gt.json"), m["frame"]["source"]
+assert m["frame"]["scale"] == 1.0 and m["frame"]["center"] == [0.0, 0.0, 0.0]
+assert len(m["surfaces"]) >= 5, len(m["surfaces"])
+stages = [t["stage"] for t in m["times"]]
+for s in ["udf", "boundary", "cells", "fit cells", "curves", "vertices"]:
+    assert s in stages, s
+line = json.loads(open(sys.argv[2]).read().strip().splitlines()[-1])
+assert line["counts"]["surfaces"] == len(m["surfaces"])
+PY
+  if grep -q "vulkan validation" "$WORK/rec.stderr"; then bad "validation messages: $(grep -m3 'vulkan validation' "$WORK/rec.stderr")"; else ok "no validation message"; fi
+  if "$NVD" eval "$WORK/rec" "$WORK/gt" > "$WORK/eval.txt" 2>&1; then ok "nvd eval scores the output"; else bad "nvd eval: $(cat "$WORK/eval.txt")"; fi
+else
+  bad "run: $(cat "$WORK/rec.stderr")"
+fi
+
+# 2. Bad inputs.
+expect_error missing "file not found" "$WORK/nope.ply" --resolution 32
+: > "$WORK/empty.ply"
+expect_error empty "empty" "$WORK/empty.ply" --resolution 32
+ascii_cloud() {  # ascii_cloud FILE N ROW_COMMAND: an N-point ascii PLY whose rows python prints
+  { printf 'ply\nformat ascii 1.0\nelement vertex %d\nproperty float x\nproperty float y\nproperty float z\nend_header\n' "$2"
+    python3 -c "$3"; } > "$1"
+}
+ascii_cloud "$WORK/nan.ply" 200 'import math
+for i in range(200): print("nan 0 0" if i == 57 else f"{math.cos(i)} {math.sin(i)} {i / 200}")'
+expect_error nan "not finite|NaN|nan" "$WORK/nan.ply" --resolution 32
+head -c 400 "$WORK/gt/points.ply" > "$WORK/truncated.ply"
+expect_error truncated "" "$WORK/truncated.ply" --resolution 32
+ascii_cloud "$WORK/degenerate.ply" 200 'for i in range(200): print("0.5 0.5 0.5")'
+expect_error degenerate "coincident|degenerate" "$WORK/degenerate.ply" --resolution 32
+expect_error wrong_labels "resolution" "$WORK/gt/points.ply" --boundary "$WORK/gt/labels.npy" --resolution 32
+expect_error network_without_weights "weights" "$WORK/gt/points.ply" --boundary nvd --resolution 32
+echo '{"center": [0, 0], "scale": 1}' > "$WORK/frame.json"
+expect_error bad_frame "frame" "$WORK/gt/points.ply" --frame "$WORK/frame.json" --resolution 32
+
+# 3. A failing run leaves an older complete result as it was.
+cp -r "$WORK/rec" "$WORK/keep"
+"$NVD" reconstruct "$WORK/nope.ply" -o "$WORK/keep" --quiet 2> /dev/null
+if [[ $? -eq 1 ]] && diff -rq "$WORK/rec" "$WORK/keep" > /dev/null; then ok "old result kept after a failed run"; else bad "old result changed by a failed run"; fi
+if compgen -G "$WORK/keep.partial-*" > /dev/null; then bad "partial folder left"; fi
+
+echo "$passed passed, $failed failed"
+[[ $failed -eq 0 ]]

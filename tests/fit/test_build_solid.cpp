@@ -1,0 +1,430 @@
+// The B-Rep solid from fitted surfaces (fit/build_solid.h): exact CAD shapes built with OCC,
+// their exact surfaces from the ground truth, an occupancy grid from an exact inside test
+// with an unknown band near the surface (what fit/solid_occupancy.h gives from a UDF).
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepCheck_Analyzer.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
+#include <BRepClass3d_SolidClassifier.hxx>
+#include <BRepGProp.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRep_Tool.hxx>
+#include <GProp_GProps.hxx>
+#include <IntCurvesFace_ShapeIntersector.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <gp_Ax2.hxx>
+#include <gp_Lin.hxx>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <optional>
+
+#include "cad/ground_truth.h"
+#include "cad/poisson_points.h"
+#include "cad/read_shape.h"
+#include "core/error.h"
+#include "fit/build_solid.h"
+#include "fit/solid_occupancy.h"
+#include "fit/write_brep_mesh.h"
+#include "fit/write_step.h"
+#include "io/ply.h"
+
+namespace nvd::fit {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double volumeOf(const TopoDS_Shape& s) {
+  GProp_GProps g;
+  BRepGProp::VolumeProperties(s, g);
+  return g.Mass();
+}
+
+int faceCount(const TopoDS_Shape& s) {
+  TopTools_IndexedMapOfShape m;
+  TopExp::MapShapes(s, TopAbs_FACE, m);
+  return m.Extent();
+}
+
+std::optional<Surface> toSurface(const cad::GtSurface& g) {
+  Surface s;
+  s.type = g.type;
+  s.location = g.location;
+  s.axis = g.axis;
+  s.x_direction = g.x_direction;
+  s.radius = g.radius;
+  s.minor_radius = g.minor_radius;
+  switch (g.type) {
+    case SurfaceType::Plane:
+    case SurfaceType::Cylinder:
+    case SurfaceType::Sphere:
+    case SurfaceType::Torus: break;
+    case SurfaceType::Cone:
+      s.location = g.apex;
+      s.semi_angle = std::abs(g.semi_angle);
+      if (g.semi_angle < 0) s.axis = -g.axis;
+      s.radius = 0;
+      break;
+    default: return std::nullopt;
+  }
+  orthonormalizeFrame(s);
+  return s;
+}
+
+// Exact inside/outside of `shape` at the grid nodes, a row along z at a time (parity of the
+// crossings; a row with an odd count, a grazing line, is classified node by node), then
+// every node within `band` nodes (Chebyshev) of a node of the other side is unknown.
+Grid3<int8_t> occupancyOfShape(const TopoDS_Shape& shape, int R, int band) {
+  Grid3<int8_t> side(R, 1, kOutside);
+  IntCurvesFace_ShapeIntersector hits;
+  hits.Load(shape, 1e-9);
+  BRepClass3d_SolidClassifier classifier(shape);
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < R; ++j) {
+      const double x = gridNodeCoordinate(i, R), y = gridNodeCoordinate(j, R);
+      hits.Perform(gp_Lin(gp_Pnt(x, y, 0), gp_Dir(0, 0, 1)), -10, 10);
+      std::vector<double> w;
+      for (int n = 1; n <= hits.NbPnt(); ++n) w.push_back(hits.WParameter(n));
+      std::sort(w.begin(), w.end());
+      w.erase(std::unique(w.begin(), w.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }), w.end());
+      for (int k = 0; k < R; ++k) {
+        const double z = gridNodeCoordinate(k, R);
+        bool in;
+        if (w.size() % 2 == 0) {
+          in = (std::lower_bound(w.begin(), w.end(), z) - w.begin()) % 2 == 1;
+        } else {
+          classifier.Perform(gp_Pnt(x, y, z), 1e-9);
+          in = classifier.State() == TopAbs_IN;
+        }
+        side.at(i, j, k) = in ? kInside : kOutside;
+      }
+    }
+  Grid3<int8_t> occ = side;
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < R; ++j)
+      for (int k = 0; k < R; ++k) {
+        const int8_t v = side.at(i, j, k);
+        bool near = false;
+        for (int a = std::max(0, i - band); a <= std::min(R - 1, i + band) && !near; ++a)
+          for (int b = std::max(0, j - band); b <= std::min(R - 1, j + band) && !near; ++b)
+            for (int c = std::max(0, k - band); c <= std::min(R - 1, k + band); ++c)
+              if (side.at(a, b, c) != v) {
+                near = true;
+                break;
+              }
+        if (near) occ.at(i, j, k) = kUnknown;
+      }
+  return occ;
+}
+
+struct Case {
+  cad::GroundTruth gt;
+  std::vector<Surface> surfaces;
+  Grid3<int8_t> occupancy;
+  double volume = 0;  // canonical
+  int faces = 0;
+};
+
+Case makeCase(const TopoDS_Shape& user_shape, int R = 40, int band = 2) {
+  Case c;
+  c.gt = cad::extractGroundTruth(user_shape);
+  for (const auto& g : c.gt.surfaces) {
+    const auto s = toSurface(g);
+    EXPECT_TRUE(s.has_value()) << "surface kind " << g.kind;
+    if (s) c.surfaces.push_back(*s);
+  }
+  c.occupancy = occupancyOfShape(c.gt.shape, R, band);
+  c.volume = volumeOf(c.gt.shape);
+  c.faces = faceCount(c.gt.shape);
+  return c;
+}
+
+double relError(double v, double truth) { return std::abs(v - truth) / truth; }
+
+// The result agrees with an independent check of its shape (never a false "valid").
+void expectHonest(const SolidResult& r) {
+  const SolidCheck c = checkSolid(r.shape);
+  if (r.valid) {
+    EXPECT_TRUE(c.valid) << c.problem;
+    EXPECT_EQ(c.solids, 1);
+    EXPECT_GT(c.volume, 0);
+    EXPECT_TRUE(BRepCheck_Analyzer(r.shape).IsValid());
+    EXPECT_EQ(r.status.rfind("ok", 0), 0u) << r.status;
+  } else {
+    EXPECT_NE(r.status.rfind("ok", 0), 0u) << r.status;
+    EXPECT_FALSE(r.status.empty());
+  }
+}
+
+SolidResult run(const char* name, const Case& c, const SolidOptions& options = {}, const PointCloud& points = {},
+                const std::vector<Surface>* surfaces = nullptr) {
+  const SolidResult r = buildSolid(surfaces ? *surfaces : c.surfaces, c.occupancy, points, options);
+  std::printf("[%s] %s: valid=%d faces=%d (truth %d) cells=%d inside=%d unlabelled=%d snapped=%d repairs=%d "
+              "volume err=%.3g%% %.3fs unified=%d\n",
+              name, r.status.c_str(), int(r.valid), r.faces, c.faces, r.cells, r.inside_cells, r.unlabelled_cells,
+              r.snapped, r.repairs, 100 * relError(r.volume, c.volume), r.seconds, int(r.unified));
+  expectHonest(r);
+  return r;
+}
+
+void expectSolid(const SolidResult& r, const Case& c, double tol = 0.01) {
+  EXPECT_TRUE(r.valid) << r.status;
+  EXPECT_TRUE(r.closed);
+  EXPECT_EQ(r.faces, c.faces);
+  EXPECT_LT(relError(r.volume, c.volume), tol) << r.volume << " vs " << c.volume;
+}
+
+TopoDS_Shape boxWithVerticalFillets() {
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(4, 3, 2).Shape();
+  BRepFilletAPI_MakeFillet fillet(box);
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(box, TopAbs_EDGE, edges);
+  for (int e = 1; e <= edges.Extent(); ++e) {
+    const TopoDS_Edge edge = TopoDS::Edge(edges(e));
+    const gp_Pnt a = BRep_Tool::Pnt(TopExp::FirstVertex(edge)), b = BRep_Tool::Pnt(TopExp::LastVertex(edge));
+    if (std::abs(a.Z() - b.Z()) > 1) fillet.Add(0.5, edge);
+  }
+  fillet.Build();
+  return fillet.Shape();
+}
+
+TopoDS_Shape plateWithHoles(double thickness) {
+  TopoDS_Shape plate = BRepPrimAPI_MakeBox(4, 3, thickness).Shape();
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{1.0, 1.5}, {3.0, 1.2}}) {
+    const TopoDS_Shape hole = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x, y, -1), gp_Dir(0, 0, 1)), 0.4, thickness + 2).Shape();
+    plate = BRepAlgoAPI_Cut(plate, hole).Shape();
+  }
+  return plate;
+}
+
+// ---- occupancy from a UDF ---------------------------------------------------------------
+
+TEST(SolidOccupancy, SphereAndEnclosedShell) {
+  const int R = 33;
+  UdfGrid udf(R, 4, 0.f);
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < R; ++j)
+      for (int k = 0; k < R; ++k) udf.at(i, j, k, 0) = float(std::abs(udf.position(i, j, k).norm() - 0.5));
+  const Grid3<int8_t> occ = solidOccupancy(udf);
+  const double far = 2.5 * gridSpacing(R);
+  size_t wrong = 0;
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < R; ++j)
+      for (int k = 0; k < R; ++k) {
+        const double r = udf.position(i, j, k).norm();
+        const int expected = std::abs(r - 0.5) <= far ? 0 : (r < 0.5 ? 1 : -1);
+        wrong += occ.at(i, j, k) != expected;
+      }
+  EXPECT_EQ(wrong, 0u);
+  const OccupancyCounts n = countOccupancy(occ);
+  EXPECT_GT(n.inside, 100u);
+  EXPECT_GT(n.outside, n.inside);
+  EXPECT_THROW(solidOccupancy(UdfGrid()), Error);
+}
+
+// ---- exact shapes -----------------------------------------------------------------------
+
+TEST(BuildSolid, Box) {
+  const Case c = makeCase(BRepPrimAPI_MakeBox(3, 2, 1).Shape());
+  const SolidResult r = run("box", c);
+  expectSolid(r, c);
+  EXPECT_EQ(r.cells, 27);  // six planes split the padded box 3 x 3 x 3
+  EXPECT_EQ(r.inside_cells, 1);
+}
+
+TEST(BuildSolid, Cylinder) {
+  const Case c = makeCase(BRepPrimAPI_MakeCylinder(1.0, 2.0).Shape());
+  expectSolid(run("cylinder", c), c);
+}
+
+TEST(BuildSolid, BoxWithFillets) {
+  const Case c = makeCase(boxWithVerticalFillets());
+  ASSERT_EQ(c.faces, 10);
+  expectSolid(run("filleted box", c), c);
+}
+
+TEST(BuildSolid, PlateWithHoles) {
+  const Case c = makeCase(plateWithHoles(1.0), 48);
+  ASSERT_EQ(c.faces, 8);
+  expectSolid(run("plate with holes", c), c);
+}
+
+TEST(BuildSolid, Flange) {
+  const std::string path = "samples/flange-110004.step";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (run from the repository root)";
+  const Case c = makeCase(cad::readShape(path), 48);
+  expectSolid(run("flange", c), c);
+}
+
+TEST(BuildSolid, FullyFilletedBox) {
+  // Every edge rounded: 6 planes, 12 cylinders, 8 corner blends.
+  TopoDS_Shape box = BRepPrimAPI_MakeBox(10, 10, 10).Shape();
+  BRepFilletAPI_MakeFillet fillet(box);
+  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) fillet.Add(2.0, TopoDS::Edge(ex.Current()));
+  fillet.Build();
+  const cad::GroundTruth gt = cad::extractGroundTruth(fillet.Shape());
+  for (const auto& s : gt.surfaces)
+    if (!toSurface(s)) GTEST_SKIP() << "corner blends are " << s.kind << ", not analytic";
+  const Case c = makeCase(fillet.Shape(), 40);
+  expectSolid(run("fully filleted box", c), c);
+}
+
+// ---- traps --------------------------------------------------------------------------------
+
+TEST(BuildSolid, ThinPlateNeedsOrientedPoints) {
+  // 0.25 thick in 4 x 3: about 1.6 voxels at R = 40, so no node is inside beyond the band.
+  Case c = makeCase(BRepPrimAPI_MakeBox(4, 3, 0.25).Shape(), 40);
+  EXPECT_EQ(countOccupancy(c.occupancy).inside, 0u);
+  const SolidResult none = run("thin plate, grid only", c);
+  EXPECT_FALSE(none.valid);
+  const cad::PoissonPoints poisson = cad::poissonDiskPoints(c.gt, 4000, 7);
+  PointCloud points;
+  for (size_t i = 0; i < poisson.samples.size(); ++i) {
+    points.points.push_back(poisson.samples.points[i].cast<float>());
+    points.normals.push_back(poisson.samples.normals[i].cast<float>());
+  }
+  expectSolid(run("thin plate, oriented points", c, {}, points), c);
+}
+
+TEST(BuildSolid, FilletGapIsSnapped) {
+  const Case c = makeCase(boxWithVerticalFillets());
+  const double h = gridSpacing(c.occupancy.resolution);
+  std::vector<Surface> moved = c.surfaces;
+  int cylinders = 0;
+  for (Surface& s : moved)
+    if (s.type == SurfaceType::Cylinder) {
+      // Away from the corner (outwards, a gap) or into the planes, alternately.
+      const Vec3d out = Vec3d(s.location.x(), s.location.y(), 0).normalized();
+      s.location += (cylinders++ % 2 ? -0.3 : 0.4) * h * out;
+    }
+  ASSERT_EQ(cylinders, 4);
+  const SolidResult snapped = run("filleted box, fillets off by 0.3-0.4 voxel", c, {}, {}, &moved);
+  expectSolid(snapped, c);
+  EXPECT_EQ(snapped.snapped, 4);
+  SolidOptions no_snap;
+  no_snap.snap_voxels = 0;
+  const SolidResult raw = run("same, no snapping", c, no_snap, {}, &moved);
+  // Reported either way; the fillets that miss their planes vanish or leave a wrong solid.
+  if (raw.valid) EXPECT_TRUE(raw.faces != c.faces || relError(raw.volume, c.volume) > 1e-4);
+}
+
+TEST(BuildSolid, EdgeContactIsRepaired) {
+  // Two unit cubes in a 2 x 2 x 1 block that touch only along the edge x = y = 0: a
+  // non-manifold union. Occupancy says inside for both.
+  const int R = 41;
+  Grid3<int8_t> occ(R, 1, kOutside);
+  auto inCube = [](const Vec3d& p, const Vec3d& lo) {
+    return (p.array() > lo.array()).all() && (p.array() < (lo + Vec3d::Constant(0.5)).array()).all();
+  };
+  const Vec3d lo_a(-0.5, -0.5, -0.25), lo_b(0.0, 0.0, -0.25);
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < R; ++j)
+      for (int k = 0; k < R; ++k) {
+        const Vec3d p = occ.position(i, j, k);
+        occ.at(i, j, k) = inCube(p, lo_a) || inCube(p, lo_b) ? kInside : kOutside;
+      }
+  std::vector<Surface> planes;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double v : axis == 2 ? std::vector<double>{-0.25, 0.25} : std::vector<double>{-0.5, 0.0, 0.5}) {
+      Surface s;
+      s.axis = Vec3d::Unit(axis);
+      s.location = v * Vec3d::Unit(axis);
+      orthonormalizeFrame(s);
+      planes.push_back(s);
+    }
+  const SolidResult r = buildSolid(planes, occ, {}, {});
+  std::printf("[edge contact] %s: valid=%d faces=%d cells=%d inside=%d repairs=%d volume=%.4f %.3fs\n",
+              r.status.c_str(), int(r.valid), r.faces, r.cells, r.inside_cells, r.repairs, r.volume, r.seconds);
+  expectHonest(r);
+  EXPECT_TRUE(r.valid) << r.status;
+  EXPECT_GE(r.repairs, 1);
+  const double cube = 0.125;
+  EXPECT_TRUE(std::abs(r.volume - cube) < 1e-6 || std::abs(r.volume - 3 * cube) < 1e-6) << r.volume;
+}
+
+TEST(BuildSolid, MissingOrPerturbedSurfacesAreReported) {
+  const Case c = makeCase(plateWithHoles(1.0), 48);
+  // A hole's cylinder missing: a valid solid, but without that hole.
+  std::vector<Surface> no_hole;
+  bool dropped = false;
+  for (const Surface& s : c.surfaces)
+    if (s.type == SurfaceType::Cylinder && !dropped) dropped = true;
+    else no_hole.push_back(s);
+  const SolidResult a = run("plate, a hole's cylinder missing", c, {}, {}, &no_hole);
+  EXPECT_TRUE(a.valid);
+  EXPECT_EQ(a.faces, 7);
+  EXPECT_GT(relError(a.volume, c.volume), 0.02);
+  // The top plane missing: the padded box closes the part, the solid is too tall, and the
+  // status says the solid touches the box.
+  std::vector<Surface> no_top;
+  double top = -1e9;
+  for (const Surface& s : c.surfaces)
+    if (s.type == SurfaceType::Plane && std::abs(s.axis.z()) > 0.99) top = std::max(top, s.location.z());
+  for (const Surface& s : c.surfaces)
+    if (!(s.type == SurfaceType::Plane && std::abs(s.axis.z()) > 0.99 && std::abs(s.location.z() - top) < 1e-9))
+      no_top.push_back(s);
+  ASSERT_EQ(no_top.size() + 1, c.surfaces.size());
+  const SolidResult b = run("plate, top plane missing", c, {}, {}, &no_top);
+  if (b.valid) {
+    EXPECT_GT(relError(b.volume, c.volume), 0.01);
+    EXPECT_NE(b.status.find("padded box"), std::string::npos) << b.status;
+  }
+  // A side plane tilted by 3 degrees: still a solid, a wrong volume.
+  std::vector<Surface> tilted = c.surfaces;
+  for (Surface& s : tilted)
+    if (s.type == SurfaceType::Plane && std::abs(s.axis.x()) > 0.99) {
+      s.axis = Eigen::AngleAxisd(3 * M_PI / 180, Vec3d::UnitZ()) * s.axis;
+      orthonormalizeFrame(s);
+      break;
+    }
+  const SolidResult t = run("plate, a side plane tilted 3 degrees", c, {}, {}, &tilted);
+  EXPECT_TRUE(t.valid);
+  EXPECT_GT(relError(t.volume, c.volume), 0.005);
+  // No surfaces at all, and an all-outside grid.
+  const std::vector<Surface> none;
+  const SolidResult e = run("no surfaces", c, {}, {}, &none);
+  EXPECT_FALSE(e.valid);
+  EXPECT_FALSE(buildSolid(c.surfaces, Grid3<int8_t>(16, 1, kOutside), {}, {}).valid);
+}
+
+// ---- writers ----------------------------------------------------------------------------
+
+TEST(BuildSolid, StepRoundTripAndMesh) {
+  const Case c = makeCase(boxWithVerticalFillets());
+  const SolidResult r = buildSolid(c.surfaces, c.occupancy, {}, {});
+  ASSERT_TRUE(r.valid) << r.status;
+  const auto dir = std::filesystem::temp_directory_path() / ("nvd_build_solid_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string step = (dir / "model.step").string(), ply = (dir / "model_mesh.ply").string();
+  writeStep(step, r.shape, c.gt.frame);
+  const TopoDS_Shape back = cad::readShape(step);
+  const SolidCheck check = checkSolid(back);
+  EXPECT_TRUE(check.valid) << check.problem;
+  EXPECT_EQ(check.faces, r.faces);
+  const double user_volume = r.volume / std::pow(c.gt.frame.scale, 3);
+  EXPECT_NEAR(check.volume, user_volume, 1e-6 * user_volume);
+  EXPECT_NEAR(check.volume, 4 * 3 * 2 - 4 * (0.25 - M_PI * 0.25 / 4) * 2, 1e-3);
+  writeBRepMeshPly(ply, r.shape, c.gt.frame, r.face_surfaces);
+  const TriangleMesh mesh = io::readPlyMesh(ply);
+  EXPECT_GT(mesh.triangles.size(), 50u);
+  const io::PlyHeaderInfo info = io::readPlyHeaderInfo(ply);
+  EXPECT_NE(std::find(info.vertex_properties.begin(), info.vertex_properties.end(), "red"), info.vertex_properties.end());
+  // The mesh is in user units: inside the original 4 x 3 x 2 box.
+  for (const Vec3f& v : mesh.vertices) {
+    EXPECT_GT(v.x(), -1e-3);
+    EXPECT_LT(v.z(), 2 + 1e-3);
+  }
+  for (int s : r.face_surfaces) EXPECT_GE(s, 0);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace nvd::fit
