@@ -35,7 +35,9 @@
 #include <memory>
 #include <queue>
 #include <unordered_map>
+#include <unordered_set>
 
+#include "core/kd_tree.h"
 #include "fit/occ_geometry.h"
 
 namespace nvd::fit {
@@ -267,7 +269,7 @@ struct Cell {
   std::string key;          // sign vector of an interior point
   double vote_in = 0, vote_out = 0;
   double box_area = 0;      // area of its faces on the bounding box
-  std::vector<std::pair<int, double>> neighbours;  // (cell, shared area)
+  std::vector<std::pair<int, double>> neighbours;  // (cell, area penalty of the faces between)
   std::unique_ptr<BRepClass3d_SolidClassifier> classifier;
 };
 
@@ -584,12 +586,26 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
         if (c < 0) continue;
         (v > 0 ? a.cells[c].vote_in : a.cells[c].vote_out) += node_weight;
       }
-  if (points.hasNormals() && o.point_weight > 0) {
+  // Oriented points vote inside just behind, outside just in front of their foot point; every
+  // point marks the face it lies on as covered (the coverage grid's cells, of the points'
+  // spacing, that its feet fall in), which lowers that face's area penalty.
+  std::map<std::pair<int, int>, std::unordered_set<uint64_t>> covered;
+  double cover_cell = h;
+  if (!points.points.empty()) {
+    {
+      const KdTree tree(points.points);
+      std::vector<float> nn;
+      const size_t step = std::max<size_t>(1, points.size() / 2000);
+      for (size_t n = 0; n < points.size(); n += step) nn.push_back(std::sqrt(tree.nearest(points.points[n], int(n)).first));
+      std::nth_element(nn.begin(), nn.begin() + nn.size() / 2, nn.end());
+      cover_cell = std::max(h, 1.5 * double(nn[nn.size() / 2]));
+    }
+    const bool oriented = points.hasNormals() && o.point_weight > 0;
     const double delta = o.point_offset_voxels * h;
     for (size_t n = 0; n < points.size(); ++n) {
       const Vec3d p = points.points[n].cast<double>();
       int best = -1;
-      double best_d = 2 * h;
+      double best_d = o.point_reach_voxels * h;
       for (size_t s = 0; s < surfaces.size(); ++s) {
         const double d = surfaceDistance(surfaces[s], p);
         if (d < best_d) best_d = d, best = int(s);
@@ -597,11 +613,33 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
       if (best < 0) continue;
       const Vec3d foot = closestSurfacePoint(surfaces[best], p);
       Vec3d ns = surfaceNormal(surfaces[best], p);
-      if (ns.dot(points.normals[n].cast<double>()) < 0) ns = -ns;
+      if (points.hasNormals() && ns.dot(points.normals[n].cast<double>()) < 0) ns = -ns;
       const int cin = a.locate(surfaces, foot - delta * ns), cout = a.locate(surfaces, foot + delta * ns);
-      if (cin >= 0) a.cells[cin].vote_in += o.point_weight;
-      if (cout >= 0) a.cells[cout].vote_out += o.point_weight;
+      if (oriented) {
+        if (cin >= 0) a.cells[cin].vote_in += o.point_weight;
+        if (cout >= 0) a.cells[cout].vote_out += o.point_weight;
+      }
+      if (cin >= 0 && cout >= 0 && cin != cout) {
+        const Eigen::Vector3i q = (foot / cover_cell).array().floor().cast<int>();
+        const uint64_t key = (uint64_t(uint32_t(q.x() + (1 << 20))) << 42) ^ (uint64_t(uint32_t(q.y() + (1 << 20))) << 21) ^
+                             uint64_t(uint32_t(q.z() + (1 << 20)));
+        covered[{std::min(cin, cout), std::max(cin, cout)}].insert(key);
+      }
     }
+  }
+  // Area penalty per pair, less the covered part.
+  std::map<std::pair<int, int>, double> penalty;
+  const double cover_voxels = (cover_cell / h) * (cover_cell / h);
+  for (const auto& [pair, area] : shared) {
+    double f = 0;
+    const auto it = covered.find(pair);
+    if (it != covered.end() && area > 0) f = std::min(1.0, o.coverage_gain * double(it->second.size()) * cover_voxels / area);
+    penalty[pair] = o.area_weight * area * (1.0 - f);
+  }
+  for (Cell& cell : a.cells) cell.neighbours.clear();
+  for (const auto& [pair, cost] : penalty) {
+    a.cells[pair.first].neighbours.push_back({pair.second, cost});
+    a.cells[pair.second].neighbours.push_back({pair.first, cost});
   }
 
   stage("votes");
@@ -616,7 +654,8 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
     if (costIn(c) > 0) flow.add(c, T, costIn(c), 0);
     if (a.cells[c].vote_in + a.cells[c].vote_out == 0) ++result.unlabelled_cells;
   }
-  for (const auto& [pair, area] : shared) flow.add(pair.first, pair.second, w * area, w * area);
+  for (const auto& [pair, cost] : penalty)
+    if (cost > 0) flow.add(pair.first, pair.second, cost, cost);
   flow.run(S, T);
   const std::vector<bool> side = flow.sourceSide(S);
   std::vector<bool> inside(nc);
@@ -636,8 +675,7 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
     }
     auto flipCost = [&](int c) {
       double d = inside[c] ? costOut(c) - costIn(c) : costIn(c) - costOut(c);
-      for (const auto& [n, area] : a.cells[c].neighbours)
-        d += w * area * ((inside[c] == inside[n]) ? 1.0 : -1.0);
+      for (const auto& [n, cost] : a.cells[c].neighbours) d += cost * ((inside[c] == inside[n]) ? 1.0 : -1.0);
       return d;
     };
     bool changed = true;

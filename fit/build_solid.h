@@ -13,8 +13,9 @@
 //      the side of every surface it lies on, the cell's "sign vector") plus, for input points
 //      with normals, an inside vote just behind and an outside vote just in front of the
 //      point's foot on its surface (this is what labels walls thinner than the band); the
-//      area term decides cells without votes (fillet corners, slivers) and the box faces
-//      count as boundary of an inside cell;
+//      area term decides cells without votes (fillet corners, slivers, small holes), less
+//      the share of a face that input points cover (with or without normals; PolyFit's
+//      coverage), and the box faces count as boundary of an inside cell;
 //   4. edges where more than two labelled boundaries meet (two inside cells touching along an
 //      edge only) are repaired by flipping the cheapest cell around them;
 //   5. the inside cells are merged (BOPAlgo_CellsBuilder, RemoveInternalBoundaries), faces of
@@ -40,6 +41,8 @@ struct SolidOptions {
   double area_weight = 0.5;       // area penalty: a face of one voxel face area costs this many voxel votes
   double point_weight = 1.0;      // one oriented input point's vote, in voxel votes
   double point_offset_voxels = 0.2;  // inside/outside probes this far from the point's foot
+  double point_reach_voxels = 2.0;   // a point farther than this from every surface is ignored
+  double coverage_gain = 1.0;     // covered share of a face = gain * coverage cells * cell area / face area (<= 1)
   size_t max_vote_nodes = 400000; // occupancy nodes used (strided beyond)
   bool unify = true;              // ShapeUpgrade_UnifySameDomain after the merge (checked)
   bool parallel = false;          // OCC's parallel mode in the booleans
