@@ -234,8 +234,8 @@ def main(work, result_path):
         goal_note += f"; this run is at R = {resolution}, so the column does not measure the goal"
     stage_legend = (f"Mean seconds per part of each stage, from `model.json` \"times\" (parts with a model.json; "
                     f"R = {resolution}). fit+topology = the sum of the stages after `cells` "
-                    f"({', '.join(after_cells) or '-'}), max = its worst part, <= {GOAL_SECONDS:g} s = parts "
-                    f"within the {goal_note}. stages = the sum of all stages; wall s/part minus stages is process "
+                    f"({', '.join(after_cells) or '-'}), max = its worst part, <= {GOAL_SECONDS:g} s = the parts "
+                    f"within the goal (fitting + topology <= {GOAL_SECONDS:g} s per part at R = {GOAL_RESOLUTION}). stages = the sum of all stages; wall s/part minus stages is process "
                     "start, reading, the frame and writing the layout."
                     + (f" Measured with {run['jobs']} runs at once on {run['nproc']} cores: each part's times include "
                        "the others' contention." if run["jobs"] > 1 else ""))
@@ -284,7 +284,7 @@ def main(work, result_path):
     if resampled_scores and all((sc["mean"].get("cd_c") or 0) == 0 and (sc["mean"].get("cd_v") or 0) == 0
                                 for sc in resampled_scores):
         notes.append("gt-resampled: `nvd gt`'s curve samples and corners do not depend on --seed (only the "
-                     "surface samples do), so its V and C columns (and FE, EV) are exact by construction; its "
+                     "surface samples do), so its V and C columns and EV are exact by construction (FE is not: it also needs the surface matches); its "
                      "S columns are the metric's real ceiling (surface samples ~0.005 apart against the 0.005 "
                      "threshold, eval/README.md).")
     notes += method_notes

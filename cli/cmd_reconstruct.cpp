@@ -3,6 +3,7 @@
 // layout, model.json and segmentation.ply (fit/write_reconstruction.h) in the user's units.
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -19,6 +20,7 @@
 #include "grid/udf_input.h"
 #include "io/canonical.h"
 #include "io/input_file.h"
+#include "io/grid_npy.h"
 #include "io/npy.h"
 
 namespace {
@@ -136,6 +138,9 @@ void run(const ReconstructArguments& a) {
   t0 = Clock::now();
   nvd::fit::writeReconstruction(a.output, r, in.udf, in.points, info);
   progress("write", since(t0), a.output);
+  // Developers' view of the cells (64 MB at 256^3), beside fit's owner.npy.
+  if (const char* debug = std::getenv("NVD_WRITE_OWNER_GRID"); debug && std::string(debug) == "1")
+    nvd::io::writeGridNpy(a.output + "/cells.npy", cells.labels);
 
   if (a.json) {
     nlohmann::json j = nvd::fit::reconstructionJson(r, info);

@@ -212,18 +212,31 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
   t0 = Clock::now();
   std::vector<int32_t> owner = grown();
   if (o.residue_ransac) {
-    // Band nodes that no surface took and that no surface comes near (within the joint
-    // tolerance): nodes a few voxels off a fitted surface are its UDF's blur near edges,
-    // not a missing face.
+    // Band nodes that no surface took and that no surface owning a node close by (within 3
+    // voxels) comes near (within the joint tolerance): nodes just off a fitted surface are
+    // its UDF's blur near edges, not a missing face; but an infinite surface passing by far
+    // from where it is supported explains nothing.
     std::vector<size_t> unowned;
     for (size_t v = 0; v < N; ++v)
       if (owner[v] < 0 && udf.data[4 * v] <= o.band) unowned.push_back(v);
     std::vector<char> unexplained(unowned.size(), 0);
-    tbb::parallel_for(size_t(0), unowned.size(), [&](size_t i) {
-      const Vec3d q = projectedPoint(udf, unowned[i]);
-      for (const auto& inst : instances)
-        if (inst.alive && surfaceDistance(inst.surface, q) <= tol.joint()) return;
-      unexplained[i] = 1;
+    tbb::parallel_for(size_t(0), unowned.size(), [&](size_t n) {
+      const size_t v = unowned[n];
+      const Vec3d q = projectedPoint(udf, v);
+      const int i = int(v / (size_t(R) * R)), j = int((v / R) % R), k = int(v % R);
+      int32_t checked[8];
+      int count = 0;
+      for (int dx = -3; dx <= 3; ++dx)
+        for (int dy = -3; dy <= 3; ++dy)
+          for (int dz = -3; dz <= 3; ++dz) {
+            const int x = i + dx, y = j + dy, z = k + dz;
+            if (x < 0 || y < 0 || z < 0 || x >= R || y >= R || z >= R) continue;
+            const int32_t s = owner[(size_t(x) * R + y) * R + z];
+            if (s < 0 || std::find(checked, checked + count, s) != checked + count) continue;
+            if (surfaceDistance(instances[s].surface, q) <= tol.joint()) return;
+            if (count < 8) checked[count++] = s;
+          }
+      unexplained[n] = 1;
     });
     std::vector<size_t> residue;
     for (size_t i = 0; i < unowned.size(); ++i)
