@@ -1,5 +1,8 @@
 #include "cad/ground_truth_json.h"
 
+#include <BRepGProp.hxx>
+#include <GProp_GProps.hxx>
+
 #include <nlohmann/json.hpp>
 
 namespace nvd::cad {
@@ -86,6 +89,9 @@ nlohmann::json groundTruthToJson(const GroundTruth& gt, const std::string& sourc
   j["grid_frame"] = {{"center", {0.0, 0.0, 0.0}},
                      {"scale", 1.0},
                      {"applies_to", "points.ply, labels.npy, nearest.npy and the layout files of this folder"}};
+  GProp_GProps volume;
+  BRepGProp::VolumeProperties(gt.shape, volume);
+  j["volume"] = volume.Mass();  // canonical units^3 (0 for an open shell)
   j["id_convention"] = "curves [0,Nc), surfaces [Nc,Nc+Ns), corners [Nc+Ns,Nc+Ns+Nv)";
   j["counts"] = {{"surfaces", gt.surfaces.size()}, {"curves", gt.curves.size()}, {"corners", gt.corners.size()},
                  {"fe", gt.feCount()},          {"ev", gt.evCount()},       {"seam_edges", gt.seam_edges},

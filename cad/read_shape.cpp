@@ -5,7 +5,6 @@
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESControl_Reader.hxx>
 #include <Message.hxx>
-#include <Message_Messenger.hxx>
 #include <STEPControl_Reader.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
@@ -15,6 +14,7 @@
 
 #include "cad/sew_faces.h"
 #include "core/error.h"
+#include "io/occ_messages.h"
 
 namespace nvd::cad {
 namespace {
@@ -23,15 +23,6 @@ std::string lowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
-}
-
-// The translators print progress and warnings on stdout; the CLI's output must stay ours.
-void silenceOpenCascadeMessages() {
-  static bool done = false;
-  if (done) return;
-  done = true;
-  const Handle(Message_Messenger)& messenger = Message::DefaultMessenger();
-  messenger->ChangePrinters().Clear();
 }
 
 template <class Reader>
@@ -55,7 +46,7 @@ bool hasGeometry(const TopoDS_Shape& shape) {
 
 TopoDS_Shape readShape(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no such file");
-  silenceOpenCascadeMessages();
+  io::silenceOpenCascadeMessages();
   const std::string ext = lowerExtension(path);
   TopoDS_Shape shape;
   try {

@@ -8,11 +8,13 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "cli/command.h"
 #include "core/error.h"
 #include "engine/context.h"
+#include "fit/model_solid.h"
 #include "fit/reconstruct.h"
 #include "fit/write_reconstruction.h"
 #include "grid/boundary.h"
@@ -32,7 +34,7 @@ struct ReconstructArguments {
   std::string input, output, boundary, weights, frame;
   int resolution = 256;
   bool resolution_given = false;
-  bool quiet = false, json = false, no_residue = false, no_input_points = false;
+  bool quiet = false, json = false, no_residue = false, no_input_points = false, no_solid = false;
   uint64_t seed = 0;
 };
 
@@ -135,19 +137,33 @@ void run(const ReconstructArguments& a) {
   const nvd::fit::Reconstruction r = nvd::fit::reconstruct(in.udf, cells.labels, in.points, options);
   for (const auto& t : r.times) progress(t.stage.c_str(), t.seconds, "");
 
+  std::optional<nvd::fit::SolidResult> solid;
+  if (!a.no_solid) {
+    solid = nvd::fit::buildModelSolid(r, in.udf, in.points);
+    progress("solid", solid->seconds,
+             solid->valid ? "valid closed solid, " + std::to_string(solid->faces) + " faces"
+                          : "no valid solid: " + solid->status);
+  }
+
   t0 = Clock::now();
-  nvd::fit::writeReconstruction(a.output, r, in.udf, in.points, info);
+  nvd::fit::writeReconstruction(a.output, r, in.udf, in.points, info, solid ? &*solid : nullptr);
   progress("write", since(t0), a.output);
   // Developers' view of the cells (64 MB at 256^3), beside fit's owner.npy.
   if (const char* debug = std::getenv("NVD_WRITE_OWNER_GRID"); debug && std::string(debug) == "1")
     nvd::io::writeGridNpy(a.output + "/cells.npy", cells.labels);
 
   if (a.json) {
-    nlohmann::json j = nvd::fit::reconstructionJson(r, info);
+    nlohmann::json j = nvd::fit::reconstructionJson(r, info, solid ? &*solid : nullptr);
     nlohmann::json brief{{"output", a.output}, {"boundary", j["boundary"]}, {"counts", j["counts"]}, {"times", j["times"]}};
+    if (j.contains("brep")) brief["brep"] = j["brep"];
     std::printf("%s\n", brief.dump().c_str());
   } else {
-    std::printf("%s: %s; boundary: %s\n", a.output.c_str(), summary(r).c_str(), info.boundary.c_str());
+    std::string brep = "no B-Rep (--no-solid)";
+    if (solid)
+      brep = solid->valid ? "model.step: valid closed solid, " + std::to_string(solid->faces) + " faces"
+                          : "model.step: NOT a valid solid (" + solid->status + ")";
+    std::printf("%s: %s; boundary: %s; %s\n", a.output.c_str(), summary(r).c_str(), info.boundary.c_str(),
+                brep.c_str());
   }
 }
 
@@ -169,6 +185,7 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   cmd->add_option("--seed", args->seed, "seed of the RANSAC and sampling steps")->capture_default_str();
   cmd->add_flag("--no-residue", args->no_residue, "skip the RANSAC pass over band voxels no surface explains");
   cmd->add_flag("--no-input-points", args->no_input_points, "fit on the projected grid nodes only, not on the input points too");
+  cmd->add_flag("--no-solid", args->no_solid, "skip the B-Rep solid (model.step, model_mesh.ply)");
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->add_flag("--json", args->json, "print the summary as one JSON line");
   cmd->callback([args, res] {

@@ -25,11 +25,13 @@
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
+#include <TopoDS_Shell.hxx>
 #include <TopoDS_Solid.hxx>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <memory>
@@ -605,17 +607,20 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
     for (size_t n = 0; n < points.size(); ++n) {
       const Vec3d p = points.points[n].cast<double>();
       int best = -1;
-      double best_d = o.point_reach_voxels * h;
+      double best_d = o.point_reach_voxels * h, second_d = std::numeric_limits<double>::infinity();
       for (size_t s = 0; s < surfaces.size(); ++s) {
         const double d = surfaceDistance(surfaces[s], p);
-        if (d < best_d) best_d = d, best = int(s);
+        if (d < best_d) second_d = best_d, best_d = d, best = int(s);
+        else if (d < second_d) second_d = d;
       }
-      if (best < 0) continue;
+      // Near an edge the foot on one surface may lie past the face, over the other's cell.
+      if (best < 0 || second_d - best_d < o.edge_margin_voxels * h) continue;
       const Vec3d foot = closestSurfacePoint(surfaces[best], p);
       Vec3d ns = surfaceNormal(surfaces[best], p);
-      if (points.hasNormals() && ns.dot(points.normals[n].cast<double>()) < 0) ns = -ns;
+      const double agreement = points.hasNormals() ? ns.dot(points.normals[n].cast<double>().normalized()) : 0.0;
+      if (agreement < 0) ns = -ns;
       const int cin = a.locate(surfaces, foot - delta * ns), cout = a.locate(surfaces, foot + delta * ns);
-      if (oriented) {
+      if (oriented && std::abs(agreement) >= o.min_normal_agreement) {
         if (cin >= 0) a.cells[cin].vote_in += o.point_weight;
         if (cout >= 0) a.cells[cout].vote_out += o.point_weight;
       }
@@ -708,10 +713,35 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
 
   stage("cut");
   // 8. Merge the inside cells.
+  // Fast path: the boundary faces of the inside cells, as oriented in their cell, already
+  // share their edges (one arrangement), so one shell of them is the union when the part
+  // is connected and has no cavity; anything else goes through BOPAlgo_CellsBuilder.
   TopoDS_Shape merged;
-  if (result.inside_cells == 1) {
+  if (result.inside_cells > 1) {
+    TopoDS_Shell shell;
+    builder.MakeShell(shell);
+    for (int c = 0; c < nc; ++c) {
+      if (!inside[c]) continue;
+      for (TopExp_Explorer ex(a.cells[c].solid, TopAbs_FACE); ex.More(); ex.Next()) {
+        const int f = a.face_cells.FindIndex(ex.Current()) - 1;
+        if (f >= 0 && isBoundaryFace(a, f, inside)) builder.Add(shell, ex.Current());
+      }
+    }
+    shell.Closed(Standard_True);
+    TopoDS_Solid direct;
+    builder.MakeSolid(direct);
+    builder.Add(direct, shell);
+    const SolidCheck dc = checkSolid(direct);
+    if (dc.valid) {
+      merged = direct;
+      result.construction = "arrangement (boundary shell)";
+    }
+  }
+  if (!merged.IsNull()) {
+  } else if (result.inside_cells == 1) {
     merged = kept.First();
   } else {
+    result.construction = "arrangement (cells builder)";
     BOPAlgo_CellsBuilder cells;
     cells.SetArguments(kept);
     cells.SetRunParallel(o.parallel);
@@ -801,7 +831,16 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
       note += "; the solid touches the padded box (a surface is missing)";
       break;
     }
-  if (!check.valid) return finish("the merged cells are not a valid solid: " + check.problem + note);
+  if (!check.valid) {
+    // Never hand out an invalid solid as a solid: its shells, in a compound.
+    TopoDS_Compound shells;
+    builder.MakeCompound(shells);
+    for (TopExp_Explorer ex(solid, TopAbs_SHELL); ex.More(); ex.Next()) builder.Add(shells, ex.Current());
+    result.shape = shells;
+    result.is_solid = false;
+    result.volume = 0;
+    return finish("the merged cells are not a valid solid: " + check.problem + note);
+  }
   return finish("ok" + note);
 }
 

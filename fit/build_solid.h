@@ -38,10 +38,12 @@ struct SolidOptions {
   double pad_voxels = 3.0;        // box padding around the non-outside nodes (and points)
   double snap_voxels = 1.0;       // snap near-tangent pairs within this gap; <= 0: no snapping
   double snap_angle = 0.02;       // radians: axis parallel / perpendicular within this to snap
-  double area_weight = 0.5;       // area penalty: a face of one voxel face area costs this many voxel votes
+  double area_weight = 0.05;      // area penalty: a face of one voxel face area costs this many voxel votes
   double point_weight = 1.0;      // one oriented input point's vote, in voxel votes
   double point_offset_voxels = 0.2;  // inside/outside probes this far from the point's foot
-  double point_reach_voxels = 2.0;   // a point farther than this from every surface is ignored
+  double min_normal_agreement = 0.85; // |cos| between a point's normal and its surface's, to vote
+  double point_reach_voxels = 2.0;
+  double edge_margin_voxels = 0.25;  // a point as near (within this) to a second surface is ignored   // a point farther than this from every surface is ignored
   double coverage_gain = 1.0;     // covered share of a face = gain * coverage cells * cell area / face area (<= 1)
   size_t max_vote_nodes = 400000; // occupancy nodes used (strided beyond)
   bool unify = true;              // ShapeUpgrade_UnifySameDomain after the merge (checked)
@@ -54,7 +56,7 @@ struct SolidResult {
   TopoDS_Shape shape;             // canonical frame: the solid, else the best shell / faces
   bool valid = false;             // one solid, BRepCheck valid, closed, manifold, volume > 0
   bool closed = false;            // no free edges
-  bool is_solid = false;          // shape is (or holds) a TopoDS_Solid
+  bool is_solid = false;          // shape is a TopoDS_Solid (an invalid merge is handed out as its shells)
   bool unified = false;           // UnifySameDomain's result was kept
   double volume = 0;              // canonical units^3 (0 unless a solid came out)
   int faces = 0, edges = 0, vertices = 0;

@@ -29,11 +29,15 @@ void snapEnd(Curve& c, bool last, const Vec3d& p) {
     while (t - old > M_PI) t -= 2 * M_PI;
     while (old - t > M_PI) t += 2 * M_PI;
   }
-  if (last) {
-    if (t > c.first) c.last = t;
-  } else if (t < c.last) {
-    c.first = t;
-  }
+  // The snap may only move the end along the curve by about the distance to the vertex; a
+  // flat ellipse's parameter can jump to the far side.
+  Curve moved = c;
+  (last ? moved.last : moved.first) = t;
+  if (!(moved.last > moved.first)) return;
+  const double shift = std::abs(curveLength(moved) - curveLength(c));
+  const double gap = (curvePoint(c, old) - p).norm();
+  if (shift > 2.0 * gap + 1e-9) return;
+  c = moved;
 }
 
 }  // namespace

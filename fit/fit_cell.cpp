@@ -75,8 +75,10 @@ std::optional<Surface> fitSurfaceOfType(SurfaceType type, const FitPoints& all) 
   return std::nullopt;
 }
 
-FitPoints preferredFitPoints(const FitPoints& points, size_t projected) {
-  if (points.size() < projected + kMinInputPoints) return points;
+FitPoints preferredFitPoints(const FitPoints& points, size_t projected, bool* from_input) {
+  const bool enough = points.size() >= projected + kMinInputPoints;
+  if (from_input) *from_input = enough;
+  if (!enough) return points;
   FitPoints input;
   input.points.assign(points.points.begin() + projected, points.points.end());
   if (points.hasNormals()) input.normals.assign(points.normals.begin() + projected, points.normals.end());
@@ -147,7 +149,9 @@ CellFit fitCell(const FitPoints& points, size_t projected, double two_sided, con
     fit.vertex = centroid;
     return fit;
   }
-  const FitPoints surface_points = preferredFitPoints(points, projected);
+  bool from_input = false;
+  const FitPoints surface_points = preferredFitPoints(points, projected, &from_input);
+  const double slack = from_input ? tol.slack() : tol.projectedSlack();
   if (one_sided) {
     double error = 0;
     if (auto curve = bestCurve(nodes, 0.5 * tol.curve(), &error); curve && error <= tol.curve()) {
@@ -157,7 +161,7 @@ CellFit fitCell(const FitPoints& points, size_t projected, double two_sided, con
       return fit;
     }
   }
-  if (auto best = bestSurface(surface_points, tol.slack()); best && best->error <= tol.surface()) {
+  if (auto best = bestSurface(surface_points, slack); best && best->error <= tol.surface()) {
     fit.kind = CellKind::Surface;
     std::vector<int> all(points.size());
     for (size_t i = 0; i < all.size(); ++i) all[i] = int(i);

@@ -70,8 +70,10 @@ struct CellFit {
 // when there are at least kMinInputPoints of them, else all. Input points are samples of
 // the surface itself; projected nodes carry the UDF's error on top (about 0.15 voxel for a
 // sampled surface), which would blur the choice between types.
+// `from_input` (optional) tells which set it is: the type choice on projected nodes needs
+// FitTolerances::projectedSlack, since every type sits on the same error floor there.
 constexpr size_t kMinInputPoints = 40;
-FitPoints preferredFitPoints(const FitPoints& points, size_t projected);
+FitPoints preferredFitPoints(const FitPoints& points, size_t projected, bool* from_input = nullptr);
 
 // two_sided: fit/two_sided_share.h of the cell's nodes; only a one-sided cell (below
 // kMaxCurveTwoSided) that holds (almost) no input point can be a vertex or a curve.

@@ -15,6 +15,9 @@ struct FitTolerances {
   // A simpler surface type wins when its error exceeds the best one's by at most 1.5x + this
   // (the factor covers noise; this only ties exact fits).
   double slack() const { return 0.002 * voxel; }
+  // The same on projected nodes, whose UDF error (~0.15 voxel) a more flexible type absorbs
+  // in part.
+  double projectedSlack() const { return 0.1 * voxel; }
   // A point is an inlier of a primitive (RANSAC, growth into the boundary layer) below this.
   double inlier() const { return std::max(0.5 * voxel, 3.0 * noise); }
   // A cell whose points all sit this close to their centroid is a vertex.

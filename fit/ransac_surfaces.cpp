@@ -75,7 +75,7 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
         for (size_t k = 0; k < 300; ++k) thin.push_back(nb[k * nb.size() / 300]);
         nb.swap(thin);
       }
-      const auto fit = bestSurface(gather(points, nb), tol.slack());
+      const auto fit = bestSurface(gather(points, nb), tol.projectedSlack());
       if (!fit || fit->error > tol.surface()) continue;
       auto members = connectedInliers(points, tree, free_point, fit->surface, inlier, step, s);
       if (members.size() > best_members.size()) {
@@ -85,7 +85,7 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
     }
     if (best_members.size() < o.min_inliers) break;
     // Refit on the members, then take the members of the refit surface.
-    if (auto refit = bestSurface(gather(points, best_members), tol.slack()); refit && refit->error <= tol.surface()) {
+    if (auto refit = bestSurface(gather(points, best_members), tol.projectedSlack()); refit && refit->error <= tol.surface()) {
       auto members = connectedInliers(points, tree, free_point, refit->surface, inlier, step, best_members[0]);
       if (members.size() >= best_members.size()) {
         best_members = std::move(members);

@@ -3,9 +3,12 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <chrono>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include "core/error.h"
@@ -172,7 +175,7 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
     const auto boundaries = commonBoundaries(udf, owner, growth.max_step);
     std::vector<const CommonBoundary*> order;
     for (const auto& b : boundaries)
-      if (b.contacts >= min_contacts && instances[b.a].surface.type == instances[b.b].surface.type) order.push_back(&b);
+      if (b.contacts >= min_contacts) order.push_back(&b);
     std::stable_sort(order.begin(), order.end(), [](auto* x, auto* y) { return x->contacts > y->contacts; });
     std::vector<int> root(instances.size());
     std::iota(root.begin(), root.end(), 0);
@@ -189,11 +192,32 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
       std::vector<size_t> nodes = A.seeds;
       nodes.insert(nodes.end(), B.seeds.begin(), B.seeds.end());
       size_t projected = 0;
-      const FitPoints fp = preferredFitPoints(supportPoints(nodes, &projected), projected);
-      const auto refit = fitSurfaceOfType(A.surface.type, fp);
+      bool from_input = false;
+      const FitPoints fp = preferredFitPoints(supportPoints(nodes, &projected), projected, &from_input);
+      // Same type: refit that type. Different types (one face split into cells that were
+      // fitted apart, e.g. a narrow cone band fitted as two tori): the best type of the union.
+      std::optional<Surface> refit;
+      if (A.surface.type == B.surface.type) {
+        refit = fitSurfaceOfType(A.surface.type, fp);
+      } else if (b->contacts >= 10) {
+        if (auto best = bestSurface(fp, from_input ? tol.slack() : tol.projectedSlack())) refit = best->surface;
+      }
       if (!refit) continue;
       const double error = meanSurfaceDistance(*refit, fp.points);
-      if (error > tol.surface() || error > 1.5 * std::max(A.error, B.error) + 0.05 * tol.voxel) continue;
+      // Each part must stay explained on its own: a union's mean is dominated by the larger
+      // or better-sampled part and would let a fillet vanish into the face beside it.
+      auto explains = [&](const Instance& part) {
+        size_t n = 0;
+        bool input = false;
+        const FitPoints own = preferredFitPoints(supportPoints(part.seeds, &n), n, &input);
+        const double e = meanSurfaceDistance(*refit, own.points);
+        return e <= tol.surface() && e <= 1.5 * part.error + (input ? tol.slack() : 0.05 * tol.voxel);
+      };
+      if (error > tol.surface() || !explains(A) || !explains(B)) continue;
+      if (std::getenv("NVD_DEBUG_CELLS"))
+        std::fprintf(stderr, "merge %s(%.2e) + %s(%.2e) -> %s %.2e, %zu points, input %d\n", surfaceTypeName(A.surface.type),
+                     A.error, surfaceTypeName(B.surface.type), B.error, surfaceTypeName(refit->type), error, fp.size(),
+                     int(from_input));
       A.surface = *refit;
       A.error = error;
       A.seeds = std::move(nodes);

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/kd_tree.h"
 
 namespace nvd::fit {
 
@@ -40,6 +41,42 @@ Grid3<int8_t> solidOccupancy(const UdfGrid& udf, const OccupancyOptions& options
     }
   }
   return occ;
+}
+
+PointCloud orientedSurfacePoints(const UdfGrid& udf, const Grid3<int8_t>& occupancy, const PointCloud& points,
+                                 const OccupancyOptions& options, double shell_voxels, double reach_voxels) {
+  const int R = udf.resolution;
+  if (occupancy.resolution != R || udf.channels < 4)
+    throw Error("oriented surface points: the UDF needs 4 channels and the occupancy its resolution");
+  const double h = gridSpacing(R);
+  const float limit = float((options.far_voxels + shell_voxels) * h);
+  PointCloud views;
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < R; ++j)
+      for (int k = 0; k < R; ++k) {
+        const int8_t side = occupancy.at(i, j, k);
+        const float d = udf.at(i, j, k, 0);
+        if (side == kUnknown || !(d <= limit)) continue;
+        const Vec3f g(udf.at(i, j, k, 1), udf.at(i, j, k, 2), udf.at(i, j, k, 3));
+        const float norm = g.norm();
+        if (!(norm > 0.5f)) continue;
+        const Vec3f dir = g / norm;
+        views.points.push_back(occupancy.position(i, j, k).cast<float>() + d * dir);
+        views.normals.push_back(side == kOutside ? Vec3f(-dir) : dir);
+      }
+  if (points.points.empty() || views.points.empty()) return views;
+  const KdTree tree(views.points);
+  const float reach2 = float(reach_voxels * h * reach_voxels * h);
+  PointCloud out = views;
+  for (size_t n = 0; n < points.size(); ++n) {
+    const auto [d2, idx] = tree.nearest(points.points[n]);
+    if (idx < 0 || d2 > reach2) continue;
+    Vec3f normal = views.normals[idx];
+    if (points.hasNormals()) normal = points.normals[n].dot(normal) >= 0 ? points.normals[n] : Vec3f(-points.normals[n]);
+    out.points.push_back(points.points[n]);
+    out.normals.push_back(normal);
+  }
+  return out;
 }
 
 OccupancyCounts countOccupancy(const Grid3<int8_t>& occupancy) {

@@ -6,9 +6,13 @@
 // enclosed ones are inside the material. Nodes with d <= far (the band, where the UDF's
 // noise and the unknown wall thickness make the side uncertain) stay unknown. Thin walls
 // (thinner than 2 far) have no inside node at all: a signed term from oriented points
-// (buildSolid's point votes) has to cover them.
+// (buildSolid's point votes) has to cover them, and the UDF gives such points itself: the
+// open ball of radius d around a node holds no surface, so a node known to be outside sees
+// its foot point x + d g from outside, and -g is the outward normal there (+g for a node
+// known to be inside). Both sides of a thin wall are seen from the outside region.
 #include <cstdint>
 
+#include "core/geometry.h"
 #include "core/grid.h"
 
 namespace nvd::fit {
@@ -21,6 +25,15 @@ struct OccupancyOptions {
 
 // -1 outside, +1 inside, 0 unknown, one channel, the UDF's resolution. Reads channel 0 (d).
 Grid3<int8_t> solidOccupancy(const UdfGrid& udf, const OccupancyOptions& options = {});
+
+// Oriented points from the UDF: the foot point x + d g of every node with a known side and
+// d <= (far + shell) voxels, with outward normal -g (outside node) or +g (inside node).
+// Then `points` (the input, canonical; may be empty) oriented by their nearest such view
+// point within `reach` voxels (kept normals are flipped to agree; points with no view point
+// near are dropped) are appended. Feed the result to buildSolid as its points.
+PointCloud orientedSurfacePoints(const UdfGrid& udf, const Grid3<int8_t>& occupancy, const PointCloud& points,
+                                 const OccupancyOptions& options = {}, double shell_voxels = 1.5,
+                                 double reach_voxels = 3.0);
 
 struct OccupancyCounts {
   size_t inside = 0, outside = 0, unknown = 0;

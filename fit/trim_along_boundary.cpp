@@ -73,11 +73,17 @@ std::vector<Curve> trimAlongBoundary(const Curve& c, const KdTree& boundary, dou
   const bool periodic = c.type != CurveType::Line;
   const double a = periodic ? 0.0 : c.first, b = periodic ? 2 * M_PI : c.last;
   const double speed = periodic ? std::max(c.radius, 1e-9) : 1.0;  // |dC/dt| (ellipse: at most)
-  const int n = std::max(8, int(std::ceil((b - a) * speed / step)));
+  const int n = int(std::min(4e7, std::max(8.0, std::ceil((b - a) * speed / step))));
   const double dt = (b - a) / n;
   std::vector<char> on(n);
   int on_count = 0;
-  for (int i = 0; i < n; ++i) on[i] = near(curvePoint(c, a + (i + 0.5) * dt));
+  // A near-degenerate intersection can be a conic of huge radius: most of it lies far
+  // outside the grid cube, where no boundary point can be, so only samples inside it are
+  // looked up.
+  for (int i = 0; i < n; ++i) {
+    const Vec3d p = curvePoint(c, a + (i + 0.5) * dt);
+    on[i] = p.cwiseAbs().maxCoeff() <= 1.5 && near(p);
+  }
   bridgeGaps(on, int(bridge / (dt * speed)), periodic);
   for (char x : on) on_count += x;
   if (on_count == 0) return out;

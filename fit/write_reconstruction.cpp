@@ -16,6 +16,8 @@
 #include "fit/projected_points.h"
 #include "fit/sample_curve_points.h"
 #include "fit/sample_trimmed_surface.h"
+#include "fit/write_brep_mesh.h"
+#include "fit/write_step.h"
 #include "io/npy.h"
 #include "io/output_file.h"
 #include "io/ply.h"
@@ -157,7 +159,7 @@ eval::EvaluationLayout reconstructionLayout(const Reconstruction& r, const UdfGr
   return layout;
 }
 
-nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionInfo& info) {
+nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionInfo& info, const SolidResult* solid) {
   const CanonicalFrame& f = info.frame;
   nlohmann::json j;
   j["input"] = info.input;
@@ -206,12 +208,30 @@ nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionI
   auto& times = j["times"] = nlohmann::json::array();
   for (const auto& t : info.times) times.push_back({{"stage", t.stage}, {"seconds", t.seconds}});
   for (const auto& t : r.times) times.push_back({{"stage", t.stage}, {"seconds", t.seconds}});
+  if (solid) {
+    const double scale3 = f.scale * f.scale * f.scale;
+    j["brep"] = {{"valid", solid->valid},
+                 {"closed", solid->closed},
+                 {"is_solid", solid->is_solid},
+                 {"volume", solid->volume / scale3},
+                 {"faces", solid->faces},
+                 {"edges", solid->edges},
+                 {"vertices", solid->vertices},
+                 {"construction", solid->construction},
+                 {"cells", solid->cells},
+                 {"inside_cells", solid->inside_cells},
+                 {"snapped_surfaces", solid->snapped},
+                 {"unified", solid->unified},
+                 {"status", solid->status},
+                 {"seconds", solid->seconds}};
+    times.push_back({{"stage", "solid"}, {"seconds", solid->seconds}});
+  }
   j["finished"] = true;
   return j;
 }
 
 void writeReconstruction(const std::string& dir, const Reconstruction& r, const UdfGrid& udf, const PointCloud& points,
-                         const ReconstructionInfo& info) {
+                         const ReconstructionInfo& info, const SolidResult* solid) {
   const CanonicalFrame& f = info.frame;
   const fs::path final_path = fs::path(dir).lexically_normal();
   const fs::path parent = final_path.has_parent_path() ? final_path.parent_path() : fs::path(".");
@@ -242,8 +262,13 @@ void writeReconstruction(const std::string& dir, const Reconstruction& r, const 
       io::writeNpy((temp / "owner.npy").string(), {R, R, R}, owner.data());
     }
 
+    if (solid && !solid->shape.IsNull()) {
+      writeStep((temp / "model.step").string(), solid->shape, f);
+      writeBRepMeshPly((temp / "model_mesh.ply").string(), solid->shape, f, solid->face_surfaces);
+    }
+
     io::OutputFile json((temp / "model.json").string());
-    json.text(reconstructionJson(r, info).dump(1));
+    json.text(reconstructionJson(r, info, solid).dump(1));
     json.text("\n");
     json.close();
 

@@ -6,7 +6,10 @@
 //       in canonical units), so `nvd eval OUTDIR GT_DIR` scores it directly;
 //   model.json        every primitive with type, parameters, trims, error and support,
 //       FF/FE/EV/FV, the boundary source, the stage times, and "finished": true;
-//   segmentation.ply  the input points with int primitive_index (surface, -1 for none).
+//   segmentation.ply  the input points with int primitive_index (surface, -1 for none);
+//   model.step, model_mesh.ply  when a B-Rep was built (fit/model_solid.h): the solid (or,
+//       when no valid solid came out, the shells or faces it got, and model.json says so) as
+//       STEP AP214, and its faces triangulated and coloured by surface.
 // The folder is written under a temporary name beside OUTDIR and renamed when complete, so
 // a failure leaves no half-written OUTDIR (an older complete one is replaced only then).
 #include <string>
@@ -15,6 +18,7 @@
 #include "core/frame.h"
 #include "core/grid.h"
 #include "eval/evaluation_layout.h"
+#include "fit/build_solid.h"
 #include "fit/reconstruction.h"
 #include <nlohmann/json_fwd.hpp>
 
@@ -35,11 +39,12 @@ struct ReconstructionInfo {
 eval::EvaluationLayout reconstructionLayout(const Reconstruction& r, const UdfGrid& udf, const CanonicalFrame& frame,
                                             uint64_t seed);
 
-// The reconstruction as JSON, in user units.
-nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionInfo& info);
+// The reconstruction as JSON, in user units; `solid` (may be null) adds the "brep" summary.
+nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionInfo& info,
+                                  const SolidResult* solid = nullptr);
 
 // Writes the folder (see above). `points`: the input in the canonical frame (may be empty).
 void writeReconstruction(const std::string& dir, const Reconstruction& r, const UdfGrid& udf, const PointCloud& points,
-                         const ReconstructionInfo& info);
+                         const ReconstructionInfo& info, const SolidResult* solid = nullptr);
 
 }  // namespace nvd::fit

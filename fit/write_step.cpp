@@ -8,6 +8,7 @@
 #include <gp_Trsf.hxx>
 
 #include "core/error.h"
+#include "io/occ_messages.h"
 
 namespace nvd::fit {
 
@@ -26,6 +27,7 @@ void writeStep(const std::string& path, const TopoDS_Shape& canonical, const Can
   if (canonical.IsNull()) throw Error(path + ": cannot write STEP: no shape");
   try {
     const TopoDS_Shape user = shapeToUser(canonical, frame);
+    io::silenceOpenCascadeMessages();
     STEPControl_Writer writer;
     Interface_Static::SetCVal("write.step.schema", "AP214IS");
     Interface_Static::SetCVal("write.step.unit", "MM");

@@ -31,6 +31,8 @@
 #include "cad/poisson_points.h"
 #include "cad/read_shape.h"
 #include "core/error.h"
+#include "core/kd_tree.h"
+#include "cad/sample_surface.h"
 #include "fit/build_solid.h"
 #include "fit/solid_occupancy.h"
 #include "fit/write_brep_mesh.h"
@@ -175,7 +177,14 @@ SolidResult run(const char* name, const Case& c, const SolidOptions& options = {
   return r;
 }
 
+void printStages(const SolidResult& r) {
+  std::printf("   stages:");
+  for (const auto& [name, sec] : r.stage_seconds) std::printf(" %s %.3f", name.c_str(), sec);
+  std::printf("\n");
+}
+
 void expectSolid(const SolidResult& r, const Case& c, double tol = 0.01) {
+  printStages(r);
   EXPECT_TRUE(r.valid) << r.status;
   EXPECT_TRUE(r.closed);
   EXPECT_EQ(r.faces, c.faces);
@@ -273,14 +282,60 @@ TEST(BuildSolid, PlateWithHoles) {
   expectSolid(run("plate with holes, oriented points", c, {}, scanPoints(c, 5000, true)), c);
 }
 
+// What the pipeline has: a UDF (here the distance and direction to the nearest of dense
+// exact surface samples), its occupancy by the far-node rule, and a scan without normals.
+struct PipelineInput {
+  UdfGrid udf;
+  Grid3<int8_t> occupancy;
+  PointCloud points;  // oriented: UDF view points + the scan
+};
+
+PipelineInput pipelineInput(const Case& c, int R, size_t scan_points) {
+  PipelineInput in;
+  const cad::PrimitiveSamples dense = cad::sampleSurfaces(c.gt, 40000.0, 3);
+  std::vector<Vec3f> samples;
+  for (const Vec3d& p : dense.points) samples.push_back(p.cast<float>());
+  const KdTree tree(samples);
+  in.udf = UdfGrid(R, 4, 0.f);
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < R; ++j)
+      for (int k = 0; k < R; ++k) {
+        const Vec3f x = in.udf.position(i, j, k).cast<float>();
+        const auto [d2, idx] = tree.nearest(x);
+        const float d = std::sqrt(d2);
+        const Vec3f g = d > 0 ? Vec3f((samples[idx] - x) / d) : Vec3f(1, 0, 0);
+        in.udf.at(i, j, k, 0) = d;
+        for (int a = 0; a < 3; ++a) in.udf.at(i, j, k, 1 + a) = g[a];
+      }
+  in.occupancy = solidOccupancy(in.udf);
+  in.points = orientedSurfacePoints(in.udf, in.occupancy, scanPoints(c, scan_points, false));
+  return in;
+}
+
 TEST(BuildSolid, Flange) {
   const std::string path = "samples/flange-110004.step";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (run from the repository root)";
-  const Case c = makeCase(cad::readShape(path), 48);
+  Case c = makeCase(cad::readShape(path), 80);
   const OccupancyCounts n = countOccupancy(c.occupancy);
-  std::printf("flange occupancy: %zu inside, %zu outside, %zu unknown\n", n.inside, n.outside, n.unknown);
-  run("flange, grid only", c);
-  expectSolid(run("flange, unoriented points", c, {}, scanPoints(c, 10000, false)), c);
+  std::printf("flange occupancy (exact, band 2): %zu inside, %zu outside, %zu unknown\n", n.inside, n.outside, n.unknown);
+  const SolidResult grid_only = run("flange, grid only", c);
+  // Its plate is a few voxels thick: the band leaves few inside nodes and the small holes
+  // none outside, so the grid alone gives a wrong solid (reported as valid, it is one).
+  if (grid_only.valid) {
+    EXPECT_GT(relError(grid_only.volume, c.volume), 0.01);
+  }
+  const auto t0 = Clock::now();
+  const PipelineInput in = pipelineInput(c, 80, 10000);
+  std::printf("flange UDF + occupancy + %zu oriented points: %.2fs\n", in.points.size(),
+              std::chrono::duration<double>(Clock::now() - t0).count());
+  c.occupancy = in.occupancy;
+  const SolidResult r = run("flange, UDF occupancy + oriented points", c, {}, in.points);
+  expectSolid(r, c);
+  for (int s : r.face_surfaces) EXPECT_GE(s, 0);
+  for (size_t i = 0; i < c.surfaces.size(); ++i)
+    if (std::find(r.face_surfaces.begin(), r.face_surfaces.end(), int(i)) == r.face_surfaces.end())
+      std::printf("  surface %zu (%s r=%.4f R=%.4f) has no face\n", i, surfaceTypeName(c.surfaces[i].type),
+                  c.surfaces[i].minor_radius, c.surfaces[i].radius);
 }
 
 TEST(BuildSolid, FullyFilletedBox) {
@@ -306,6 +361,9 @@ TEST(BuildSolid, ThinPlateNeedsOrientedPoints) {
   EXPECT_FALSE(none.valid);
   const PointCloud points = scanPoints(c, 4000, true);
   expectSolid(run("thin plate, oriented points", c, {}, points), c);
+  const PipelineInput in = pipelineInput(c, 40, 4000);
+  c.occupancy = in.occupancy;
+  expectSolid(run("thin plate, UDF occupancy + UDF-oriented scan", c, {}, in.points), c);
 }
 
 TEST(BuildSolid, FilletGapIsSnapped) {
@@ -327,7 +385,9 @@ TEST(BuildSolid, FilletGapIsSnapped) {
   no_snap.snap_voxels = 0;
   const SolidResult raw = run("same, no snapping", c, no_snap, {}, &moved);
   // Reported either way; the fillets that miss their planes vanish or leave a wrong solid.
-  if (raw.valid) EXPECT_TRUE(raw.faces != c.faces || relError(raw.volume, c.volume) > 1e-4);
+  if (raw.valid) {
+    EXPECT_TRUE(raw.faces != c.faces || relError(raw.volume, c.volume) > 1e-4);
+  }
 }
 
 TEST(BuildSolid, EdgeContactIsRepaired) {
@@ -362,6 +422,35 @@ TEST(BuildSolid, EdgeContactIsRepaired) {
   EXPECT_GE(r.repairs, 1);
   const double cube = 0.125;
   EXPECT_TRUE(std::abs(r.volume - cube) < 1e-6 || std::abs(r.volume - 3 * cube) < 1e-6) << r.volume;
+}
+
+TEST(BuildSolid, HollowBoxHasTwoShells) {
+  // A cube with a cubic cavity: the inside cells' boundary is two shells, which the fast
+  // one-shell path cannot hold; BOPAlgo_CellsBuilder merges them.
+  const int R = 41;
+  Grid3<int8_t> occ(R, 1, kOutside);
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < R; ++j)
+      for (int k = 0; k < R; ++k) {
+        const double m = occ.position(i, j, k).cwiseAbs().maxCoeff();
+        occ.at(i, j, k) = m < 0.5 && m > 0.25 ? kInside : kOutside;
+      }
+  std::vector<Surface> planes;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double v : {-0.5, -0.25, 0.25, 0.5}) {
+      Surface s;
+      s.axis = Vec3d::Unit(axis);
+      s.location = v * Vec3d::Unit(axis);
+      orthonormalizeFrame(s);
+      planes.push_back(s);
+    }
+  const SolidResult r = buildSolid(planes, occ, {}, {});
+  std::printf("[hollow box] %s: valid=%d faces=%d cells=%d inside=%d volume=%.4f %s %.3fs\n", r.status.c_str(),
+              int(r.valid), r.faces, r.cells, r.inside_cells, r.volume, r.construction.c_str(), r.seconds);
+  expectHonest(r);
+  EXPECT_TRUE(r.valid) << r.status;
+  EXPECT_EQ(r.faces, 12);
+  EXPECT_NEAR(r.volume, 1.0 - 0.125, 1e-6);
 }
 
 TEST(BuildSolid, MissingOrPerturbedSurfacesAreReported) {
