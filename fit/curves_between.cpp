@@ -7,6 +7,7 @@
 #include "fit/intersect_surfaces.h"
 #include "fit/regularize.h"
 #include "fit/trim_along_boundary.h"
+#include "fit/trim_curve.h"
 
 namespace nvd::fit {
 
@@ -94,7 +95,14 @@ std::vector<ReconstructedCurve> curvesBetween(const Surface& a, const Surface& b
     }
     return da / n <= 0.25 * joint && db / n <= 0.25 * joint;
   };
-  if (auto c = bestCurve(boundary, 0.25 * joint, &error); c && error <= 0.5 * joint && onBoth(*c)) {
+  // The fit needs a few hundred points, not the thousands a long joint has (the ellipse's
+  // refinement costs per point); the trim below still sees them all.
+  std::vector<Vec3d> fit_points;
+  const size_t stride = std::max<size_t>(1, boundary.size() / 600);
+  for (size_t i = 0; i < boundary.size(); i += stride) fit_points.push_back(boundary[i]);
+  auto c = bestCurve(fit_points, 0.25 * joint, &error);
+  if (c) trimCurveToPoints(*c, boundary);
+  if (c && error <= 0.5 * joint && onBoth(*c)) {
     snapNearCircle(*c);
     ReconstructedCurve rc;
     rc.curve = *c;
