@@ -1,4 +1,5 @@
 #include <BRepAdaptor_Curve.hxx>
+#include <BRepBuilderAPI_Copy.hxx>
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepGProp.hxx>
 #include <BRepLib.hxx>
@@ -171,10 +172,12 @@ bool isSeamEdge(const TopoDS_Edge& edge, const TopTools_ListOfShape& faces) {
   return BRep_Tool::IsClosed(edge, TopoDS::Face(faces.First()));
 }
 
-GroundTruth extract(const TopoDS_Shape& user_shape) {
+GroundTruth extract(const TopoDS_Shape& user_shape, const CanonicalFrame* given_frame) {
   GroundTruth gt;
-  gt.frame = canonicalFrameOfShape(user_shape);
-  gt.shape = transformShapeToCanonical(user_shape, gt.frame);
+  gt.frame = given_frame ? *given_frame : canonicalFrameOfShape(user_shape);
+  gt.shape = given_frame && given_frame->scale == 1.0 && given_frame->center.isZero()
+                 ? BRepBuilderAPI_Copy(user_shape).Shape()
+                 : transformShapeToCanonical(user_shape, gt.frame);
 
   // Stores each edge's continuity between its faces (angular tolerance ~0.5 degree), read
   // back below to flag tangent edges.
@@ -252,10 +255,10 @@ size_t GroundTruth::evCount() const {
   return n;
 }
 
-GroundTruth extractGroundTruth(const TopoDS_Shape& shape) {
+GroundTruth extractGroundTruth(const TopoDS_Shape& shape, const CanonicalFrame* frame) {
   if (shape.IsNull()) throw Error("extractGroundTruth: the shape is null");
   try {
-    return extract(shape);
+    return extract(shape, frame);
   } catch (const Standard_Failure& failure) {
     throw Error(std::string("ground-truth extraction failed in OpenCASCADE: ") + failure.GetMessageString());
   }

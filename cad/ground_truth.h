@@ -89,6 +89,8 @@ constexpr double kTriangulationDeflection = 5e-4;
 constexpr double kTriangulationAngle = 0.1;  // radians
 
 // `shape` is in user coordinates; the result holds a canonical, triangulated copy of it.
-GroundTruth extractGroundTruth(const TopoDS_Shape& shape);
+// `frame` (optional) replaces the shape's own bounding-box frame: a shape already in the
+// canonical frame (a reconstruction's solid) passes the identity and is only copied.
+GroundTruth extractGroundTruth(const TopoDS_Shape& shape, const CanonicalFrame* frame = nullptr);
 
 }  // namespace nvd::cad

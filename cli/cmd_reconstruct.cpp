@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 struct ReconstructArguments {
-  std::string input, output, boundary, weights, frame;
+  std::string input, output, boundary, weights, frame, layout = "cells";
   int resolution = 256;
   bool resolution_given = false;
   bool quiet = false, json = false, no_residue = false, no_input_points = false, no_solid = false;
@@ -103,6 +103,7 @@ void run(const ReconstructArguments& a) {
   nvd::fit::ReconstructionInfo info;
   info.input = a.input;
   info.seed = a.seed;
+  info.layout = a.layout == "brep" ? nvd::fit::LayoutSource::Brep : nvd::fit::LayoutSource::Cells;
   bool frame_given = false;
   nvd::CanonicalFrame frame;
   info.frame_source = chooseFrame(a, frame, frame_given);
@@ -185,6 +186,11 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   cmd->add_option("--seed", args->seed, "seed of the RANSAC and sampling steps")->capture_default_str();
   cmd->add_flag("--no-residue", args->no_residue, "skip the RANSAC pass over band voxels no surface explains");
   cmd->add_flag("--no-input-points", args->no_input_points, "fit on the projected grid nodes only, not on the input points too");
+  cmd->add_option("--layout", args->layout,
+                  "evaluation layout from: cells (the fitted primitives trimmed to their support), or brep (the "
+                  "valid solid's faces, edges and vertices)")
+      ->check(CLI::IsMember({"cells", "brep"}))
+      ->capture_default_str();
   cmd->add_flag("--no-solid", args->no_solid, "skip the B-Rep solid (model.step, model_mesh.ply)");
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->add_flag("--json", args->json, "print the summary as one JSON line");

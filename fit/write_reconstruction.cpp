@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "eval/evaluation_layout.h"
+#include "fit/brep_layout.h"
 #include "fit/fit_cell.h"
 #include "fit/grow_surfaces.h"
 #include "fit/projected_points.h"
@@ -243,7 +244,12 @@ void writeReconstruction(const std::string& dir, const Reconstruction& r, const 
   try {
     fs::create_directories(temp, ec);
     if (ec) throw Error(temp.string() + ": cannot create: " + ec.message());
-    eval::writeEvaluationLayout(temp.string(), reconstructionLayout(r, udf, f, info.seed));
+    const bool from_brep = info.layout == LayoutSource::Brep && solid && solid->valid;
+    if (info.layout == LayoutSource::Brep && !from_brep)
+      throw Error(dir + ": --layout brep needs a valid solid, and none was built" +
+                  (solid ? " (" + solid->status + ")" : std::string(" (--no-solid)")));
+    eval::writeEvaluationLayout(temp.string(), from_brep ? brepLayout(*solid, f, info.seed)
+                                                         : reconstructionLayout(r, udf, f, info.seed));
 
     io::PlyPoints segmentation;
     const auto owner = ownerGrid(r, udf.nodeCount());
@@ -268,7 +274,9 @@ void writeReconstruction(const std::string& dir, const Reconstruction& r, const 
     }
 
     io::OutputFile json((temp / "model.json").string());
-    json.text(reconstructionJson(r, info, solid).dump(1));
+    nlohmann::json model = reconstructionJson(r, info, solid);
+    model["layout"] = from_brep ? "brep" : "cells";
+    json.text(model.dump(1));
     json.text("\n");
     json.close();
 

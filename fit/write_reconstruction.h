@@ -24,6 +24,12 @@
 
 namespace nvd::fit {
 
+// Where the evaluation layout comes from: the cells' trimmed primitives (Cells, the default:
+// it scored better on the flange and on synthetic parts, because the arrangement splits
+// faces, edges and vertices where the primitives do not), or the valid B-Rep solid (Brep; an
+// error when there is none).
+enum class LayoutSource { Cells, Brep };
+
 struct ReconstructionInfo {
   std::string input;
   std::string input_kind;
@@ -32,6 +38,7 @@ struct ReconstructionInfo {
   CanonicalFrame frame;
   std::vector<StageTime> times;  // stages before fitting (udf, boundary, cells)
   uint64_t seed = 0;
+  LayoutSource layout = LayoutSource::Cells;
 };
 
 // The evaluation layout of the reconstruction in user units (what the writer puts in

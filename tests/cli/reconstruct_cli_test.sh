@@ -42,7 +42,7 @@ expect_error() {
 if "$NVD" reconstruct "$WORK/gt/points.ply" -o "$WORK/rec" --boundary "$WORK/gt/labels.npy" --json \
   > "$WORK/rec.stdout" 2> "$WORK/rec.stderr"; then
   missing=""
-  for f in vertices.ply curves.ply surfaces.ply adj_matrix.txt model.json segmentation.ply; do
+  for f in vertices.ply curves.ply surfaces.ply adj_matrix.txt model.json segmentation.ply model.step model_mesh.ply; do
     [[ -s "$WORK/rec/$f" ]] || missing="$missing $f"
   done
   if [[ -n "$missing" ]]; then bad "run: missing$missing"; else ok "run wrote the layout, model.json and segmentation.ply"; fi
@@ -56,6 +56,8 @@ assert len(m["surfaces"]) >= 5, len(m["surfaces"])
 stages = [t["stage"] for t in m["times"]]
 for s in ["udf", "boundary", "cells", "fit cells", "curves", "vertices"]:
     assert s in stages, s
+assert "brep" in m and m["layout"] == "cells"
+assert isinstance(m["brep"]["valid"], bool) and m["brep"]["status"]
 line = json.loads(open(sys.argv[2]).read().strip().splitlines()[-1])
 assert line["counts"]["surfaces"] == len(m["surfaces"])
 PY
@@ -63,6 +65,18 @@ PY
   if "$NVD" eval "$WORK/rec" "$WORK/gt" > "$WORK/eval.txt" 2>&1; then ok "nvd eval scores the output"; else bad "nvd eval: $(cat "$WORK/eval.txt")"; fi
 else
   bad "run: $(cat "$WORK/rec.stderr")"
+fi
+
+# The STEP file reads back through OCC (nvd gt reads STEP) with the solid's face count.
+if "$NVD" gt "$WORK/rec/model.step" -o "$WORK/readback" > "$WORK/readback.txt" 2>&1; then
+  python3 - "$WORK/rec/model.json" "$WORK/readback/gt.json" <<'PY' && ok "model.step reads back with the solid's faces" || bad "model.step read back differs"
+import json, sys
+m, g = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+if m["brep"]["valid"]:
+    assert len(g["surfaces"]) == m["brep"]["faces"], (len(g["surfaces"]), m["brep"]["faces"])
+PY
+else
+  bad "model.step does not read back: $(tail -1 "$WORK/readback.txt")"
 fi
 
 # 2. Bad inputs.
