@@ -33,6 +33,20 @@ struct Grid3 {
   }
 };
 
+// Calls fn(u) for the node index u of every 26-neighbour of node v (C order) inside an R^3
+// grid: the connectivity of cells, growth and contacts.
+template <class Fn>
+void forEachNeighbour26(int R, size_t v, Fn&& fn) {
+  const int i = int(v / (size_t(R) * R)), j = int((v / R) % R), k = int(v % R);
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        const int x = i + dx, y = j + dy, z = k + dz;
+        if ((dx | dy | dz) == 0 || x < 0 || y < 0 || z < 0 || x >= R || y >= R || z >= R) continue;
+        fn((size_t(x) * R + y) * R + z);
+      }
+}
+
 // Stage types of the pipeline (docs/architecture.md).
 using UdfGrid = Grid3<float>;          // 4 channels: d, gx, gy, gz (g points to the surface)
 using BoundaryMask = Grid3<uint8_t>;   // 1 = Voronoi boundary voxel

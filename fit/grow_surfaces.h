@@ -25,17 +25,4 @@ struct GrowthOptions {
 void growSurfaces(const UdfGrid& udf, const std::vector<Surface>& surfaces, std::vector<int32_t>& owner,
                   const std::vector<uint8_t>& claimable, const GrowthOptions& options);
 
-// Calls fn(u) for each 26-neighbour node u of node v inside the grid.
-template <class Fn>
-void forEachNeighbour26(int R, size_t v, Fn&& fn) {
-  const int i = int(v / (size_t(R) * R)), j = int((v / R) % R), k = int(v % R);
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz) {
-        const int x = i + dx, y = j + dy, z = k + dz;
-        if ((dx | dy | dz) == 0 || x < 0 || y < 0 || z < 0 || x >= R || y >= R || z >= R) continue;
-        fn((size_t(x) * R + y) * R + z);
-      }
-}
-
 }  // namespace nvd::fit

@@ -36,20 +36,11 @@ CellGraph buildCellGraph(const UdfGrid& udf, LabelGrid& labels, int count, const
   std::vector<size_t> frontier;
   for (size_t v = 0; v < n; ++v)
     if (grown[v] >= 0) frontier.push_back(v);
-  auto forNeighbours = [&](size_t v, auto&& fn) {
-    const int i = int(v / (size_t(R) * R)), j = int((v / R) % R), k = int(v % R);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const int x = i + dx, y = j + dy, z = k + dz;
-          if ((dx | dy | dz) == 0 || x < 0 || y < 0 || z < 0 || x >= R || y >= R || z >= R) continue;
-          fn(labels.node(x, y, z));
-        }
-  };
+
   for (int layer = 0; layer < o.max_growth && !frontier.empty(); ++layer) {
     std::vector<std::pair<size_t, int32_t>> claims;
     for (size_t v : frontier)
-      forNeighbours(v, [&](size_t u) {
+      forEachNeighbour26(R, v, [&](size_t u) {
         if (grown[u] < 0 && udf.data[4 * u] <= o.band) claims.push_back({u, grown[v]});
       });
     std::sort(claims.begin(), claims.end());
@@ -65,7 +56,7 @@ CellGraph buildCellGraph(const UdfGrid& udf, LabelGrid& labels, int count, const
   for (size_t v = 0; v < n; ++v) {
     const int32_t a = grown[v];
     if (a < 0) continue;
-    forNeighbours(v, [&](size_t u) {
+    forEachNeighbour26(R, v, [&](size_t u) {
       const int32_t b = grown[u];
       if (u > v && b >= 0 && b != a) ++contacts[{std::min(a, b), std::max(a, b)}];
     });

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `make demo`: the main job on a shipped sample, for real. A user-style scan of the flange
-# (10k points, no normals used) goes through `nvd reconstruct` (UDF, boundary, cells,
-# fitting, topology) and the result is scored against the part's ground truth with
+# (10k points) goes through `nvd reconstruct` (UDF, boundary, cells, fitting, topology,
+# B-Rep solid) and the result is scored against the part's ground truth with
 # `nvd eval`; once with the default boundary (the analytic rule until trained weights
 # ship), once with the ground-truth Voronoi boundary (the fitting stage's ceiling), and the
 # CGAL RANSAC baseline for comparison.
@@ -46,9 +46,12 @@ Results are under $out/:
       surfaces.ply curves.ply vertices.ply adj_matrix.txt
                                samples of the trimmed primitives (the evaluation layout)
       segmentation.ply         the input points with the surface each belongs to
+      model.step               the B-Rep (AP214): a closed solid when model.json's brep.valid
+                               is true, else the shells/faces that could be bounded (it says why)
+      model_mesh.ply           the B-Rep's faces triangulated, coloured by surface
   reconstruct-gt-boundary/     the same with the ground-truth Voronoi boundary
   gt/                          ground truth: layout, gt.json, points.ply, labels.npy
   ransac-tuned/                CGAL RANSAC surfaces (baseline)
 Open any .ply in a point viewer (MeshLab, CloudCompare), or check it with: $nvd info FILE
-A closed B-Rep solid (model.step) is the next stage (issue 11).
+Open model.step in FreeCAD or any CAD system.
 MSG
