@@ -211,6 +211,58 @@ def main(work, result_path):
                                    fmt(sh.get("f1_v")), fmt(sh.get("cd_s")), fmt(sh.get("fe_f1")),
                                    pg("s"), pg("c"), pg("v"), mcounts, mtopo, mcells, mextra, ft])
 
+    # --- table 4: the B-Rep solids of the nvd methods (issue 11) ------------------------------------
+    def cad_volume(s, part):  # the CAD part's volume from a gt.json that records it
+        for d in (os.path.join(work, "gt", s, part), os.path.join(work, "resampled", "occt" if s == "occt" else "synth", part)):
+            try:
+                v = json.load(open(os.path.join(d, "gt.json"))).get("volume")
+            except (OSError, ValueError):
+                continue
+            if v:
+                return float(v), len(json.load(open(os.path.join(d, "gt.json")))["surfaces"])
+        return None, None
+
+    def percentile(values, q):
+        if not values:
+            return None
+        v = sorted(values)
+        return v[min(len(v) - 1, int(round(q * (len(v) - 1))))]
+
+    brep_header = ["set", "method", "parts", "valid solids", "closed", "median |dV|/V", "p95 |dV|/V",
+                   "within 2 %", "faces = CAD faces", "solid s/part", "failure classes"]
+    brep_rows = []
+    for s in sets:
+        for method in nvd_methods:
+            models = stage_data.get((method, s))
+            if not models:
+                continue
+            with_brep = {p: m["brep"] for p, m in models.items() if "brep" in m}
+            if not with_brep:
+                continue
+            valid = [p for p, b in with_brep.items() if b.get("valid")]
+            errors, same_faces = [], 0
+            for p in valid:
+                vol, faces = cad_volume(s, p)
+                if vol:
+                    errors.append(abs(with_brep[p]["volume"] / vol - 1.0))
+                if faces is not None and faces == with_brep[p].get("faces"):
+                    same_faces += 1
+            classes = {}
+            for p, b in with_brep.items():
+                if not b.get("valid"):
+                    key = b.get("status", "?").split(":")[0][:60]
+                    classes[key] = classes.get(key, 0) + 1
+            brep_rows.append([title(s), method, str(len(with_brep)), f"{len(valid)}/{len(with_brep)}",
+                              f"{sum(1 for b in with_brep.values() if b.get('closed'))}/{len(with_brep)}",
+                              fmt(percentile(errors, 0.5)), fmt(percentile(errors, 0.95)),
+                              f"{sum(1 for e in errors if e <= 0.02)}/{len(errors)}", f"{same_faces}/{len(valid)}",
+                              fmt(mean([float(b.get("seconds", 0)) for b in with_brep.values()]), 2),
+                              "; ".join(f"{k} ({n})" for k, n in sorted(classes.items(), key=lambda x: -x[1])) or "-"])
+    brep_legend = ("model.json \"brep\" of every part: valid = one closed, BRepCheck-valid solid of positive volume; "
+                   "|dV|/V = relative volume error against the CAD part (GProp, recorded in gt.json), over the valid "
+                   "solids; faces = CAD faces: the solid has as many faces as the CAD part; failure classes: the "
+                   "status of the parts without a valid solid.")
+
     # --- text -------------------------------------------------------------------------------------
     commands = read_lines(os.path.join(work, "commands.txt"))
     skipped = read_lines(os.path.join(work, "skipped.txt"))
@@ -302,6 +354,9 @@ def main(work, result_path):
     if stage_rows:
         doc += [f"## Per-stage times of the nvd methods (seconds per part; {goal_note})", "",
                 markdown(stage_header, stage_rows), "", stage_legend, ""]
+    if brep_rows:
+        doc += ["## B-Rep solids (model.step) of the nvd methods", "", markdown(brep_header, brep_rows), "",
+                brep_legend, ""]
     if worst_rows:
         doc += [f"## Worst {WORST} parts per set and nvd method (by surface F1)", "",
                 markdown(worst_header, worst_rows), "", worst_legend, ""]
@@ -338,6 +393,9 @@ def main(work, result_path):
     if stage_rows:
         print(f"\nPer-stage times of the nvd methods (seconds per part; {goal_note}):")
         print(plain(stage_header, stage_rows))
+    if brep_rows:
+        print("\nB-Rep solids (model.step) of the nvd methods:")
+        print(plain(brep_header, brep_rows))
     if worst_rows:
         print(f"\nWorst {WORST} parts per set and nvd method (by surface F1):")
         print(plain(worst_header, worst_rows, left=3))

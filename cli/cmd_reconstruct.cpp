@@ -24,6 +24,7 @@
 #include "io/input_file.h"
 #include "io/grid_npy.h"
 #include "io/npy.h"
+#include "net/weights.h"
 
 namespace {
 
@@ -91,6 +92,8 @@ void run(const ReconstructArguments& a) {
     if (a.weights.empty())
       throw nvd::Error("--boundary nvd: no trained weights ship with this build yet; pass --weights FILE or use --boundary analytic");
     boundary.path = a.weights;
+    // A bad weight file should fail now, not after the UDF has been computed.
+    (void)nvd::net::readUNetWeights(a.weights);
   }
   int resolution = a.resolution;
   if (boundary.source == nvd::grid::BoundarySource::File && !a.resolution_given &&

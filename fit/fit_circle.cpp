@@ -17,7 +17,9 @@
 #include <cmath>
 #include <limits>
 
+#include "fit/centroid.h"
 #include "fit/levenberg_marquardt.h"
+#include "fit/plane_frame.h"
 
 namespace nvd::fit {
 namespace {
@@ -30,12 +32,8 @@ struct Circle2d {
 };
 
 std::optional<Circle2d> prattCircle(const std::vector<Eigen::Vector2d>& xy) {
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : xy) mean += p;
-  mean /= double(xy.size());
-  double scale = 0.0;
-  for (const auto& p : xy) scale += (p - mean).squaredNorm();
-  scale = std::sqrt(scale / double(xy.size()));
+  const Eigen::Vector2d mean = centroidOf(xy);
+  const double scale = rmsDistanceFrom(xy, mean);
   if (!(scale > 0.0)) return std::nullopt;
   Eigen::Matrix4d moments = Eigen::Matrix4d::Zero();
   for (const auto& p : xy) {
@@ -80,32 +78,15 @@ std::optional<Circle2d> prattCircle(const std::vector<Eigen::Vector2d>& xy) {
 std::optional<Curve> fitCircle(const std::vector<Vec3d>& points) {
   const int n = int(points.size());
   if (n < 5) return std::nullopt;
-  Vec3d centroid = Vec3d::Zero();
-  for (const Vec3d& p : points) centroid += p;
-  centroid /= double(n);
-  if (!centroid.allFinite()) return std::nullopt;
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Vec3d& p : points) scatter += (p - centroid) * (p - centroid).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(scatter);
-  if (pca.info() != Eigen::Success) return std::nullopt;
-  const Eigen::Vector3d spread = pca.eigenvalues();  // ascending
-  if (!(spread(2) / n > 1e-24)) return std::nullopt;  // coincident
-  if (!(spread(1) > 1e-12 * spread(2))) return std::nullopt;  // collinear: no plane
-  const Vec3d axis_u = pca.eigenvectors().col(2).normalized();
-  const Vec3d start_normal = pca.eigenvectors().col(0).normalized();
-  const Vec3d axis_v = start_normal.cross(axis_u);
-
-  std::vector<Eigen::Vector2d> planar(n);
-  for (int i = 0; i < n; ++i) {
-    const Vec3d q = points[i] - centroid;
-    planar[i] = {q.dot(axis_u), q.dot(axis_v)};
-  }
-  const std::optional<Circle2d> start = prattCircle(planar);
+  const std::optional<PlaneFrame> plane = pcaPlaneFrame(points);
+  if (!plane) return std::nullopt;
+  const Vec3d &axis_u = plane->u, &axis_v = plane->v, &start_normal = plane->normal;
+  const std::optional<Circle2d> start = prattCircle(plane->coordinates);
   if (!start || start->radius > kMaxRadius) return std::nullopt;
 
   // x = (centre, two tangent offsets of the normal, radius).
   Eigen::VectorXd x(6);
-  x.head<3>() = centroid + start->centre.x() * axis_u + start->centre.y() * axis_v;
+  x.head<3>() = plane->pointAt(start->centre);
   x[3] = x[4] = 0.0;
   x[5] = start->radius;
   auto normalOf = [&](const Eigen::VectorXd& params) {

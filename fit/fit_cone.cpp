@@ -31,6 +31,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fit/centroid.h"
 #include "fit/fit_cylinder.h"
 #include "fit/fit_plane.h"
 #include "fit/levenberg_marquardt.h"
@@ -135,9 +136,7 @@ RefinedCone refineCone(const std::vector<Vec3d>& points, const std::vector<size_
 std::optional<Surface> fitCone(const FitPoints& input) {
   const size_t n = input.size();
   if (n < kMinPoints) return std::nullopt;
-  Vec3d centroid = Vec3d::Zero();
-  for (const Vec3d& p : input.points) centroid += p;
-  centroid /= double(n);
+  const Vec3d centroid = centroidOf(input.points);
   if (!centroid.allFinite()) return std::nullopt;
 
   // The initialisation subsample and its normals.

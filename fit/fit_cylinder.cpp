@@ -23,6 +23,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fit/centroid.h"
 #include "fit/fit_plane.h"
 #include "fit/levenberg_marquardt.h"
 
@@ -153,12 +154,8 @@ RefinedCylinder refineCylinder(const std::vector<Vec3d>& points, const std::vect
 std::optional<PlanarCircle> fitPlanarCircleAlgebraic(const std::vector<Eigen::Vector2d>& points, double max_radius) {
   const size_t n = points.size();
   if (n < 3) return std::nullopt;
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& q : points) mean += q;
-  mean /= double(n);
-  double scale_squared = 0;
-  for (const auto& q : points) scale_squared += (q - mean).squaredNorm();
-  const double scale = std::sqrt(scale_squared / double(n));
+  const Eigen::Vector2d mean = centroidOf(points);
+  const double scale = rmsDistanceFrom(points, mean);
   if (!std::isfinite(scale) || scale < 1e-300) return std::nullopt;
   // In centred unit-RMS coordinates w: w.w + D w.x + E w.y + F = 0.
   Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
@@ -190,9 +187,7 @@ std::optional<PlanarCircle> fitPlanarCircleAlgebraic(const std::vector<Eigen::Ve
 std::optional<Surface> fitCylinder(const FitPoints& input) {
   const size_t n = input.size();
   if (n < kMinPoints) return std::nullopt;
-  Vec3d centroid = Vec3d::Zero();
-  for (const Vec3d& p : input.points) centroid += p;
-  centroid /= double(n);
+  const Vec3d centroid = centroidOf(input.points);
   if (!centroid.allFinite()) return std::nullopt;
 
   // Centred, unit-RMS copies of a small subsample for the search; collinear or coincident

@@ -20,7 +20,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "fit/centroid.h"
 #include "fit/levenberg_marquardt.h"
+#include "fit/plane_frame.h"
 
 namespace nvd::fit {
 namespace {
@@ -34,12 +36,8 @@ struct Ellipse2d {
 };
 
 std::optional<Ellipse2d> directEllipse(const std::vector<Eigen::Vector2d>& xy) {
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : xy) mean += p;
-  mean /= double(xy.size());
-  double scale = 0.0;
-  for (const auto& p : xy) scale += (p - mean).squaredNorm();
-  scale = std::sqrt(scale / double(xy.size()));
+  const Eigen::Vector2d mean = centroidOf(xy);
+  const double scale = rmsDistanceFrom(xy, mean);
   if (!(scale > 0.0)) return std::nullopt;
   Eigen::Matrix3d quadratic_moments = Eigen::Matrix3d::Zero(), mixed_moments = Eigen::Matrix3d::Zero(),
                   linear_moments = Eigen::Matrix3d::Zero();
@@ -104,33 +102,16 @@ std::optional<Ellipse2d> directEllipse(const std::vector<Eigen::Vector2d>& xy) {
 std::optional<Curve> fitEllipse(const std::vector<Vec3d>& points) {
   const int n = int(points.size());
   if (n < 8) return std::nullopt;
-  Vec3d centroid = Vec3d::Zero();
-  for (const Vec3d& p : points) centroid += p;
-  centroid /= double(n);
-  if (!centroid.allFinite()) return std::nullopt;
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Vec3d& p : points) scatter += (p - centroid) * (p - centroid).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(scatter);
-  if (pca.info() != Eigen::Success) return std::nullopt;
-  const Eigen::Vector3d spread = pca.eigenvalues();  // ascending
-  if (!(spread(2) / n > 1e-24)) return std::nullopt;           // coincident
-  if (!(spread(1) > 1e-12 * spread(2))) return std::nullopt;   // collinear: no plane
-  const Vec3d axis_u = pca.eigenvectors().col(2).normalized();
-  const Vec3d plane_normal = pca.eigenvectors().col(0).normalized();
-  const Vec3d axis_v = plane_normal.cross(axis_u);
-
-  std::vector<Eigen::Vector2d> planar(n);
-  for (int i = 0; i < n; ++i) {
-    const Vec3d q = points[i] - centroid;
-    planar[i] = {q.dot(axis_u), q.dot(axis_v)};
-  }
-  const std::optional<Ellipse2d> start = directEllipse(planar);
+  const std::optional<PlaneFrame> plane = pcaPlaneFrame(points);
+  if (!plane) return std::nullopt;
+  const Vec3d &axis_u = plane->u, &axis_v = plane->v, &plane_normal = plane->normal;
+  const std::optional<Ellipse2d> start = directEllipse(plane->coordinates);
   if (!start || start->major > kMaxSemiAxis) return std::nullopt;
 
   const Vec3d start_x = start->major_direction.x() * axis_u + start->major_direction.y() * axis_v;
   // x = (centre, rotation vector of the start frame, major, minor).
   Eigen::VectorXd x(8);
-  x.head<3>() = centroid + start->centre.x() * axis_u + start->centre.y() * axis_v;
+  x.head<3>() = plane->pointAt(start->centre);
   x.segment<3>(3).setZero();
   x[6] = start->major;
   x[7] = std::max(start->minor, 1e-9);

@@ -7,13 +7,13 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "fit/centroid.h"
+
 namespace nvd::fit {
 
 std::optional<Curve> fitLine(const std::vector<Vec3d>& points) {
   if (points.size() < 3) return std::nullopt;
-  Vec3d centroid = Vec3d::Zero();
-  for (const Vec3d& p : points) centroid += p;
-  centroid /= double(points.size());
+  const Vec3d centroid = centroidOf(points);
   if (!centroid.allFinite()) return std::nullopt;
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (const Vec3d& p : points) scatter += (p - centroid) * (p - centroid).transpose();

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "core/kd_tree.h"
+#include "fit/centroid.h"
 
 namespace nvd::fit {
 namespace {
@@ -24,9 +25,7 @@ constexpr double kCoincidentVariance = 1e-20;
 std::optional<Surface> fitPlane(const FitPoints& input) {
   const size_t n = input.size();
   if (n < 3) return std::nullopt;
-  Vec3d centroid = Vec3d::Zero();
-  for (const Vec3d& p : input.points) centroid += p;
-  centroid /= double(n);
+  const Vec3d centroid = centroidOf(input.points);
   if (!centroid.allFinite()) return std::nullopt;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   for (const Vec3d& p : input.points) {

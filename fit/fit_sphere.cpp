@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "fit/centroid.h"
 #include "fit/fit_plane.h"
 #include "fit/levenberg_marquardt.h"
 
@@ -28,12 +29,8 @@ constexpr double kMinConditioning = 1e-10;
 std::optional<Surface> fitSphere(const FitPoints& input) {
   const size_t n = input.size();
   if (n < kMinPoints) return std::nullopt;
-  Vec3d centroid = Vec3d::Zero();
-  for (const Vec3d& p : input.points) centroid += p;
-  centroid /= double(n);
-  double scale_squared = 0;
-  for (const Vec3d& p : input.points) scale_squared += (p - centroid).squaredNorm();
-  const double scale = std::sqrt(scale_squared / double(n));
+  const Vec3d centroid = centroidOf(input.points);
+  const double scale = rmsDistanceFrom(input.points, centroid);
   if (!std::isfinite(scale) || scale < 1e-12) return std::nullopt;
 
   // Algebraic fit in centred, unit-RMS coordinates q: rows (2 q, 1) . (c, k) = |q|^2.
