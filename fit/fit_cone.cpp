@@ -27,10 +27,10 @@
 #include "fit/fit_cone.h"
 
 #include <Eigen/Dense>
-#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "fit/axial_refinement.h"
 #include "fit/centroid.h"
 #include "fit/fit_cylinder.h"
 #include "fit/fit_plane.h"
@@ -100,34 +100,25 @@ struct RefinedCone {
 
 RefinedCone refineCone(const std::vector<Vec3d>& points, const std::vector<size_t>& indices, const ConeGuess& guess,
                        int max_iterations) {
-  const Vec3d z0 = guess.axis.normalized(), x0 = z0.unitOrthogonal(), y0 = z0.cross(x0);
-  const auto unpack = [&](const Eigen::VectorXd& params, Vec3d& axis, Vec3d& point) {
-    axis = (z0 + params[0] * x0 + params[1] * y0).normalized();
-    point = guess.point + params[2] * x0 + params[3] * y0;
-  };
+  const TiltedAxis start(guess.axis, guess.point);
   const auto residuals = [&](const Eigen::VectorXd& params, Eigen::VectorXd& r) {
-    Vec3d axis, point;
-    unpack(params, axis, point);
+    const Vec3d axis = start.axis(params), point = start.point(params);
     const double cos_a = std::cos(params[5]), sin_a = std::sin(params[5]);
     for (size_t i = 0; i < indices.size(); ++i) {
-      const Vec3d d = points[indices[i]] - point;
-      const double h = axis.dot(d);
-      const double rho = std::sqrt(std::max(0.0, d.squaredNorm() - h * h));
-      r[Eigen::Index(i)] = (rho - params[4]) * cos_a - h * sin_a;
+      const AxialCoordinates c = axialCoordinates(points[indices[i]] - point, axis);
+      r[Eigen::Index(i)] = (c.radial - params[4]) * cos_a - c.height * sin_a;
     }
   };
   Eigen::VectorXd params(6);
   params << 0, 0, 0, 0, guess.radius, guess.semi_angle;
-  LmOptions options;
-  options.max_iterations = max_iterations;
-  options.relative_tolerance = 1e-9;
-  const LmResult lm = levenbergMarquardt(residuals, params, int(indices.size()), options);
   RefinedCone refined;
-  if (!params.allFinite() || !std::isfinite(lm.cost)) return refined;
-  unpack(params, refined.cone.axis, refined.cone.point);
+  const double cost = refineMeanSquared(residuals, params, indices.size(), max_iterations);
+  if (!std::isfinite(cost)) return refined;
+  refined.cone.axis = start.axis(params);
+  refined.cone.point = start.point(params);
   refined.cone.radius = params[4];
   refined.cone.semi_angle = params[5];
-  refined.cost = lm.cost / double(indices.size());
+  refined.cost = cost;
   return refined;
 }
 

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fit/axial_refinement.h"
 #include "fit/centroid.h"
 #include "fit/fit_plane.h"
 #include "fit/levenberg_marquardt.h"
@@ -121,31 +122,21 @@ struct RefinedCylinder {
 
 RefinedCylinder refineCylinder(const std::vector<Vec3d>& points, const std::vector<size_t>& indices,
                                const CylinderGuess& guess, int max_iterations) {
-  const Vec3d z0 = guess.axis.normalized(), x0 = z0.unitOrthogonal(), y0 = z0.cross(x0);
-  const auto unpack = [&](const Eigen::VectorXd& params, Vec3d& axis, Vec3d& point) {
-    axis = (z0 + params[0] * x0 + params[1] * y0).normalized();
-    point = guess.point + params[2] * x0 + params[3] * y0;
-  };
+  const TiltedAxis start(guess.axis, guess.point);
   const auto residuals = [&](const Eigen::VectorXd& params, Eigen::VectorXd& r) {
-    Vec3d axis, point;
-    unpack(params, axis, point);
-    for (size_t i = 0; i < indices.size(); ++i) {
-      const Vec3d d = points[indices[i]] - point;
-      const double along = axis.dot(d);
-      r[Eigen::Index(i)] = std::sqrt(std::max(0.0, d.squaredNorm() - along * along)) - params[4];
-    }
+    const Vec3d axis = start.axis(params), point = start.point(params);
+    for (size_t i = 0; i < indices.size(); ++i)
+      r[Eigen::Index(i)] = axialCoordinates(points[indices[i]] - point, axis).radial - params[4];
   };
   Eigen::VectorXd params(5);
   params << 0, 0, 0, 0, guess.radius;
-  LmOptions options;
-  options.max_iterations = max_iterations;
-  options.relative_tolerance = 1e-9;
-  const LmResult lm = levenbergMarquardt(residuals, params, int(indices.size()), options);
   RefinedCylinder refined;
-  if (!params.allFinite() || !std::isfinite(lm.cost)) return refined;
-  unpack(params, refined.cylinder.axis, refined.cylinder.point);
+  const double cost = refineMeanSquared(residuals, params, indices.size(), max_iterations);
+  if (!std::isfinite(cost)) return refined;
+  refined.cylinder.axis = start.axis(params);
+  refined.cylinder.point = start.point(params);
   refined.cylinder.radius = std::abs(params[4]);
-  refined.cost = lm.cost / double(indices.size());
+  refined.cost = cost;
   return refined;
 }
 

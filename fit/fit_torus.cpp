@@ -30,6 +30,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fit/axial_refinement.h"
 #include "fit/centroid.h"
 #include "fit/fit_cylinder.h"
 #include "fit/fit_plane.h"
@@ -79,19 +80,13 @@ std::optional<std::pair<double, TorusGuess>> meridianCircleGuess(const std::vect
 // (variable projection). Unlike the joint fit it cannot trade the tube for a sphere-like
 // torus (R ~ 0, r large) while the axis is still off.
 std::optional<TorusGuess> polishAxis(const std::vector<Vec3d>& points, const TorusGuess& guess) {
-  const Vec3d z0 = guess.axis.normalized(), x0 = z0.unitOrthogonal(), y0 = z0.cross(x0);
+  const TiltedAxis start(guess.axis, guess.centre);
   std::vector<Eigen::Vector2d> meridian(points.size());
-  const auto axisOf = [&](const Eigen::VectorXd& params, Vec3d& axis, Vec3d& point) {
-    axis = (z0 + params[0] * x0 + params[1] * y0).normalized();
-    point = guess.centre + params[2] * x0 + params[3] * y0;
-  };
   const auto circleFor = [&](const Eigen::VectorXd& params) {
-    Vec3d axis, point;
-    axisOf(params, axis, point);
+    const Vec3d axis = start.axis(params), point = start.point(params);
     for (size_t i = 0; i < points.size(); ++i) {
-      const Vec3d d = points[i] - point;
-      const double h = axis.dot(d);
-      meridian[i] = Eigen::Vector2d(std::sqrt(std::max(0.0, d.squaredNorm() - h * h)), h);
+      const AxialCoordinates c = axialCoordinates(points[i] - point, axis);
+      meridian[i] = Eigen::Vector2d(c.radial, c.height);
     }
     return fitPlanarCircleAlgebraic(meridian, kMaxSize);
   };
@@ -112,9 +107,8 @@ std::optional<TorusGuess> polishAxis(const std::vector<Vec3d>& points, const Tor
   const auto circle = circleFor(params);
   if (!params.allFinite() || !circle) return std::nullopt;
   TorusGuess polished;
-  Vec3d point;
-  axisOf(params, polished.axis, point);
-  polished.centre = point + circle->centre.y() * polished.axis;
+  polished.axis = start.axis(params);
+  polished.centre = start.point(params) + circle->centre.y() * polished.axis;
   polished.major = std::abs(circle->centre.x());
   polished.minor = circle->radius;
   return polished;
@@ -127,35 +121,30 @@ struct RefinedTorus {
 
 RefinedTorus refineTorus(const std::vector<Vec3d>& points, const std::vector<size_t>& indices, const TorusGuess& guess,
                          int max_iterations) {
-  const Vec3d z0 = guess.axis.normalized(), x0 = z0.unitOrthogonal(), y0 = z0.cross(x0);
-  const auto unpack = [&](const Eigen::VectorXd& params, Vec3d& axis, Vec3d& centre) {
-    axis = (z0 + params[0] * x0 + params[1] * y0).normalized();
-    centre = guess.centre + params[2] * x0 + params[3] * y0 + params[4] * z0;
+  // The centre also slides along the axis (params[4]): unlike a cylinder's, it is a point.
+  const TiltedAxis start(guess.axis, guess.centre);
+  const auto centreOf = [&](const Eigen::VectorXd& params) -> Vec3d {
+    return start.point(params) + params[4] * start.z0;
   };
   const auto residuals = [&](const Eigen::VectorXd& params, Eigen::VectorXd& r) {
-    Vec3d axis, centre;
-    unpack(params, axis, centre);
+    const Vec3d axis = start.axis(params), centre = centreOf(params);
     const double major = std::abs(params[5]);
     for (size_t i = 0; i < indices.size(); ++i) {
-      const Vec3d d = points[indices[i]] - centre;
-      const double h = axis.dot(d);
-      const double rho = std::sqrt(std::max(0.0, d.squaredNorm() - h * h));
-      const double radial = rho - major;
-      r[Eigen::Index(i)] = std::sqrt(radial * radial + h * h) - params[6];
+      const AxialCoordinates c = axialCoordinates(points[indices[i]] - centre, axis);
+      const double radial = c.radial - major;
+      r[Eigen::Index(i)] = std::sqrt(radial * radial + c.height * c.height) - params[6];
     }
   };
   Eigen::VectorXd params(7);
   params << 0, 0, 0, 0, 0, guess.major, guess.minor;
-  LmOptions options;
-  options.max_iterations = max_iterations;
-  options.relative_tolerance = 1e-9;
-  const LmResult lm = levenbergMarquardt(residuals, params, int(indices.size()), options);
   RefinedTorus refined;
-  if (!params.allFinite() || !std::isfinite(lm.cost)) return refined;
-  unpack(params, refined.torus.axis, refined.torus.centre);
+  const double cost = refineMeanSquared(residuals, params, indices.size(), max_iterations);
+  if (!std::isfinite(cost)) return refined;
+  refined.torus.axis = start.axis(params);
+  refined.torus.centre = centreOf(params);
   refined.torus.major = std::abs(params[5]);
   refined.torus.minor = std::abs(params[6]);
-  refined.cost = lm.cost / double(indices.size());
+  refined.cost = cost;
   return refined;
 }
 

@@ -115,12 +115,20 @@ class ReconstructParts : public testing::GpuTest {
 
   static void expectScores(const PartResult& p) {
     const auto& m = p.metrics;
-    if (m.curves.f1) EXPECT_GE(*m.curves.f1, 0.95);
-    if (m.vertices.f1) EXPECT_GE(*m.vertices.f1, 0.95);
+    if (m.curves.f1) {
+      EXPECT_GE(*m.curves.f1, 0.95);
+    }
+    if (m.vertices.f1) {
+      EXPECT_GE(*m.vertices.f1, 0.95);
+    }
     ASSERT_TRUE(m.surfaces.f1 && p.ceiling.surfaces.f1);
     EXPECT_GE(*m.surfaces.f1, *p.ceiling.surfaces.f1 - 0.03);
-    if (m.fe.f1) EXPECT_NEAR(*m.fe.f1, 1.0, 1e-3);
-    if (m.ev.f1) EXPECT_NEAR(*m.ev.f1, 1.0, 1e-3);
+    if (m.fe.f1) {
+      EXPECT_NEAR(*m.fe.f1, 1.0, 1e-3);
+    }
+    if (m.ev.f1) {
+      EXPECT_NEAR(*m.ev.f1, 1.0, 1e-3);
+    }
   }
 };
 
