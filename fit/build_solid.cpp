@@ -2,6 +2,8 @@
 
 #include <BOPAlgo_CellsBuilder.hxx>
 #include <BOPAlgo_MakerVolume.hxx>
+#include <Message_ProgressIndicator.hxx>
+#include <Message_ProgressScope.hxx>
 #include <BOPTools_AlgoTools3D.hxx>
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepAlgoAPI_Common.hxx>
@@ -429,6 +431,21 @@ SolidCheck checkSolid(const TopoDS_Shape& shape) {
   return c;
 }
 
+namespace {
+
+// Stops OCC's booleans at a deadline (they poll UserBreak as they go).
+class DeadlineProgress : public Message_ProgressIndicator {
+ public:
+  explicit DeadlineProgress(Clock::time_point deadline) : deadline_(deadline) {}
+  Standard_Boolean UserBreak() override { return Clock::now() > deadline_; }
+  void Show(const Message_ProgressScope&, const Standard_Boolean) override {}
+
+ private:
+  Clock::time_point deadline_;
+};
+
+}  // namespace
+
 SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& occupancy, const PointCloud& points,
                        const SolidOptions& o) {
   const auto t0 = Clock::now();
@@ -446,6 +463,9 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
   };
   const int R = occupancy.resolution;
   if (R < 2 || occupancy.data.size() < occupancy.nodeCount()) return finish("no occupancy grid");
+  if (int(input.size()) > o.max_surfaces)
+    return finish("too many surfaces for the arrangement (" + std::to_string(input.size()) + " > " +
+                  std::to_string(o.max_surfaces) + "): no solid tried");
   const double h = gridSpacing(R);
 
   // 1. The box: non-outside nodes and the input points, padded.
@@ -523,11 +543,16 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
   maker.SetAvoidInternalShapes(true);
   maker.SetRunParallel(o.parallel);
   if (o.fuzzy > 0) maker.SetFuzzyValue(o.fuzzy);
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.max_seconds));
+  Handle(DeadlineProgress) progress = new DeadlineProgress(deadline);
   try {
-    maker.Perform();
+    maker.Perform(progress->Start());
   } catch (const Standard_Failure& e) {
     return finish(std::string("BOPAlgo_MakerVolume raised ") + e.GetMessageString());
   }
+  if (Clock::now() > deadline)
+    return finish("the arrangement of " + std::to_string(result.input_faces) + " faces ran past the " +
+                  fmt(o.max_seconds) + " s budget: no solid");
   if (maker.HasErrors()) return finish("BOPAlgo_MakerVolume failed on " + std::to_string(result.input_faces) + " faces");
   const TopoDS_Shape arrangement = maker.Shape();
 
@@ -535,6 +560,9 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
   Arrangement a;
   TopExp::MapShapes(arrangement, TopAbs_SOLID, a.cell_map);
   const int nc = a.cell_map.Extent();
+  if (nc > o.max_cells)
+    return finish("the arrangement has " + std::to_string(nc) + " cells (> " + std::to_string(o.max_cells) +
+                  "): too large to label, no solid");
   result.cells = nc;
   if (nc == 0) return finish("the arrangement has no cell");
   a.cells.resize(nc);
@@ -746,7 +774,11 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
     cells.SetArguments(kept);
     cells.SetRunParallel(o.parallel);
     try {
-      cells.Perform();
+      Handle(DeadlineProgress) merge_progress = new DeadlineProgress(deadline);
+      cells.Perform(merge_progress->Start());
+      if (Clock::now() > deadline)
+        return finish("merging " + std::to_string(result.inside_cells) + " cells ran past the " + fmt(o.max_seconds) +
+                      " s budget: no solid");
       if (cells.HasErrors()) return finish("BOPAlgo_CellsBuilder failed on " + std::to_string(result.inside_cells) + " cells");
       cells.AddAllToResult(1, Standard_False);
       cells.RemoveInternalBoundaries();
@@ -776,7 +808,10 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
   SolidCheck check = checkSolid(solid);
 
   // 9. Unify faces of one surface; kept only when it still checks with the same volume.
-  if (o.unify && check.valid) {
+  if (o.unify && check.valid && check.faces > o.max_unify_faces) {
+    note += "; UnifySameDomain skipped (" + std::to_string(check.faces) + " faces > " +
+            std::to_string(o.max_unify_faces) + "), kept the split faces";
+  } else if (o.unify && check.valid) {
     try {
       ShapeUpgrade_UnifySameDomain unify(solid, Standard_True, Standard_True, Standard_False);
       unify.Build();

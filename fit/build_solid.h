@@ -47,6 +47,12 @@ struct SolidOptions {
   double coverage_gain = 1.0;     // covered share of a face = gain * coverage cells * cell area / face area (<= 1)
   size_t max_vote_nodes = 400000; // occupancy nodes used (strided beyond)
   bool unify = true;              // ShapeUpgrade_UnifySameDomain after the merge (checked)
+  // Bounds on OCC's cost, which grows far faster than the face count: UnifySameDomain ran for
+  // over 15 minutes on a 2-core machine for a merged shape from an analytic-boundary part.
+  int max_unify_faces = 120;      // larger merged shapes keep their split faces
+  int max_surfaces = 120;         // more surfaces: no arrangement is tried (reported)
+  double max_seconds = 30.0;      // budget for OCC's booleans (arrangement, cell merge): past it they stop (reported)
+  int max_cells = 2500;           // larger arrangements are not labelled (reported)
   bool parallel = false;          // OCC's parallel mode in the booleans
   double fuzzy = 0.0;             // boolean fuzzy value; 0: OCC's default (Precision::Confusion)
   int max_repairs = 32;           // non-manifold edge repairs (cell flips)
