@@ -49,7 +49,7 @@ struct SolidOptions {
   bool unify = true;              // ShapeUpgrade_UnifySameDomain after the merge (checked)
   // Bounds on OCC's cost, which grows far faster than the face count: UnifySameDomain ran for
   // over 15 minutes on a 2-core machine for a merged shape from an analytic-boundary part.
-  int max_unify_faces = 120;      // larger merged shapes keep their split faces
+  int max_unify_faces = 300;      // larger merged shapes keep their split faces
   int max_surfaces = 120;         // more surfaces: no arrangement is tried (reported)
   double max_seconds = 30.0;      // budget for OCC's booleans (arrangement, cell merge): past it they stop (reported)
   int max_cells = 2500;           // larger arrangements are not labelled (reported)
