@@ -2,6 +2,14 @@
 
 #include <BOPAlgo_CellsBuilder.hxx>
 #include <BOPAlgo_MakerVolume.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <optional>
+#include <thread>
 #include <Message_ProgressIndicator.hxx>
 #include <Message_ProgressScope.hxx>
 #include <BOPTools_AlgoTools3D.hxx>
@@ -13,7 +21,6 @@
 #include <BRepClass3d_SolidClassifier.hxx>
 #include <BRepGProp.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
-#include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
@@ -444,6 +451,56 @@ class DeadlineProgress : public Message_ProgressIndicator {
   Clock::time_point deadline_;
 };
 
+// ShapeUpgrade_UnifySameDomain polls no progress indicator and, on some shapes, runs for
+// many minutes; so it runs in a child process (fork) that writes the result as a BRep file,
+// and is killed at the time limit. nullopt: it failed, crashed or ran out of time.
+std::optional<TopoDS_Shape> unifyWithTimeLimit(const TopoDS_Shape& shape, double seconds) {
+  char path[] = "/tmp/nvd-unify-XXXXXX";
+  const int fd = mkstemp(path);
+  if (fd < 0) return std::nullopt;
+  close(fd);
+  const pid_t child = fork();
+  if (child < 0) {
+    unlink(path);
+    return std::nullopt;
+  }
+  if (child == 0) {
+    int code = 1;
+    try {
+      ShapeUpgrade_UnifySameDomain unify(shape, Standard_True, Standard_True, Standard_False);
+      unify.Build();
+      code = BRepTools::Write(unify.Shape(), path) ? 0 : 1;
+    } catch (...) {
+      code = 2;
+    }
+    _exit(code);
+  }
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  int status = 0;
+  bool done = false;
+  while (!done) {
+    const pid_t r = waitpid(child, &status, WNOHANG);
+    if (r == child) {
+      done = true;
+    } else if (r < 0 || Clock::now() > deadline) {
+      kill(child, SIGKILL);
+      waitpid(child, &status, 0);
+      unlink(path);
+      return std::nullopt;
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  std::optional<TopoDS_Shape> out;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    TopoDS_Shape read;
+    BRep_Builder builder;
+    if (BRepTools::Read(read, path, builder) && !read.IsNull()) out = read;
+  }
+  unlink(path);
+  return out;
+}
+
 }  // namespace
 
 SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& occupancy, const PointCloud& points,
@@ -812,10 +869,11 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
     note += "; UnifySameDomain skipped (" + std::to_string(check.faces) + " faces > " +
             std::to_string(o.max_unify_faces) + "), kept the split faces";
   } else if (o.unify && check.valid) {
-    try {
-      ShapeUpgrade_UnifySameDomain unify(solid, Standard_True, Standard_True, Standard_False);
-      unify.Build();
-      TopoDS_Shape u = unify.Shape();
+    const std::optional<TopoDS_Shape> unified = unifyWithTimeLimit(solid, o.max_unify_seconds);
+    if (!unified) {
+      note += "; UnifySameDomain did not finish within " + fmt(o.max_unify_seconds) + " s, kept the split faces";
+    } else try {
+      const TopoDS_Shape& u = *unified;
       SolidCheck uc = checkSolid(u);
       if (uc.valid && std::abs(uc.volume - check.volume) <= 1e-6 * std::max(1e-12, std::abs(check.volume))) {
         solid = u;

@@ -46,10 +46,13 @@ struct SolidOptions {
   double edge_margin_voxels = 0.25;  // a point as near (within this) to a second surface is ignored   // a point farther than this from every surface is ignored
   double coverage_gain = 1.0;     // covered share of a face = gain * coverage cells * cell area / face area (<= 1)
   size_t max_vote_nodes = 400000; // occupancy nodes used (strided beyond)
-  bool unify = true;              // ShapeUpgrade_UnifySameDomain after the merge (checked)
+  bool unify = true;              // ShapeUpgrade_UnifySameDomain after the merge (checked), time-limited below
   // Bounds on OCC's cost, which grows far faster than the face count: UnifySameDomain ran for
-  // over 15 minutes on a 2-core machine for a merged shape from an analytic-boundary part.
+  // over 15 minutes on a 2-core machine for a merged shape from an analytic-boundary part, and
+  // for over 5 minutes on occt-misc's screw (10 surfaces) with the ground-truth boundary; it
+  // polls no progress indicator, so it runs in a child process killed after max_unify_seconds.
   int max_unify_faces = 300;      // larger merged shapes keep their split faces
+  double max_unify_seconds = 10.0;
   int max_surfaces = 120;         // more surfaces: no arrangement is tried (reported)
   double max_seconds = 30.0;      // budget for OCC's booleans (arrangement, cell merge): past it they stop (reported)
   int max_cells = 2500;           // larger arrangements are not labelled (reported)
