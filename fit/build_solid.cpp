@@ -332,6 +332,10 @@ struct Arrangement {
   std::unordered_map<std::string, std::vector<int>> by_key;
   TopTools_IndexedMapOfShape cell_map;  // solid -> index + 1
   TopTools_IndexedDataMapOfShapeListOfShape face_cells;
+  // Point classification near B-spline edges can cost seconds per call (Extrema on the
+  // edges); past the budget, ambiguous points are left unlocated.
+  Clock::time_point deadline = Clock::time_point::max();
+  bool out_of_time = false;
 
   int locate(const std::vector<Surface>& s, const Vec3d& p) {
     const auto it = by_key.find(signKey(s, p));
@@ -342,6 +346,10 @@ struct Arrangement {
     for (int c : it->second)
       if (!cells[c].box.IsOut(P)) ++in_box, found = c;
     if (in_box <= 1) return found;
+    if (Clock::now() > deadline) {
+      out_of_time = true;
+      return -1;
+    }
     for (int c : it->second) {
       if (cells[c].box.IsOut(P)) continue;
       if (!cells[c].classifier) cells[c].classifier = std::make_unique<BRepClass3d_SolidClassifier>(cells[c].solid);
@@ -615,6 +623,7 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
 
   stage("arrangement");
   Arrangement a;
+  a.deadline = deadline;
   TopExp::MapShapes(arrangement, TopAbs_SOLID, a.cell_map);
   const int nc = a.cell_map.Extent();
   if (nc > o.max_cells)
@@ -631,6 +640,10 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
     cell.box.Enlarge(1e-7);
     cell.volume = volumeOf(cell.solid);
     Vec3d p;
+    if (Clock::now() > deadline) {
+      a.out_of_time = true;
+      continue;
+    }
     if (interiorPoint(cell, context, 0.3 * h, p)) {
       cell.has_point = true;
       cell.key = signKey(surfaces, p);
@@ -851,6 +864,7 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
     solids.push_back({volumeOf(ex.Current()), ex.Current()});
   result.solids = int(solids.size());
   std::string note;
+  if (a.out_of_time) note += "; point classification stopped at the " + fmt(o.max_seconds) + " s budget (some votes lost)";
   if (solids.empty()) {
     result.shape = merged;
     return finish("merging " + std::to_string(result.inside_cells) + " inside cells gave no solid");
