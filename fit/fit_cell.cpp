@@ -2,8 +2,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <random>
 #include <string>
 
@@ -110,11 +108,6 @@ std::optional<SurfaceFit> bestSurface(const FitPoints& all, double slack) {
   for (auto fit : {&fitPlane, &fitCylinder, &fitSphere, &fitCone, &fitTorus})
     if (auto s = fit(points)) candidates.push_back({*s, meanSurfaceDistance(*s, points.points)});
   if (candidates.empty()) return std::nullopt;
-  if (std::getenv("NVD_DEBUG_CELLS")) {  // developers: every candidate's error
-    std::string line;
-    for (const auto& c : candidates) line += std::string(surfaceTypeName(c.surface.type)) + " " + std::to_string(c.error) + "  ";
-    std::fprintf(stderr, "bestSurface %zu points: %s\n", points.size(), line.c_str());
-  }
   double best = candidates[0].error;
   for (const auto& c : candidates) best = std::min(best, c.error);
   for (const auto& c : candidates)
@@ -138,12 +131,6 @@ CellFit fitCell(const FitPoints& points, size_t projected, double two_sided, con
   // thin convex fillet also looks one-sided (its inner nodes are too few) but holds them.
   const size_t input_points = points.size() - projected;
   const bool one_sided = two_sided < kMaxCurveTwoSided && double(input_points) <= 2.0 + 0.002 * double(projected);
-  if (std::getenv("NVD_DEBUG_CELLS")) {
-    double e = -1;
-    auto c = bestCurve(nodes, 0.5 * tol.curve(), &e);
-    std::fprintf(stderr, "cell %llu: %zu nodes %zu input, two-sided %.2f, curve %s %.2f h\n", (unsigned long long)seed,
-                 projected, points.size() - projected, two_sided, c ? curveTypeName(c->type) : "-", e / tol.voxel);
-  }
   if (one_sided && spread <= tol.vertexSpread()) {
     fit.kind = CellKind::Vertex;
     fit.vertex = centroid;

@@ -3,8 +3,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <chrono>
 #include <map>
 #include <numeric>
@@ -214,10 +212,6 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
         return e <= tol.surface() && e <= 1.5 * part.error + (input ? tol.slack() : 0.05 * tol.voxel);
       };
       if (error > tol.surface() || !explains(A) || !explains(B)) continue;
-      if (std::getenv("NVD_DEBUG_CELLS"))
-        std::fprintf(stderr, "merge %s(%.2e) + %s(%.2e) -> %s %.2e, %zu points, input %d\n", surfaceTypeName(A.surface.type),
-                     A.error, surfaceTypeName(B.surface.type), B.error, surfaceTypeName(refit->type), error, fp.size(),
-                     int(from_input));
       A.surface = *refit;
       A.error = error;
       A.seeds = std::move(nodes);
