@@ -27,6 +27,7 @@ struct UdfBenchOptions {
   std::string shapes = "sphere,box,cylinder";
   std::string cpu_shapes = "sphere";
   uint32_t seed = 1;
+  int cell_nodes = 0;  // acceleration cell edge in nodes; 0 = the library's choice
 };
 
 template <class Fn>
@@ -78,6 +79,7 @@ void runUdfBench(const UdfBenchOptions& o) {
   nlohmann::json result = {{"bench", "udf"},
                            {"device", ctx->info().name},
                            {"resolution", o.resolution},
+                           {"cell_nodes", o.cell_nodes},
                            {"points", o.points},
                            {"shapes", nlohmann::json::array()}};
   // Warm-up: pipeline creation is a one-off cost, not part of the per-grid time.
@@ -97,19 +99,22 @@ void runUdfBench(const UdfBenchOptions& o) {
     nlohmann::json entry = {{"shape", name}, {"samples", cloud.size()}};
     UdfGrid surface, raw, with_normals;
     double cpu = 0;
+    grid::UdfOptions surface_options;
+    surface_options.cell_nodes = o.cell_nodes;
     entry["gpu_seconds"] = seconds([&] {
-      cpu = cpuSeconds([&] { surface = grid::computePointUdf(*ctx, without_normals, o.resolution); });
+      cpu = cpuSeconds([&] { surface = grid::computePointUdf(*ctx, without_normals, o.resolution, surface_options); });
     });
     entry["gpu_process_cpu_seconds"] = cpu;
     entry["gpu_accuracy"] = accuracyJson(grid::measureUdfAccuracy(surface, shape));
-    grid::UdfOptions raw_options;
+    grid::UdfOptions raw_options = surface_options;
     raw_options.surface_aware = false;
     entry["gpu_raw_seconds"] = seconds([&] {
       cpu = cpuSeconds([&] { raw = grid::computePointUdf(*ctx, without_normals, o.resolution, raw_options); });
     });
     entry["gpu_raw_process_cpu_seconds"] = cpu;
     entry["gpu_raw_accuracy"] = accuracyJson(grid::measureUdfAccuracy(raw, shape));
-    entry["gpu_input_normals_seconds"] = seconds([&] { with_normals = grid::computePointUdf(*ctx, cloud, o.resolution); });
+    entry["gpu_input_normals_seconds"] =
+        seconds([&] { with_normals = grid::computePointUdf(*ctx, cloud, o.resolution, surface_options); });
     entry["gpu_input_normals_accuracy"] = accuracyJson(grid::measureUdfAccuracy(with_normals, shape));
     if (std::find(cpu_shapes.begin(), cpu_shapes.end(), name) != cpu_shapes.end()) {
       UdfGrid reference;
@@ -144,6 +149,8 @@ const Registrar udf_bench([](CLI::App& app) {
   cmd->add_option("--shapes", options->shapes, "comma-separated: sphere, box, cylinder")->capture_default_str();
   cmd->add_option("--cpu-shapes", options->cpu_shapes, "shapes that also run the CPU reference")->capture_default_str();
   cmd->add_option("--seed", options->seed, "sampling seed")->capture_default_str();
+  cmd->add_option("--cell-nodes", options->cell_nodes, "acceleration cell edge in nodes (0: the library's choice)")
+      ->capture_default_str();
   cmd->callback([options] { runUdfBench(*options); });
 });
 
