@@ -17,8 +17,16 @@
 // (Pump_Nut's far misses are mostly near-ties that flip with the exact query's tolerance). The far field is where
 // cylinder axes and sphere centres sit, whose queries touch a whole ring of triangles, so
 // the coarse mesh makes it ~2x cheaper.
+//
+// VoronoiLabeller builds the two meshes once and labels any box of nodes (core/node_box.h)
+// with the same per-node rule; computeVoronoiLabels is the labeller over the whole grid. A
+// 34^3 box (a 32^3 training patch plus a 1-node margin) holds the 26 neighbours of every patch
+// node, so the patch's boundary flags equal the whole grid's.
+#include <memory>
+
 #include "cad/ground_truth.h"
 #include "core/grid.h"
+#include "core/node_box.h"
 
 namespace nvd::cad {
 
@@ -38,12 +46,35 @@ struct VoronoiLabels {
   size_t far_field_nodes = 0;  // nodes labelled on the coarse mesh
 };
 
+class MeshNearestPrimitive;
+
+class VoronoiLabeller {
+ public:
+  // Re-meshes gt.shape coarsely for the far field, then restores the standard
+  // (kTriangulationDeflection) triangulation. Keeps references into gt: gt must outlive the
+  // labeller. Throws nvd::Error for a shape with no meshable face.
+  explicit VoronoiLabeller(const GroundTruth& gt);
+  ~VoronoiLabeller();
+
+  // The labels at the nodes of `box` of the R^3 grid, as grids of resolution box.edge. Nodes
+  // outside the grid get id -1, distance +inf and flag 0; the boundary rule counts only
+  // neighbours inside both the grid and the box, so it is exact for every node whose 26
+  // neighbours lie in the box or off the grid. Throws nvd::Error for a resolution outside
+  // [2, 1024] or an empty box.
+  VoronoiLabels label(int resolution, const NodeBox& box) const;
+
+ private:
+  std::unique_ptr<MeshNearestPrimitive> coarse_, fine_;
+};
+
 // Re-meshes gt.shape coarsely for the far field, then restores the standard
 // (kTriangulationDeflection) triangulation. Throws nvd::Error for a shape with no meshable
 // face (e.g. a wire-only file) or a resolution outside [2, 1024].
 VoronoiLabels computeVoronoiLabels(const GroundTruth& gt, int resolution);
 
-// The 26-neighbour boundary rule alone.
+// The 26-neighbour boundary rule alone: over a whole grid, or over the labels of `box` of the
+// R^3 grid (neighbours outside the grid or the box do not count).
 BoundaryMask boundaryOfLabels(const LabelGrid& nearest);
+BoundaryMask boundaryOfLabels(const LabelGrid& nearest, int resolution, const NodeBox& box);
 
 }  // namespace nvd::cad

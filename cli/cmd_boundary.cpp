@@ -8,6 +8,7 @@
 #include "grid/boundary.h"
 #include "grid/udf_input.h"
 #include "io/grid_npy.h"
+#include "pipeline/run_reconstruction.h"
 
 namespace {
 
@@ -32,8 +33,8 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
       ->capture_default_str();
   cmd->callback([args] {
     auto context = nvd::gpu::Context::create();
-    nvd::grid::BoundaryOptions options = nvd::grid::boundaryOptionsFromFlag(args->source);
-    if (options.source == nvd::grid::BoundarySource::Network) options.path = args->weights;
+    nvd::grid::BoundaryOptions options = nvd::pipeline::boundaryFromFlag(
+        args->source, args->weights, "--boundary nvd: no shipped weights found; pass --weights FILE or use --boundary analytic");
     options.max_turn_degrees = args->max_turn_degrees;
     const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution);
     const nvd::BoundaryMask mask = nvd::grid::computeBoundary(*context, in.udf, options);

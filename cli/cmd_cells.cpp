@@ -14,6 +14,7 @@
 #include "grid/cells.h"
 #include "grid/udf_input.h"
 #include "io/grid_npy.h"
+#include "pipeline/run_reconstruction.h"
 #include "io/output_file.h"
 
 namespace {
@@ -42,8 +43,8 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   cmd->add_option("--max-growth", args->max_growth, "growth layers into the boundary for contacts")->capture_default_str();
   cmd->callback([args] {
     auto context = nvd::gpu::Context::create();
-    nvd::grid::BoundaryOptions boundary_options = nvd::grid::boundaryOptionsFromFlag(args->source);
-    if (boundary_options.source == nvd::grid::BoundarySource::Network) boundary_options.path = args->weights;
+    nvd::grid::BoundaryOptions boundary_options = nvd::pipeline::boundaryFromFlag(
+        args->source, args->weights, "--boundary nvd: no shipped weights found; pass --weights FILE or use --boundary analytic");
     const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution);
     const nvd::BoundaryMask boundary = nvd::grid::computeBoundary(*context, in.udf, boundary_options);
     nvd::grid::CellsOptions options;

@@ -24,6 +24,7 @@
 #include "io/grid_npy.h"
 #include "io/npy.h"
 #include "pipeline/run_reconstruction.h"
+#include "pipeline/shipped_weights.h"
 #ifdef NVD_CLI_HAVE_RENDER
 #include "render/render.h"
 #endif
@@ -101,13 +102,16 @@ void run(const ReconstructArguments& a) {
   };
   nvd::pipeline::ReconstructionRequest request;
   request.input = a.input;
-  // Boundary source: the network once weights ship (the training issue), the analytic rule
-  // until then; a .npy names a ground-truth mask or labels.
+  // Boundary source: the network when weights are given or shipped (pipeline/shipped_weights.h),
+  // the analytic rule otherwise; a .npy names a ground-truth mask or labels.
   std::string boundary_flag = a.boundary;
-  if (boundary_flag.empty()) boundary_flag = (nvd::grid::networkBoundaryAvailable() && !a.weights.empty()) ? "nvd" : "analytic";
+  if (boundary_flag.empty())
+    boundary_flag = nvd::grid::networkBoundaryAvailable() &&
+                            (!a.weights.empty() || !nvd::pipeline::findShippedWeights().empty())
+                        ? "nvd"
+                        : "analytic";
   request.boundary = nvd::pipeline::boundaryFromFlag(
-      boundary_flag, a.weights,
-      "--boundary nvd: no trained weights ship with this build yet; pass --weights FILE or use --boundary analytic");
+      boundary_flag, a.weights, "--boundary nvd: no shipped weights found; pass --weights FILE or use --boundary analytic");
   request.resolution = a.resolution;
   if (request.boundary.source == nvd::grid::BoundarySource::File && !a.resolution_given &&
       nvd::io::fileExtension(a.input) != ".npy") {

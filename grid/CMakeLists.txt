@@ -4,6 +4,7 @@ add_library(nvd_grid STATIC
   gpu_util.cpp
   udf.cpp
   udf_reference.cpp
+  point_udf_nodes.cpp
   analytic_shapes.cpp
   udf_accuracy.cpp
   boundary.cpp

@@ -59,7 +59,8 @@ std::vector<PointDisk> computePointDisks(gpu::Context& context, const PointCloud
                                          const UdfOptions& options = {});
 
 // CPU references: same definitions, exact everywhere (core/kd_tree.h; meshes by brute force, so
-// keep those small).
+// keep those small). The point reference is grid/point_udf_nodes.h over the whole grid, which
+// also evaluates any box of nodes.
 UdfGrid computePointUdfReference(const PointCloud& canonical, int resolution, const UdfOptions& options = {});
 UdfGrid computeMeshUdfReference(const TriangleMesh& canonical, int resolution);
 std::vector<PointDisk> computePointDisksReference(const PointCloud& canonical, const UdfOptions& options = {});

@@ -1,5 +1,6 @@
 // CPU references of grid/udf.h: the same definitions as the GPU passes, evaluated exactly at
-// every node (no far-field shortcut), with a kd-tree for points and brute force for meshes.
+// every node (no far-field shortcut), with a kd-tree for points (grid/point_udf_nodes.h, which
+// also evaluates any box of nodes) and brute force for meshes.
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include "core/closest_point_on_triangle.h"
 #include "core/error.h"
 #include "core/kd_tree.h"
+#include "grid/point_udf_nodes.h"
 #include "grid/udf.h"
 #include "grid/udf_kernels.h"
 
@@ -76,46 +78,7 @@ std::vector<PointDisk> computePointDisksReference(const PointCloud& cloud, const
 
 UdfGrid computePointUdfReference(const PointCloud& cloud, int resolution, const UdfOptions& o) {
   checkInputs(resolution, cloud.size(), "point cloud");
-  const float spacing = float(gridSpacing(resolution));
-  nvd::KdTree tree(cloud.points);
-  std::vector<PointDisk> disks;
-  float max_radius = 0.f;
-  if (o.surface_aware) {
-    disks = computePointDisksReference(cloud, o);
-    for (const auto& d : disks) max_radius = std::max(max_radius, d.radius);
-  }
-  const float band = o.band, blend_end = std::max(o.blend_end, o.band);
-  UdfGrid grid(resolution, 4);
-  forEachNode(resolution, [&](int i, int j, int k) {
-    const Vec3f x = nodePosition(i, j, k, spacing);
-    const auto [d2, nearest] = tree.nearest(x);
-    const float d_ref = std::sqrt(d2);
-    const Vec3f q_ref = cloud.points[nearest];
-    const Vec3f g_ref = d_ref > 0.f ? Vec3f((q_ref - x) / d_ref) : Vec3f(0.f, 0.f, 1.f);
-    if (!o.surface_aware) {
-      store(grid, i, j, k, d_ref, g_ref);
-      return;
-    }
-    float best2 = 1e30f;
-    int best = -1;
-    Vec3f best_q = x;
-    tree.forEachWithin(x, d_ref + max_radius, [&](int p) {
-      const Vec3f q = closestOnDisk(x, disks[p].centre, disks[p].normal, disks[p].radius);
-      const float e2 = (q - x).squaredNorm();
-      if (e2 < best2 || (e2 == best2 && p < best)) {
-        best2 = e2;
-        best = p;
-        best_q = q;
-      }
-    });
-    const float d_disk = std::sqrt(best2);
-    const Vec3f g_disk = d_disk > 0.f ? Vec3f((best_q - x) / d_disk) : Vec3f(-disks[best].normal);
-    const float w = std::clamp((d_ref - band) / std::max(blend_end - band, 1e-12f), 0.f, 1.f);
-    Vec3f g = (1.f - w) * g_disk + w * g_ref;
-    const float len = g.norm();
-    store(grid, i, j, k, (1.f - w) * d_disk + w * d_ref, len > 0.f ? Vec3f(g / len) : g_ref);
-  });
-  return grid;
+  return PointUdfNodes(cloud, resolution, o).box(NodeBox::wholeGrid(resolution));
 }
 
 UdfGrid computeMeshUdfReference(const TriangleMesh& mesh, int resolution) {

@@ -10,6 +10,7 @@
 #include "grid/udf.h"
 #include "io/input_file.h"
 #include "net/weights.h"
+#include "pipeline/shipped_weights.h"
 
 namespace nvd::pipeline {
 
@@ -70,10 +71,10 @@ grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::strin
                                        const std::string& missing_weights_message) {
   grid::BoundaryOptions options = grid::boundaryOptionsFromFlag(flag);
   if (options.source == grid::BoundarySource::Network) {
-    if (weights.empty()) throw Error(missing_weights_message);
-    options.path = weights;
+    options.path = weights.empty() ? findShippedWeights() : weights;
+    if (options.path.empty()) throw Error(missing_weights_message);
     // A bad weight file should fail now, not after the UDF has been computed.
-    (void)net::readUNetWeights(weights);
+    (void)net::readUNetWeights(options.path);
   }
   return options;
 }

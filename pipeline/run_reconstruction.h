@@ -38,8 +38,9 @@ constexpr int kMaxResolution = 1024;
 void checkResolution(int resolution);
 
 // grid::boundaryOptionsFromFlag ("nvd", "analytic", or a .npy path), with the weight file of
-// "nvd": without one it throws `missing_weights_message` (the caller names its own options);
-// a weight file that cannot be read fails here, before the UDF is computed.
+// "nvd": `weights`, else the shipped ones (pipeline/shipped_weights.h), else it throws
+// `missing_weights_message` (the caller names its own options); a weight file that cannot be
+// read fails here, before the UDF is computed.
 grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::string& weights,
                                        const std::string& missing_weights_message);
 

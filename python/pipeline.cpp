@@ -38,7 +38,7 @@ gpu::Context& lockedContext() {
 grid::BoundaryOptions boundaryOptions(const std::string& source, const std::string& weights) {
   return pipeline::boundaryFromFlag(
       source, weights,
-      "boundary \"nvd\": no trained weights ship with this build yet; pass weights=FILE or use \"analytic\"");
+      "boundary \"nvd\": no shipped weights found; pass weights=FILE or use \"analytic\"");
 }
 
 // writeStep writes files only, so the bytes go through a private temporary folder.

@@ -22,3 +22,8 @@ nvd_add_cli_test(cli_interrupt interrupt_test.sh)
 nvd_add_cli_test(cli_progress progress_test.sh)
 # Device memory budget / host memory limit exceeded: one error line naming the limit, exit 1.
 nvd_add_cli_test(cli_limits limits_test.sh)
+# `nvd dataset`: two seeds at R=64, resume (skip, rebuild a missing or damaged file
+# identically), test seeds and split-crossing ranges refused, bad arguments.
+if(TARGET nvd_train_dataset)
+  nvd_add_cli_test(cli_dataset dataset_test.sh)
+endif()
