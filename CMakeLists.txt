@@ -15,7 +15,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 option(NVD_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(NVD_WITH_TORCH "Build the libtorch comparison into nvd-bench when libtorch is installed" ON)
+option(NVD_WITH_TORCH "Build nvd-train (the libtorch trainer) and nvd-bench's libtorch comparison when libtorch is installed" ON)
 option(NVD_WITH_CGAL "Build the CGAL Efficient RANSAC baseline (GPL-3, bench only)" ON)
 
 find_package(Vulkan REQUIRED)

@@ -1,6 +1,6 @@
 # nvd-bench: every bench/bench_*.cpp registers one sub-command (bench/bench_registry.h).
-# libtorch is optional and linked here only (never into the nvd CLI): torch_*.cpp files are
-# built when NVD_WITH_TORCH is on and find_package(Torch) succeeds.
+# libtorch is optional and linked here and into nvd-train only (never into the nvd CLI):
+# torch_*.cpp files are built when the trainer's nvd_train_torch library exists.
 file(GLOB NVD_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB NVD_BENCH_TORCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/torch_*.cpp)
 list(REMOVE_ITEM NVD_BENCH_SOURCES ${NVD_BENCH_TORCH_SOURCES})
@@ -17,16 +17,15 @@ if(TARGET nvd_engine_unet)
   target_compile_definitions(nvd-bench PRIVATE NVD_BENCH_HAVE_VULKAN_UNET=1)
 endif()
 
-if(NVD_WITH_TORCH)
-  find_package(Torch QUIET)
-  if(Torch_FOUND)
-    message(STATUS "nvd-bench: libtorch ${Torch_VERSION} found, the torch comparison is built")
-    target_sources(nvd-bench PRIVATE ${NVD_BENCH_TORCH_SOURCES})
-    target_link_libraries(nvd-bench PRIVATE ${TORCH_LIBRARIES})
-    target_compile_definitions(nvd-bench PRIVATE NVD_BENCH_HAVE_TORCH=1)
-  else()
-    message(STATUS "nvd-bench: libtorch not found, torch fields will be null")
-  endif()
+# The torch runner uses the trainer's libtorch U-Net (train/torch_unet.h), so it is built
+# whenever that library is: NVD_WITH_TORCH on and libtorch found (train/CMakeLists.txt).
+if(TARGET nvd_train_torch)
+  message(STATUS "nvd-bench: libtorch found, the torch comparison is built")
+  target_sources(nvd-bench PRIVATE ${NVD_BENCH_TORCH_SOURCES})
+  target_link_libraries(nvd-bench PRIVATE nvd_train_torch)
+  target_compile_definitions(nvd-bench PRIVATE NVD_BENCH_HAVE_TORCH=1)
+else()
+  message(STATUS "nvd-bench: libtorch not found (or NVD_WITH_TORCH off), torch fields will be null")
 endif()
 
 # CGAL Efficient RANSAC baseline (GPL-3): its own executable, nvd-ransac.

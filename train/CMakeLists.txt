@@ -16,3 +16,40 @@ if(TARGET nvd_synth AND TARGET nvd_cad AND TARGET nvd_grid)
 endif()
 
 # ---- libtorch trainer (nvd_train_torch, nvd-train) ----
+# The libtorch U-Net (shared with nvd-bench's torch runner), the fit/export/evaluate logic and
+# the nvd-train executable. Only when NVD_WITH_TORCH is on and libtorch is found; without it
+# the rest of the project configures and builds as before.
+if(NVD_WITH_TORCH)
+  get_property(nvd_imported_before_torch DIRECTORY PROPERTY IMPORTED_TARGETS)
+  find_package(Torch QUIET)
+  if(Torch_FOUND AND TARGET nvd_io)
+    # libtorch's imported targets (torch, torch_cpu, c10, ...) are local to this folder; the
+    # consumers of nvd_train_torch elsewhere (bench/, tests/train/) must resolve them too.
+    get_property(nvd_imported_with_torch DIRECTORY PROPERTY IMPORTED_TARGETS)
+    foreach(target IN LISTS nvd_imported_with_torch)
+      if(NOT target IN_LIST nvd_imported_before_torch)
+        set_target_properties(${target} PROPERTIES IMPORTED_GLOBAL TRUE)
+      endif()
+    endforeach()
+    message(STATUS "nvd-train: libtorch ${Torch_VERSION} found, the trainer is built")
+    add_library(nvd_train_torch STATIC
+      torch_unet.cpp
+      cube_symmetry.cpp
+      patch_store.cpp
+      epoch_sampler.cpp
+      toy_patches.cpp
+      focal_loss.cpp
+      validation.cpp
+      checkpoint.cpp
+      trainer.cpp
+    )
+    # nvd_io for the parity folder's .npy writer only (nvd_io needs nothing beyond core).
+    target_link_libraries(nvd_train_torch PUBLIC nvd_options nvd_net nvd_train_data ${TORCH_LIBRARIES}
+                                          PRIVATE nvd_io)
+    add_executable(nvd-train nvd_train.cpp)
+    set_target_properties(nvd-train PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+    target_link_libraries(nvd-train PRIVATE nvd_train_torch CLI11::CLI11)
+  else()
+    message(STATUS "nvd-train: libtorch (or io/, for the parity files) not found, the trainer is not built")
+  endif()
+endif()

@@ -10,3 +10,13 @@ if(TARGET nvd_train_dataset)
 endif()
 
 # ---- trainer tests (only when libtorch was found) ----
+if(TARGET nvd_train_torch)
+  nvd_add_test(test_train_torch
+    SOURCES test_augmentation.cpp test_focal_loss.cpp test_fit.cpp
+    LIBS nvd_train_torch nvd_io)
+  # nvd-train as a user runs it: usage errors, missing data, a tiny fit stopped by SIGINT and
+  # resumed, export and evaluate.
+  add_test(NAME cli_train COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_cli_test.sh $<TARGET_FILE:nvd-train>
+                                  ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli_train PROPERTIES TIMEOUT 300)
+endif()

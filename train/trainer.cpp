@@ -1,0 +1,351 @@
+#include "train/trainer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "core/error.h"
+#include "io/npy.h"
+#include "net/weights.h"
+#include "train/checkpoint.h"
+#include "train/cube_symmetry.h"
+#include "train/epoch_sampler.h"
+#include "train/focal_loss.h"
+
+namespace nvd::train {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kTrainCsvHeader = "step,seconds,loss,patches_per_s";
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+void rememberStopSignal(int signal) { g_stop_signal = signal; }
+
+// SIGINT/SIGTERM only set a flag while a fit runs: the step in flight completes and the
+// checkpoint is written before the fit returns. The previous handlers come back afterwards.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = rememberStopSignal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous_int_);
+    sigaction(SIGTERM, &action, &previous_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+  int received() const { return g_stop_signal; }
+
+ private:
+  struct sigaction previous_int_ = {};
+  struct sigaction previous_term_ = {};
+};
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+fs::path existingSubfolder(const std::string& data_dir, const char* name) {
+  std::error_code error;
+  if (!fs::is_directory(data_dir, error)) throw Error("data folder " + data_dir + " does not exist");
+  const fs::path folder = fs::path(data_dir) / name;
+  if (!fs::is_directory(folder, error))
+    throw Error("data folder " + data_dir + " has no " + name + "/ folder (expected " + name + "/*.nvdp)");
+  return folder;
+}
+
+// A CSV whose rows start with a step: rows past `step` (written after the checkpoint a resumed
+// run starts from) are dropped, so the log matches the run's state again.
+void keepRowsUpToStep(const fs::path& path, const std::string& header, int64_t step) {
+  std::vector<std::string> rows;
+  if (std::ifstream in{path}) {
+    std::string line;
+    std::getline(in, line);  // the header
+    while (std::getline(in, line)) {
+      char* end = nullptr;
+      const long long row_step = std::strtoll(line.c_str(), &end, 10);
+      if (end != line.c_str() && row_step <= step) rows.push_back(line);
+    }
+  }
+  const fs::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    out << header << '\n';
+    for (const std::string& row : rows) out << row << '\n';
+    if (!out) throw Error("cannot write " + temporary.string());
+  }
+  std::error_code error;
+  fs::rename(temporary, path, error);
+  if (error) throw Error("cannot rename " + temporary.string() + " to " + path.string() + " (" + error.message() + ")");
+}
+
+class CsvLog {
+ public:
+  explicit CsvLog(const fs::path& path) : path_(path), out_(path, std::ios::app) {
+    if (!out_) throw Error("cannot open " + path.string() + " for appending");
+  }
+  void row(const std::string& line) {
+    out_ << line << '\n';
+    out_.flush();
+    if (!out_) throw Error("cannot write " + path_.string());
+  }
+
+ private:
+  fs::path path_;
+  std::ofstream out_;
+};
+
+struct Batch {
+  torch::Tensor features, targets, band;  // (B,4,32³), (B,1,32³), (B,1,32³)
+};
+
+// The next `count` samples, each under its random cube symmetry.
+Batch nextBatch(EpochSampler& sampler, PatchFolder& folder, int count) {
+  const int64_t s = kPatchEdge;
+  Batch batch{torch::empty({count, kFeatureChannels, s, s, s}, torch::kFloat32),
+              torch::empty({count, 1, s, s, s}, torch::kFloat32), torch::empty({count, 1, s, s, s}, torch::kFloat32)};
+  std::vector<float> decoded(size_t(kFeatureChannels) * kPatchVoxelCount);
+  std::vector<uint8_t> boundary(kPatchVoxelCount);
+  for (int n = 0; n < count; ++n) {
+    const Sample sample = sampler.next(folder);
+    const CubeSymmetry symmetry = CubeSymmetry::fromIndex(sample.symmetry);
+    const StoredPatch& patch = folder.patch(sample.patch);
+    float* features = batch.features.data_ptr<float>() + int64_t(n) * kFeatureChannels * kPatchVoxelCount;
+    folder.decodeFeatures(sample.patch, decoded.data());
+    transformPatchFeatures(symmetry, decoded.data(), features);
+    transformPatchFlags(symmetry, patch.boundary.data(), boundary.data());
+    std::copy(boundary.begin(), boundary.end(), batch.targets.data_ptr<float>() + int64_t(n) * kPatchVoxelCount);
+    bandMask(features, patch.band, batch.band.data_ptr<float>() + int64_t(n) * kPatchVoxelCount);
+  }
+  return batch;
+}
+
+void checkPositive(int64_t value, const char* flag) {
+  if (value < 1) throw Error(std::string(flag) + " must be at least 1, got " + std::to_string(value));
+}
+
+void requireSame(int given, int stored, const char* flag, const std::string& run_dir) {
+  if (given != stored)
+    throw Error("run " + run_dir + " was started with " + flag + " " + std::to_string(stored) + ", " + flag + " " +
+                std::to_string(given) + " disagrees (drop the flag or use another --run)");
+}
+
+}  // namespace
+
+FitResult runFit(const FitOptions& options, std::ostream& log) {
+  PatchFolder train_folder(existingSubfolder(options.data_dir, "train").string());
+  PatchFolder val_folder(existingSubfolder(options.data_dir, "val").string());
+  if (options.batch) checkPositive(*options.batch, "--batch");
+  checkPositive(options.threads, "--threads");
+  if (options.learning_rate && !(*options.learning_rate > 0.0)) throw Error("--lr must be positive");
+  if (options.steps && *options.steps < 0) throw Error("--steps must not be negative");
+  if (options.hours && !(*options.hours >= 0.0)) throw Error("--hours must not be negative");
+  if (options.val_every.value_or(0) < 0 || options.checkpoint_every.value_or(0) < 0)
+    throw Error("--val-every and --checkpoint-every must not be negative");
+
+  std::error_code error;
+  fs::create_directories(options.run_dir, error);
+  if (!fs::is_directory(options.run_dir, error)) throw Error("cannot create run folder " + options.run_dir);
+  const fs::path run_dir(options.run_dir);
+  const fs::path checkpoint_path = run_dir / "checkpoint.pt";
+  const fs::path best_path = run_dir / "best.pt";
+  torch::set_num_threads(options.threads);
+
+  RunState state;
+  UNet3D model{nullptr};
+  std::unique_ptr<torch::optim::Adam> optimizer;
+  std::optional<EpochSampler> sampler;
+  if (fs::exists(checkpoint_path)) {
+    LoadedRun run = readRunFile(checkpoint_path.string(), true);
+    state = run.state;
+    if (options.width) requireSame(*options.width, state.architecture.base_width, "--width", options.run_dir);
+    if (options.depth) requireSame(*options.depth, state.architecture.depth, "--depth", options.run_dir);
+    model = run.model;
+    optimizer = std::move(run.optimizer);
+    sampler = EpochSampler::deserialize(state.sampler, checkpoint_path.string());
+    if (options.batch) state.batch = *options.batch;
+    if (options.learning_rate) state.learning_rate = *options.learning_rate;
+    if (options.val_every) state.val_every = *options.val_every;
+    if (options.checkpoint_every) state.checkpoint_every = *options.checkpoint_every;
+    for (auto& group : optimizer->param_groups())
+      static_cast<torch::optim::AdamOptions&>(group.options()).lr(state.learning_rate);
+    log << "resuming " << options.run_dir << " at step " << state.step << " (" << state.architecture.describe()
+        << ", epoch " << sampler->epoch() << ")\n";
+  } else {
+    state.architecture.base_width = options.width.value_or(8);
+    state.architecture.depth = options.depth.value_or(4);
+    state.architecture.validate("nvd-train fit");
+    state.batch = options.batch.value_or(8);
+    state.learning_rate = options.learning_rate.value_or(1e-4);
+    state.val_every = options.val_every.value_or(200);
+    state.checkpoint_every = options.checkpoint_every.value_or(100);
+    torch::manual_seed(options.seed);  // the initial weights
+    model = UNet3D(state.architecture);
+    optimizer =
+        std::make_unique<torch::optim::Adam>(model->parameters(), torch::optim::AdamOptions(state.learning_rate));
+    sampler.emplace(options.seed);
+    fs::remove(best_path, error);  // left by an attempt that stopped before its first checkpoint
+    log << "new run " << options.run_dir << ": " << state.architecture.describe() << ", "
+        << net::trainableParameterCount(state.architecture) << " trainable parameters\n";
+  }
+  state.data_dir = fs::absolute(options.data_dir).lexically_normal().string();
+  keepRowsUpToStep(run_dir / "train.csv", kTrainCsvHeader, state.step);
+  keepRowsUpToStep(run_dir / "val.csv", validationCsvHeader(), state.step);
+  CsvLog train_csv(run_dir / "train.csv");
+  CsvLog val_csv(run_dir / "val.csv");
+
+  train_folder.rescan();
+  val_folder.rescan();
+  if (train_folder.totalPatches() == 0)
+    throw Error("data folder " + options.data_dir + ": train/ holds no .nvdp patch");
+  log << "train: " << train_folder.totalPatches() << " patches in " << train_folder.fileCount()
+      << " files; val: " << val_folder.totalPatches() << " patches in " << val_folder.fileCount() << " files; batch "
+      << state.batch << ", lr " << state.learning_rate << ", validation every " << state.val_every
+      << ", checkpoint every " << state.checkpoint_every << " steps, " << options.threads << " threads\n";
+
+  const StopSignals stop_signals;
+  const auto run_start = std::chrono::steady_clock::now();
+  const double seconds_before = state.seconds;
+  // A resumed run's checkpoint already holds its state; a new run writes one even for 0 steps.
+  int64_t saved_step = fs::exists(checkpoint_path) ? state.step : -1;
+  if (options.steps && state.step >= *options.steps)
+    log << "run " << options.run_dir << " is already at step " << state.step << " (--steps " << *options.steps << ")\n";
+  double loss_sum_since_save = 0.0;
+  int64_t steps_since_save = 0;
+  auto saveCheckpoint = [&] {
+    state.seconds = seconds_before + secondsSince(run_start);
+    state.sampler = sampler->serialize();
+    writeRunFile(checkpoint_path.string(), model, optimizer.get(), state);
+    saved_step = state.step;
+    char line[256];
+    std::snprintf(line, sizeof line, "step %lld: mean loss %.5f over the last %lld steps, checkpoint written\n",
+                  (long long)state.step, steps_since_save ? loss_sum_since_save / double(steps_since_save) : 0.0,
+                  (long long)steps_since_save);
+    log << line << std::flush;
+    loss_sum_since_save = 0.0;
+    steps_since_save = 0;
+  };
+
+  model->train();
+  while (!(options.steps && state.step >= *options.steps) && !stop_signals.received() &&
+         !(options.hours && secondsSince(run_start) >= *options.hours * 3600.0)) {
+    const auto step_start = std::chrono::steady_clock::now();
+    Batch batch = nextBatch(*sampler, train_folder, state.batch);
+    optimizer->zero_grad();
+    torch::Tensor loss = bandFocalLoss(model->forward(batch.features), batch.targets, batch.band);
+    loss.backward();
+    optimizer->step();
+    ++state.step;
+    const double loss_value = loss.item<double>();
+    const double step_seconds = secondsSince(step_start);
+    loss_sum_since_save += loss_value;
+    ++steps_since_save;
+    char row[160];
+    std::snprintf(row, sizeof row, "%lld,%.3f,%.7g,%.3f", (long long)state.step,
+                  seconds_before + secondsSince(run_start), loss_value, double(state.batch) / step_seconds);
+    train_csv.row(row);
+
+    if (state.val_every && state.step % state.val_every == 0) {
+      val_folder.rescan();
+      if (val_folder.totalPatches() == 0) {
+        log << "step " << state.step << ": validation skipped, " << val_folder.folder() << " holds no patch yet\n";
+      } else {
+        const ValidationReport report = validate(model, val_folder, state.batch);
+        val_csv.row(validationCsvRow(state.step, report));
+        const bool best = report.network.f1() > state.best_f1;
+        log << "step " << state.step << ": " << describeValidation(report) << (best ? " (best)" : "") << '\n'
+            << std::flush;
+        if (best) {
+          state.best_f1 = report.network.f1();
+          state.best_step = state.step;
+          state.seconds = seconds_before + secondsSince(run_start);
+          state.sampler = sampler->serialize();
+          writeRunFile(best_path.string(), model, nullptr, state);
+        }
+      }
+    }
+    if (state.checkpoint_every && state.step % state.checkpoint_every == 0) saveCheckpoint();
+  }
+  if (saved_step != state.step) saveCheckpoint();
+  FitResult result;
+  result.step = state.step;
+  result.stop_signal = stop_signals.received();
+  if (result.stop_signal)
+    log << "stopped by " << (result.stop_signal == SIGINT ? "SIGINT" : "SIGTERM") << " at step " << state.step << '\n';
+  return result;
+}
+
+void runExport(const ExportOptions& options, std::ostream& log) {
+  if (options.which != "best" && options.which != "last")
+    throw Error("--which must be best or last, got " + options.which);
+  const fs::path path = fs::path(options.run_dir) / (options.which == "best" ? "best.pt" : "checkpoint.pt");
+  if (!fs::exists(path)) {
+    if (!fs::is_directory(options.run_dir)) throw Error("run folder " + options.run_dir + " does not exist");
+    throw Error("run " + options.run_dir + " has no " + path.filename().string() +
+                (options.which == "best" ? " (no validation has run yet; --which last exports the checkpoint)" : ""));
+  }
+  torch::set_num_threads(options.threads);
+  LoadedRun run = readRunFile(path.string(), false);
+  run.model->eval();
+  net::writeUNetWeights(options.out, saveUNetWeights(run.model));
+  log << "wrote " << options.out << ": " << run.state.architecture.describe() << ", step " << run.state.step;
+  if (options.which == "best") log << ", validation F1 " << run.state.best_f1;
+  log << '\n';
+  if (options.parity.empty()) return;
+
+  if (fs::path(options.parity).extension() == ".npz")
+    throw Error("parity output " + options.parity +
+                ": give a folder (inputs.npy and probabilities.npy are written into it)");
+  if (options.parity_patches < 1) throw Error("--parity-patches must be at least 1");
+  const std::string data_dir = options.data_dir.empty() ? run.state.data_dir : options.data_dir;
+  PatchFolder val_folder(existingSubfolder(data_dir, "val").string());
+  val_folder.rescan();
+  std::vector<PatchRef> refs = val_folder.allPatches();
+  if (refs.empty()) throw Error("data folder " + data_dir + ": val/ holds no patch for the parity file");
+  refs.resize(std::min(refs.size(), size_t(options.parity_patches)));
+  const int64_t count = int64_t(refs.size()), s = kPatchEdge;
+  torch::Tensor inputs = torch::empty({count, kFeatureChannels, s, s, s}, torch::kFloat32);
+  for (int64_t n = 0; n < count; ++n)
+    val_folder.decodeFeatures(refs[size_t(n)], inputs.data_ptr<float>() + n * kFeatureChannels * kPatchVoxelCount);
+  torch::Tensor probabilities;
+  {
+    torch::NoGradGuard no_grad;
+    probabilities = torch::sigmoid(run.model->forward(inputs)).contiguous();
+  }
+  std::error_code error;
+  fs::create_directories(options.parity, error);
+  if (!fs::is_directory(options.parity)) throw Error("cannot create parity folder " + options.parity);
+  const size_t n = size_t(count);
+  io::writeNpy((fs::path(options.parity) / "inputs.npy").string(), {n, size_t(kFeatureChannels), 32, 32, 32},
+               inputs.data_ptr<float>());
+  io::writeNpy((fs::path(options.parity) / "probabilities.npy").string(),
+               {n, size_t(run.state.architecture.output_channels), 32, 32, 32}, probabilities.data_ptr<float>());
+  log << "wrote " << options.parity << ": " << count << " patches of " << val_folder.folder()
+      << " and libtorch's eval-mode probabilities\n";
+}
+
+ValidationReport runEvaluate(const std::string& weights_path, const std::string& patch_folder, int batch, int threads) {
+  checkPositive(batch, "--batch");
+  checkPositive(threads, "--threads");
+  PatchFolder folder(patch_folder);
+  const net::UNetWeights weights = net::readUNetWeights(weights_path);
+  folder.rescan();
+  if (folder.totalPatches() == 0) throw Error("patch folder " + patch_folder + " holds no .nvdp patch");
+  torch::set_num_threads(threads);
+  UNet3D model(weights.architecture);
+  loadUNetWeights(model, weights);
+  return validate(model, folder, batch);
+}
+
+}  // namespace nvd::train
