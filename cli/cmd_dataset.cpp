@@ -181,6 +181,10 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
                   "Largest Gaussian noise sigma, a fraction of the bbox diagonal (noisy parts: uniform in (0, max])")
       ->default_val(0.015);
   cmd->add_option("--clean-share", options->build.clean_share, "Share of parts without noise")->default_val(0.25);
+  cmd->add_option("--noise", options->build.noise,
+                  "Every part gets exactly this noise sigma (fraction of the diagonal) instead of the draw above, "
+                  "e.g. 0 or 0.01 for evaluation sets")
+      ->check(CLI::Range(0.0, 0.1));
   cmd->add_option("-j,--jobs", options->jobs, "Parts built at once (each also uses the TBB threads)")->default_val(1);
   cmd->callback([options] { runDataset(*options); });
 });

@@ -108,7 +108,7 @@ PartPatches buildPatchesOfGroundTruth(const cad::GroundTruth& gt, uint64_t seed,
   out.file.seed = seed;
   out.file.band = o.band;
   // The scan uses the sigma as the file records it (f32), so the file alone reproduces it.
-  out.file.noise = float(noiseSigmaOfSeed(seed, o.max_noise, o.clean_share));
+  out.file.noise = float(o.noise >= 0.0 ? o.noise : noiseSigmaOfSeed(seed, o.max_noise, o.clean_share));
   const double sigma = double(out.file.noise);
 
   auto t0 = Clock::now();

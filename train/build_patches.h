@@ -38,6 +38,7 @@ struct PatchBuildOptions {
   size_t points = 10000;
   double max_noise = 0.015;   // noisy parts: sigma uniform in (0, max_noise] of the diagonal
   double clean_share = 0.25;  // this share of parts gets no noise
+  double noise = -1.0;        // >= 0: every part gets exactly this sigma (evaluation sets)
   float band = 0.07f;         // the inference band (grid/boundary.h)
 };
 

@@ -63,6 +63,14 @@ else
   bad "resume rebuild: $(cat "$WORK/run3.stdout" "$WORK/run3.stderr")"
 fi
 
+# 4. --noise fixes every part's sigma (evaluation sets at one noise level).
+"$NVD" dataset -o "$WORK/fixed" --split val --first 100000 --count 2 "${SMALL[@]}" --noise 0.01 > "$WORK/run4.stdout" 2> "$WORK/run4.stderr"
+if [[ $? -eq 0 && $(grep -cE '^seed 10000[01] \([a-z]+\): 3 patches, noise 0\.0100;' "$WORK/run4.stdout") -eq 2 ]]; then
+  ok "--noise 0.01: both parts at sigma 0.0100"
+else
+  bad "--noise: $(cat "$WORK/run4.stdout" "$WORK/run4.stderr")"
+fi
+
 # expect_error NAME PATTERN ARGS...: exit 1 and exactly one stderr line "nvd: error: ..." matching PATTERN.
 expect_error() {
   local name=$1 pattern=$2
