@@ -14,6 +14,7 @@ namespace {
 
 struct BoundaryArguments {
   std::string input, output, source = "analytic", weights;
+  bool no_tta = false;
   int resolution = 256;
   float max_turn_degrees = 5.f;
 };
@@ -25,6 +26,7 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   cmd->add_option("--boundary", args->source, "nvd (network, needs --weights), analytic, or a ground-truth .npy")
       ->capture_default_str();
   cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd");
+  cmd->add_flag("--no-tta", args->no_tta, "network boundary: one pass instead of the 4-pass flip test-time augmentation (4x faster)");
   cmd->add_option("-o,--output", args->output, "output .npy, uint8 (R,R,R), 1 = boundary")->required();
   cmd->add_option("--resolution", args->resolution, "grid nodes per axis (ignored for a .npy INPUT)")
       ->capture_default_str()
@@ -35,8 +37,10 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
     auto context = nvd::gpu::Context::create();
     nvd::grid::BoundaryOptions options = nvd::pipeline::boundaryFromFlag(
         args->source, args->weights, "--boundary nvd: no shipped weights found; pass --weights FILE or use --boundary analytic");
+    options.flip_tta = !args->no_tta;
     options.max_turn_degrees = args->max_turn_degrees;
-    const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution);
+    const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution,
+                                                  nvd::pipeline::udfOptionsFor(options));
     const nvd::BoundaryMask mask = nvd::grid::computeBoundary(*context, in.udf, options);
     nvd::io::writeGridNpy(args->output, mask);
     size_t ones = 0;

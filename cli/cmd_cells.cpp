@@ -21,6 +21,7 @@ namespace {
 
 struct CellsArguments {
   std::string input, output, source = "analytic", weights;
+  bool no_tta = false;
   int resolution = 256;
   bool no_fill = false;
   int min_cell_voxels = 10;
@@ -34,6 +35,7 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   cmd->add_option("--boundary", args->source, "nvd (network, needs --weights), analytic, or a (R,R,R) .npy")
       ->capture_default_str();
   cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd");
+  cmd->add_flag("--no-tta", args->no_tta, "network boundary: one pass instead of the 4-pass flip test-time augmentation (4x faster)");
   cmd->add_option("-o,--output", args->output, "output folder")->required();
   cmd->add_option("--resolution", args->resolution, "grid nodes per axis (ignored for a .npy INPUT)")
       ->capture_default_str()
@@ -45,7 +47,9 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
     auto context = nvd::gpu::Context::create();
     nvd::grid::BoundaryOptions boundary_options = nvd::pipeline::boundaryFromFlag(
         args->source, args->weights, "--boundary nvd: no shipped weights found; pass --weights FILE or use --boundary analytic");
-    const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution);
+    boundary_options.flip_tta = !args->no_tta;
+    const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution,
+                                                  nvd::pipeline::udfOptionsFor(boundary_options));
     const nvd::BoundaryMask boundary = nvd::grid::computeBoundary(*context, in.udf, boundary_options);
     nvd::grid::CellsOptions options;
     options.fill_holes = !args->no_fill;

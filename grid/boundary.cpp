@@ -28,7 +28,7 @@ BoundaryMask computeBoundary(gpu::Context& context, const UdfGrid& udf, const Bo
   switch (o.source) {
     case BoundarySource::Analytic: return analyticBoundary(udf, o.band, o.max_turn_degrees);
     case BoundarySource::File: return boundaryFromNpy(o.path, udf.resolution);
-    case BoundarySource::Network: return networkBoundary(context, udf, o.path, o.band);
+    case BoundarySource::Network: return networkBoundary(context, udf, o);
   }
   throw Error("boundary: unknown source");
 }

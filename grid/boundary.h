@@ -23,6 +23,9 @@ struct BoundaryOptions {
   // Analytic: a band voxel is boundary when g turns by more than this between it and a band
   // 26-neighbour, per unit of neighbour distance in voxels.
   float max_turn_degrees = 5.f;
+  // Network: the authors' 4-pass flip test-time augmentation (net/inference.h); off runs one
+  // pass, 4x faster.
+  bool flip_tta = true;
 };
 
 // Parses "nvd" / "analytic" / anything else as a .npy path.
@@ -46,7 +49,7 @@ BoundaryMask analyticBoundary(const UdfGrid& udf, float band = 0.07f, float max_
 BoundaryMask boundaryFromNpy(const std::string& path, int resolution);
 
 // NVD-Net through net/inference.h; throws nvd::Error when this build has no network.
-BoundaryMask networkBoundary(gpu::Context& context, const UdfGrid& udf, const std::string& weights_path, float band);
+BoundaryMask networkBoundary(gpu::Context& context, const UdfGrid& udf, const BoundaryOptions& options);
 bool networkBoundaryAvailable();
 
 }  // namespace nvd::grid

@@ -20,19 +20,19 @@ bool networkBoundaryAvailable() {
 #endif
 }
 
-BoundaryMask networkBoundary(gpu::Context& context, const UdfGrid& udf, const std::string& weights_path, float band) {
+BoundaryMask networkBoundary(gpu::Context& context, const UdfGrid& udf, const BoundaryOptions& boundary) {
 #ifdef NVD_GRID_HAVE_NETWORK
-  if (weights_path.empty()) throw Error("boundary nvd: --weights FILE is required");
-  const net::FoldedUNet folded = net::foldBatchNorm(net::readUNetWeights(weights_path));
+  if (boundary.path.empty()) throw Error("boundary nvd: --weights FILE is required");
+  const net::FoldedUNet folded = net::foldBatchNorm(net::readUNetWeights(boundary.path));
   gpu::VulkanUNetBackend backend(folded, context);
   net::InferenceOptions options;
-  options.band = band;
+  options.band = boundary.band;
+  options.flip_tta = boundary.flip_tta;
   return net::predictBoundary(udf, backend, options).mask;
 #else
   (void)context;
   (void)udf;
-  (void)weights_path;
-  (void)band;
+  (void)boundary;
   throw Error("boundary nvd: this build has no network backend (the net module and the Vulkan U-Net are not built)");
 #endif
 }

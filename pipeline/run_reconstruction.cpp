@@ -50,7 +50,7 @@ grid::UdfInput pointsUdf(gpu::Context& context, const ReconstructionRequest& req
   if (!request.frame) throw Error(request.input + ": in-memory points need the canonical frame they are in");
   grid::UdfInput in;
   const auto t0 = Clock::now();
-  in.udf = grid::computePointUdf(context, *request.points, request.resolution);
+  in.udf = grid::computePointUdf(context, *request.points, request.resolution, udfOptionsFor(request.boundary));
   in.seconds = since(t0);
   in.frame = *request.frame;
   in.points = *request.points;
@@ -65,6 +65,12 @@ void checkResolution(int resolution) {
   if (resolution < kMinResolution || resolution > kMaxResolution)
     throw Error("resolution: " + std::to_string(resolution) + " is outside " + std::to_string(kMinResolution) + ".." +
                 std::to_string(kMaxResolution));
+}
+
+grid::UdfOptions udfOptionsFor(const grid::BoundaryOptions& boundary) {
+  grid::UdfOptions options;
+  options.use_input_normals = boundary.source != grid::BoundarySource::Network;
+  return options;
 }
 
 grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::string& weights,
@@ -102,7 +108,8 @@ ReconstructionRun computeCells(gpu::Context& context, const ReconstructionReques
   if (request.points || io::fileExtension(request.input) != ".npy") checkGridBinding(context, request.resolution);
   announce(started, "udf");
   run.input = request.points ? pointsUdf(context, request)
-                             : grid::loadOrComputeUdf(context, request.input, request.resolution, {}, request.frame);
+                             : grid::loadOrComputeUdf(context, request.input, request.resolution,
+                                                       udfOptionsFor(request.boundary), request.frame);
   const grid::UdfInput& in = run.input;
   checkGridBinding(context, in.udf.resolution);
   info.frame = in.frame;

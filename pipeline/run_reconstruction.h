@@ -44,6 +44,11 @@ void checkResolution(int resolution);
 grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::string& weights,
                                        const std::string& missing_weights_message);
 
+// The UDF options for a boundary source. The network was trained on the UDF of bare clouds
+// (PCA tangent disks, train/build_patches.h), so it is given that UDF even when the cloud
+// brings normals; the other sources use the cloud's normals.
+grid::UdfOptions udfOptionsFor(const grid::BoundaryOptions& boundary);
+
 // What model.json calls the boundary source: "network", "analytic", or the .npy path.
 std::string boundaryName(const grid::BoundaryOptions& boundary);
 

@@ -87,7 +87,8 @@ expect_error truncated "" "$WORK/truncated.ply" --resolution 32
 ascii_cloud "$WORK/degenerate.ply" 200 'for i in range(200): print("0.5 0.5 0.5")'
 expect_error degenerate "coincident|degenerate" "$WORK/degenerate.ply" --resolution 32
 expect_error wrong_labels "resolution" "$WORK/gt/points.ply" --boundary "$WORK/gt/labels.npy" --resolution 32
-expect_error network_without_weights "weights" "$WORK/gt/points.ply" --boundary nvd --resolution 32
+NVD_WEIGHTS="$WORK/no-such.nvdw" expect_error shipped_weights_missing "NVD_WEIGHTS: .*no-such.nvdw is not a file" \
+  "$WORK/gt/points.ply" --boundary nvd --resolution 32
 head -c 100 "$WORK/gt/points.ply" > "$WORK/bad.nvdw"
 expect_error bad_weights "bad.nvdw" "$WORK/gt/points.ply" --boundary nvd --weights "$WORK/bad.nvdw" --resolution 32
 echo '{"center": [0, 0], "scale": 1}' > "$WORK/frame.json"
