@@ -10,8 +10,17 @@ namespace nvd::cli {
 
 namespace {
 
-// Shorter work shows no live line at all: it would only flicker.
-constexpr std::chrono::milliseconds kShowAfter(1000);
+// Shorter work shows no live line at all: it would only flicker. NVD_PROGRESS_SHOW_AFTER_MS
+// overrides it, so tests of the live line do not depend on how fast a stage runs.
+std::chrono::milliseconds showAfter() {
+  const char* env = std::getenv("NVD_PROGRESS_SHOW_AFTER_MS");
+  if (env && *env) {
+    char* end = nullptr;
+    const long ms = std::strtol(env, &end, 10);
+    if (end && *end == '\0' && ms >= 0) return std::chrono::milliseconds(ms);
+  }
+  return std::chrono::milliseconds(1000);
+}
 // A few redraws a second: enough to look alive, little enough to cost nothing.
 constexpr std::chrono::milliseconds kRedraw(200);
 
@@ -77,12 +86,13 @@ void LiveLine::clearLocked() {
 void LiveLine::run() {
   static const char kSpinner[] = {'|', '/', '-', '\\'};
   unsigned tick = 0;
+  const std::chrono::milliseconds show_after = showAfter();
   std::unique_lock<std::mutex> lock(mutex_);
   while (!stopping_) {
     wake_.wait_for(lock, kRedraw);
     if (stopping_ || !active_) continue;
     const auto elapsed = Clock::now() - started_;
-    if (elapsed < kShowAfter) continue;
+    if (elapsed < show_after) continue;
     // One write per redraw, erasing what is left of a longer previous line.
     std::fprintf(stderr, "\r%s %6.1f s  %c\033[K", label_.c_str(), std::chrono::duration<double>(elapsed).count(),
                  kSpinner[tick++ % 4]);

@@ -105,7 +105,16 @@ ReconstructionRun computeCells(gpu::Context& context, const ReconstructionReques
   info.boundary = boundaryName(request.boundary);
 
   // A .npy grid brings its own resolution, checked once it is read.
-  if (request.points || io::fileExtension(request.input) != ".npy") checkGridBinding(context, request.resolution);
+  const bool resolution_known = request.points || io::fileExtension(request.input) != ".npy";
+  if (resolution_known) checkGridBinding(context, request.resolution);
+  // The network's patches tile the grid at stride 16 (net/inference.h): refuse other sizes now,
+  // not after the UDF.
+  if (resolution_known && request.boundary.source == grid::BoundarySource::Network &&
+      (request.resolution < 32 || request.resolution % 16 != 0))
+    throw Error("resolution " + std::to_string(request.resolution) +
+                ": the network boundary needs a multiple of 16 from 32 (e.g. " +
+                std::to_string(std::max(32, request.resolution / 16 * 16)) + " or " +
+                std::to_string(std::max(32, (request.resolution + 15) / 16 * 16)) + "), or use --boundary analytic");
   announce(started, "udf");
   run.input = request.points ? pointsUdf(context, request)
                              : grid::loadOrComputeUdf(context, request.input, request.resolution,

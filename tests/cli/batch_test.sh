@@ -10,7 +10,7 @@ SHARD_ENV="$SRC/deploy/shard_env.sh"
 # Two children at once on a 2-core machine: one lavapipe thread each.
 export LP_NUM_THREADS=1
 # A tiny grid without the B-Rep solid keeps each reconstruction to a couple of seconds.
-RECONSTRUCT=(--resolution 48 --no-solid)
+RECONSTRUCT=(--resolution 48 --boundary analytic --no-solid)
 
 # Inputs: two scans of the shipped flange, a renamed copy, a garbage PLY and a missing file.
 "$NVD" gt "$SRC/samples/flange-110004.step" -o "$WORK/gt2000" --points 2000 > /dev/null || { echo "FAILED: nvd gt"; exit 1; }

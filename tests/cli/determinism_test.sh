@@ -88,7 +88,7 @@ if same_outputs "$WORK/n1" "$WORK/n2" > /dev/null; then bad "a changed face coun
 "$NVD" gt "$WORK/gen/110007.step" -o "$WORK/part" --points 3000 > /dev/null || { echo "FAILED: nvd gt part"; exit 1; }
 
 check flange "$WORK/flange/points.ply" --boundary "$WORK/flange/labels.npy" --resolution 72
-check part "$WORK/part/points.ply" --resolution 64
+check part "$WORK/part/points.ply" --boundary analytic --resolution 64
 
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]

@@ -14,7 +14,7 @@ R=48  # the runs' grid: about 4 s to the end here, so each point falls in its st
 OUT="$WORK/out/result"
 mkdir -p "$WORK/out"
 # The older result: another resolution, so a new result in its place could not pass for it.
-"$NVD" reconstruct "$WORK/gt/points.ply" -o "$OUT" --resolution 32 --quiet > /dev/null 2> "$WORK/old.stderr" ||
+"$NVD" reconstruct "$WORK/gt/points.ply" -o "$OUT" --resolution 32 --boundary analytic --quiet > /dev/null 2> "$WORK/old.stderr" ||
   { echo "FAILED: the older run: $(cat "$WORK/old.stderr")"; exit 1; }
 cp -a "$OUT" "$WORK/reference"
 python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["finished"] is True' "$OUT/model.json" ||
@@ -31,7 +31,7 @@ interrupt() {
   : > "$err"
   # bash starts background commands with SIGINT ignored (no job control in a script); a user's
   # Ctrl-C reaches a foreground nvd with the default action, which `env` puts back.
-  env --default-signal=INT,TERM "$NVD" reconstruct "$WORK/gt/points.ply" -o "$OUT" --resolution $R > /dev/null 2> "$err" &
+  env --default-signal=INT,TERM "$NVD" reconstruct "$WORK/gt/points.ply" -o "$OUT" --resolution $R --boundary analytic > /dev/null 2> "$err" &
   local pid=$!
   if [[ $when =~ ^[0-9.]+$ ]]; then
     sleep "$when"
@@ -76,7 +76,7 @@ stale=$(leftovers | wc -l)
 # SIGKILL while writing (at "solid") leaves its temporary folder; without one the cleanup
 # below would go untested.
 [[ $stale -gt 0 ]] || bad "no SIGKILL left a temporary folder beside OUTDIR"
-if "$NVD" reconstruct "$WORK/gt/points.ply" -o "$OUT/" --resolution $R --quiet > /dev/null 2> "$WORK/final.stderr"; then
+if "$NVD" reconstruct "$WORK/gt/points.ply" -o "$OUT/" --resolution $R --boundary analytic --quiet > /dev/null 2> "$WORK/final.stderr"; then
   if diff -r "$WORK/reference" "$OUT" > /dev/null; then
     bad "the complete run left the older result in place"
   elif ! python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["finished"] is True' "$OUT/model.json"; then

@@ -11,7 +11,10 @@ command -v script > /dev/null || { echo "FAILED: util-linux 'script' is not inst
 # "longer than a second" the live line needs.
 export LP_NUM_THREADS=1
 "$NVD" gt "$SRC/samples/flange-110004.step" -o "$WORK/gt" --points 4000 > /dev/null || { echo "FAILED: nvd gt"; exit 1; }
-ARGS=(reconstruct "$WORK/gt/points.ply" --resolution 64 --no-preview)
+ARGS=(reconstruct "$WORK/gt/points.ply" --resolution 96 --boundary analytic --no-preview)
+# The live line appears at once instead of after a second, so the redraw check does not depend
+# on how fast this machine runs a stage.
+export NVD_PROGRESS_SHOW_AFTER_MS=0
 
 # Runs nvd with ARGS under a pseudo-terminal; its stderr (stdout goes to /dev/null) into $1.
 on_terminal() {
@@ -46,7 +49,7 @@ done
 
 # (b) On a terminal: redraws of a running stage, then the same finished lines.
 on_terminal "$WORK/tty.err" "$NVD" "${ARGS[@]}" -o "$WORK/tty"
-redraws=$(grep -aoE $'\rnvd reconstruct: [a-z]+ +[0-9]+\\.[0-9] s  [-|/\\\\]\e\\[K' "$WORK/tty.err" | wc -l)
+redraws=$(grep -aoE $'\rnvd reconstruct: [a-z ]+ +[0-9]+\\.[0-9] s  [-|/\\\\]\e\\[K' "$WORK/tty.err" | wc -l)
 if [ "$redraws" -ge 2 ]; then ok "terminal: the running stage is redrawn in place ($redraws redraws)"
 else bad "terminal: $redraws redraws of a running stage"; cat -A "$WORK/tty.err" | head -5; fi
 finished_lines "$WORK/tty.err" > "$WORK/tty.lines"
@@ -62,7 +65,7 @@ on_terminal "$WORK/dumb.err" env TERM=dumb "$NVD" "${ARGS[@]}" --no-solid -o "$W
 if sed 's/\r$//' "$WORK/dumb.err" | grep -q $'[\r\e]'; then bad "TERM=dumb: a live line was drawn"; cat -A "$WORK/dumb.err" | head -3
 elif grep -q "^nvd reconstruct: udf " "$WORK/dumb.err"; then ok "TERM=dumb: plain lines only"
 else bad "TERM=dumb: no stage lines"; fi
-on_terminal "$WORK/quiet.err" "$NVD" reconstruct "$WORK/gt/points.ply" --resolution 64 --no-preview --no-solid --quiet -o "$WORK/quiet"
+on_terminal "$WORK/quiet.err" "$NVD" reconstruct "$WORK/gt/points.ply" --resolution 64 --boundary analytic --no-preview --no-solid --quiet -o "$WORK/quiet"
 [ ! -s "$WORK/quiet.err" ] && ok "--quiet on a terminal: no stderr" || { bad "--quiet on a terminal wrote stderr"; cat -A "$WORK/quiet.err"; }
 
 # (d) nvd batch on a terminal: the whole batch's "k/n done" line, and the piped per-input lines.

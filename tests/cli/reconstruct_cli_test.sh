@@ -89,6 +89,8 @@ expect_error degenerate "coincident|degenerate" "$WORK/degenerate.ply" --resolut
 expect_error wrong_labels "resolution" "$WORK/gt/points.ply" --boundary "$WORK/gt/labels.npy" --resolution 32
 NVD_WEIGHTS="$WORK/no-such.nvdw" expect_error shipped_weights_missing "NVD_WEIGHTS: .*no-such.nvdw is not a file" \
   "$WORK/gt/points.ply" --boundary nvd --resolution 32
+expect_error network_resolution "resolution 40: the network boundary needs a multiple of 16 from 32 \\(e.g. 32 or 48\\)" \
+  "$WORK/gt/points.ply" --boundary nvd --resolution 40
 head -c 100 "$WORK/gt/points.ply" > "$WORK/bad.nvdw"
 expect_error bad_weights "bad.nvdw" "$WORK/gt/points.ply" --boundary nvd --weights "$WORK/bad.nvdw" --resolution 32
 echo '{"center": [0, 0], "scale": 1}' > "$WORK/frame.json"

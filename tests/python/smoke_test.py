@@ -92,7 +92,7 @@ def count_ticks():
 counter = threading.Thread(target=count_ticks)
 counter.start()
 t0 = time.time()
-model = nvd.reconstruct(points, resolution=RESOLUTION)
+model = nvd.reconstruct(points, resolution=RESOLUTION, boundary="analytic")
 seconds = time.time() - t0
 done.set()
 counter.join()
@@ -117,7 +117,7 @@ brep = model["brep"]
 check(brep["valid"] and abs(brep["volume"] - BOX.prod()) < 0.02 * BOX.prod(),
       f"valid solid, volume {brep['volume']:.4f} ~ {BOX.prod()}")
 check(isinstance(model["step"], bytes) and model["step"].startswith(b"ISO-10303-21;"), "STEP bytes")
-check("step" not in nvd.reconstruct(points, resolution=32, solid=False), "solid=False: no STEP")
+check("step" not in nvd.reconstruct(points, resolution=32, boundary="analytic", solid=False), "solid=False: no STEP")
 
 # --- bad input
 expect_value_error("empty array", lambda: nvd.udf(np.array([]), RESOLUTION))

@@ -82,7 +82,7 @@ EXT=.jpg expect_error not-png "must be a .png" "$WORK/tetra.off"
 # nvd reconstruct writes preview.png and input.png into its output (and says how long they
 # took), and --no-preview leaves them out.
 if "$NVD" gt "$SRC/samples/flange-110004.step" -o "$WORK/gt" --points 2000 --resolution 32 > /dev/null 2>&1; then
-  if "$NVD" reconstruct "$WORK/gt/points.ply" -o "$WORK/rec" --resolution 32 > /dev/null 2> "$WORK/rec.stderr"; then
+  if "$NVD" reconstruct "$WORK/gt/points.ply" -o "$WORK/rec" --resolution 32 --boundary analytic > /dev/null 2> "$WORK/rec.stderr"; then
     if [[ -s "$WORK/rec/preview.png" && -s "$WORK/rec/input.png" ]] && grep -qE "^nvd reconstruct: preview +[0-9.]+ s" "$WORK/rec.stderr"; then
       ok "reconstruct wrote preview.png and input.png ($(grep preview "$WORK/rec.stderr"))"
     else
@@ -92,13 +92,13 @@ if "$NVD" gt "$SRC/samples/flange-110004.step" -o "$WORK/gt" --points 2000 --res
     bad "reconstruct failed: $(cat "$WORK/rec.stderr")"
   fi
   # Without a solid the preview shows the fitted surfaces' samples.
-  if "$NVD" reconstruct "$WORK/gt/points.ply" -o "$WORK/rec-ns" --resolution 32 --no-solid > /dev/null 2> "$WORK/rec-ns.stderr" &&
+  if "$NVD" reconstruct "$WORK/gt/points.ply" -o "$WORK/rec-ns" --resolution 32 --boundary analytic --no-solid > /dev/null 2> "$WORK/rec-ns.stderr" &&
     [[ -s "$WORK/rec-ns/preview.png" ]] && grep -q "preview.png (surface samples)" "$WORK/rec-ns.stderr"; then
     ok "reconstruct --no-solid previews the surface samples"
   else
     bad "reconstruct --no-solid: $(grep preview "$WORK/rec-ns.stderr")"
   fi
-  if "$NVD" reconstruct "$WORK/gt/points.ply" -o "$WORK/rec-np" --resolution 32 --no-preview --quiet > /dev/null 2>&1 &&
+  if "$NVD" reconstruct "$WORK/gt/points.ply" -o "$WORK/rec-np" --resolution 32 --boundary analytic --no-preview --quiet > /dev/null 2>&1 &&
     [[ -s "$WORK/rec-np/model.json" && ! -e "$WORK/rec-np/preview.png" && ! -e "$WORK/rec-np/input.png" ]]; then
     ok "reconstruct --no-preview wrote no pictures"
   else
