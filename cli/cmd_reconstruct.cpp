@@ -24,7 +24,6 @@
 #include "io/grid_npy.h"
 #include "io/npy.h"
 #include "pipeline/run_reconstruction.h"
-#include "pipeline/shipped_weights.h"
 #ifdef NVD_CLI_HAVE_RENDER
 #include "render/render.h"
 #endif
@@ -106,11 +105,7 @@ void run(const ReconstructArguments& a) {
   // Boundary source: the network when weights are given or shipped (pipeline/shipped_weights.h),
   // the analytic rule otherwise; a .npy names a ground-truth mask or labels.
   std::string boundary_flag = a.boundary;
-  if (boundary_flag.empty())
-    boundary_flag = nvd::grid::networkBoundaryAvailable() &&
-                            (!a.weights.empty() || !nvd::pipeline::findShippedWeights().empty())
-                        ? "nvd"
-                        : "analytic";
+  if (boundary_flag.empty()) boundary_flag = nvd::pipeline::defaultBoundaryFlag(a.weights);
   request.boundary = nvd::pipeline::boundaryFromFlag(
       boundary_flag, a.weights, "--boundary nvd: no shipped weights found; pass --weights FILE or use --boundary analytic");
   request.resolution = a.resolution;

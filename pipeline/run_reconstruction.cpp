@@ -67,6 +67,10 @@ void checkResolution(int resolution) {
                 std::to_string(kMaxResolution));
 }
 
+std::string defaultBoundaryFlag(const std::string& weights) {
+  return grid::networkBoundaryAvailable() && (!weights.empty() || !findShippedWeights().empty()) ? "nvd" : "analytic";
+}
+
 grid::UdfOptions udfOptionsFor(const grid::BoundaryOptions& boundary) {
   grid::UdfOptions options;
   options.use_input_normals = boundary.source != grid::BoundarySource::Network;

@@ -49,6 +49,10 @@ grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::strin
 // brings normals; the other sources use the cloud's normals.
 grid::UdfOptions udfOptionsFor(const grid::BoundaryOptions& boundary);
 
+// The default boundary of `nvd reconstruct` and the Python module: "nvd" when this build has
+// the network and weights are given or shipped (pipeline/shipped_weights.h), else "analytic".
+std::string defaultBoundaryFlag(const std::string& weights);
+
 // What model.json calls the boundary source: "network", "analytic", or the .npy path.
 std::string boundaryName(const grid::BoundaryOptions& boundary);
 

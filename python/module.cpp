@@ -114,9 +114,10 @@ PYBIND11_MODULE(nvd, m) {
   m.def("frame", &frame, py::arg("points"), py::arg("normals") = py::none(),
         "The canonical frame the grid uses for these points: canonical = (user - center) * scale.");
   m.def("reconstruct", &reconstruct, py::arg("points"), py::arg("resolution") = 256,
-        py::arg("boundary") = "analytic", py::arg("solid") = true, py::arg("normals") = py::none(),
+        py::arg("boundary") = "", py::arg("solid") = true, py::arg("normals") = py::none(),
         py::arg("seed") = 0, py::arg("weights") = "",
-        "The whole pipeline (as `nvd reconstruct`): a dict with model.json's content in user units "
+        "The whole pipeline (as `nvd reconstruct`; boundary \"\" is its default: the network when weights "
+        "ship or are given, else \"analytic\"): a dict with model.json's content in user units "
         "(\"surfaces\" with type and parameters, \"curves\", \"vertices\", \"ff\", FE as each curve's "
         "\"surfaces\", EV as its \"vertices\", \"brep\" with \"valid\" and \"volume\") and, with solid=True, "
         "\"step\": the STEP AP214 file's bytes.");

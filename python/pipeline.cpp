@@ -92,7 +92,8 @@ ReconstructResult reconstructPoints(const PointCloud& canonical, const Canonical
   run_request.points = &canonical;
   run_request.frame = &frame;
   run_request.resolution = request.resolution;
-  run_request.boundary = boundaryOptions(request.boundary, request.weights);
+  run_request.boundary = boundaryOptions(
+      request.boundary.empty() ? pipeline::defaultBoundaryFlag(request.weights) : request.boundary, request.weights);
   run_request.fit.seed = request.seed;
   run_request.solid = request.solid;
 

@@ -24,7 +24,7 @@ BoundaryMask boundaryMask(const UdfGrid& udf, const std::string& source, const s
 
 struct ReconstructRequest {
   int resolution = 256;
-  std::string boundary = "analytic";
+  std::string boundary;  // "" = pipeline::defaultBoundaryFlag
   std::string weights;  // for boundary "nvd"
   bool solid = true;    // build the B-Rep solid and its STEP file
   uint64_t seed = 0;
