@@ -13,6 +13,7 @@
 #include "grid/cell_graph_json.h"
 #include "grid/cells.h"
 #include "grid/udf_input.h"
+#include "io/canonical.h"
 #include "io/grid_npy.h"
 #include "pipeline/run_reconstruction.h"
 #include "io/output_file.h"
@@ -20,7 +21,7 @@
 namespace {
 
 struct CellsArguments {
-  std::string input, output, source = "analytic", weights;
+  std::string input, output, source = "analytic", weights, frame;
   bool no_tta = false;
   int resolution = 256;
   bool no_fill = false;
@@ -35,6 +36,9 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   cmd->add_option("--boundary", args->source, "nvd (network, needs --weights), analytic, or a (R,R,R) .npy")
       ->capture_default_str();
   cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd");
+  cmd->add_option("--frame", args->frame,
+                  "canonical frame JSON (e.g. a gt.json from `nvd gt`) instead of the input's bounding box, so the "
+                  "cells share a ground truth's grid");
   cmd->add_flag("--no-tta", args->no_tta, "network boundary: one pass instead of the 4-pass flip test-time augmentation (4x faster)");
   cmd->add_option("-o,--output", args->output, "output folder")->required();
   cmd->add_option("--resolution", args->resolution, "grid nodes per axis (ignored for a .npy INPUT)")
@@ -48,8 +52,11 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
     nvd::grid::BoundaryOptions boundary_options = nvd::pipeline::boundaryFromFlag(
         args->source, args->weights, "--boundary nvd: no shipped weights found; pass --weights FILE or use --boundary analytic");
     boundary_options.flip_tta = !args->no_tta;
+    nvd::CanonicalFrame frame;
+    if (!args->frame.empty()) frame = nvd::io::readFrameJson(args->frame);
     const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution,
-                                                  nvd::pipeline::udfOptionsFor(boundary_options));
+                                                  nvd::pipeline::udfOptionsFor(boundary_options),
+                                                  args->frame.empty() ? nullptr : &frame);
     const nvd::BoundaryMask boundary = nvd::grid::computeBoundary(*context, in.udf, boundary_options);
     nvd::grid::CellsOptions options;
     options.fill_holes = !args->no_fill;
