@@ -23,9 +23,9 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   auto args = std::make_shared<BoundaryArguments>();
   auto* cmd = app.add_subcommand("boundary", "Voronoi boundary mask (R,R,R) uint8 from NVD-Net, the analytic UDF rule or a file");
   cmd->add_option("INPUT", args->input, "point cloud, mesh, or (R,R,R,4) UDF .npy from `nvd udf`")->required();
-  cmd->add_option("--boundary", args->source, "nvd (network, needs --weights), analytic, or a ground-truth .npy")
+  cmd->add_option("--boundary", args->source, "nvd (the network: the shipped weights, or --weights FILE), analytic, or a ground-truth .npy")
       ->capture_default_str();
-  cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd");
+  cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd (default: the shipped weights/nvdnet.nvdw, or NVD_WEIGHTS)");
   cmd->add_flag("--no-tta", args->no_tta, "network boundary: one pass instead of the 4-pass flip test-time augmentation (4x faster)");
   cmd->add_option("-o,--output", args->output, "output .npy, uint8 (R,R,R), 1 = boundary")->required();
   cmd->add_option("--resolution", args->resolution, "grid nodes per axis (ignored for a .npy INPUT)")

@@ -33,9 +33,9 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   auto args = std::make_shared<CellsArguments>();
   auto* cmd = app.add_subcommand("cells", "Cells (26-connected non-boundary band voxels) and their contact graph");
   cmd->add_option("INPUT", args->input, "point cloud, mesh, or (R,R,R,4) UDF .npy from `nvd udf`")->required();
-  cmd->add_option("--boundary", args->source, "nvd (network, needs --weights), analytic, or a (R,R,R) .npy")
+  cmd->add_option("--boundary", args->source, "nvd (the network: the shipped weights, or --weights FILE), analytic, or a (R,R,R) .npy")
       ->capture_default_str();
-  cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd");
+  cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd (default: the shipped weights/nvdnet.nvdw, or NVD_WEIGHTS)");
   cmd->add_option("--frame", args->frame,
                   "canonical frame JSON (e.g. a gt.json from `nvd gt`) instead of the input's bounding box, so the "
                   "cells share a ground truth's grid");

@@ -102,8 +102,8 @@ void run(const ReconstructArguments& a) {
   };
   nvd::pipeline::ReconstructionRequest request;
   request.input = a.input;
-  // Boundary source: the network when weights are given or shipped (pipeline/shipped_weights.h),
-  // the analytic rule otherwise; a .npy names a ground-truth mask or labels.
+  // Boundary source: pipeline::defaultBoundaryFlag unless --boundary names one; a .npy names a
+  // ground-truth mask or labels.
   std::string boundary_flag = a.boundary;
   if (boundary_flag.empty()) boundary_flag = nvd::pipeline::defaultBoundaryFlag(a.weights);
   request.boundary = nvd::pipeline::boundaryFromFlag(
@@ -192,8 +192,8 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
       ->required();
   cmd->add_option("-o,--output", args->output, "output folder (replaced only once the new result is complete)")->required();
   cmd->add_option("--boundary", args->boundary,
-                  "nvd (network, needs --weights), analytic, or a ground-truth (R,R,R) .npy; default: analytic until weights ship");
-  cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd");
+                  "nvd (the network: the shipped weights, or --weights FILE), analytic, or a ground-truth (R,R,R) .npy; default: analytic, or nvd when --weights is given");
+  cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd (default: the shipped weights/nvdnet.nvdw, or NVD_WEIGHTS)");
   auto* res = cmd->add_option("--resolution", args->resolution,
                               "grid nodes per axis (default 256, or the --boundary .npy's; ignored for a .npy INPUT)")
                   ->check(CLI::Range(nvd::pipeline::kMinResolution, nvd::pipeline::kMaxResolution));

@@ -68,7 +68,7 @@ void checkResolution(int resolution) {
 }
 
 std::string defaultBoundaryFlag(const std::string& weights) {
-  return grid::networkBoundaryAvailable() && (!weights.empty() || !findShippedWeights().empty()) ? "nvd" : "analytic";
+  return grid::networkBoundaryAvailable() && !weights.empty() ? "nvd" : "analytic";
 }
 
 grid::UdfOptions udfOptionsFor(const grid::BoundaryOptions& boundary) {

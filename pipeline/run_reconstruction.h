@@ -50,7 +50,11 @@ grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::strin
 grid::UdfOptions udfOptionsFor(const grid::BoundaryOptions& boundary);
 
 // The default boundary of `nvd reconstruct` and the Python module: "nvd" when this build has
-// the network and weights are given or shipped (pipeline/shipped_weights.h), else "analytic".
+// the network and a weight file is given, else "analytic". The shipped network
+// (weights/README.md) is used by `--boundary nvd` but is not the default: on the synthetic test
+// parts it places surfaces better (Chamfer S 0.011 against 0.021) but over-segments curves and
+// topology (F1 C 0.27 against 0.36) and adds ~30 s per part on two cores
+// (bench/results/network.md).
 std::string defaultBoundaryFlag(const std::string& weights);
 
 // What model.json calls the boundary source: "network", "analytic", or the .npy path.
