@@ -14,7 +14,7 @@ namespace {
 
 struct BoundaryArguments {
   std::string input, output, source = "analytic", weights;
-  bool no_tta = false;
+  bool tta = false;
   int resolution = 256;
   float max_turn_degrees = 5.f;
 };
@@ -26,7 +26,7 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   cmd->add_option("--boundary", args->source, "nvd (the network: the shipped weights, or --weights FILE), analytic, or a ground-truth .npy")
       ->capture_default_str();
   cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd (default: the shipped weights/nvdnet.nvdw, or NVD_WEIGHTS)");
-  cmd->add_flag("--no-tta", args->no_tta, "network boundary: one pass instead of the 4-pass flip test-time augmentation (4x faster)");
+  cmd->add_flag("--tta", args->tta, "network boundary: the authors' 4-pass flip test-time augmentation (4x slower, not better in our measurements)");
   cmd->add_option("-o,--output", args->output, "output .npy, uint8 (R,R,R), 1 = boundary")->required();
   cmd->add_option("--resolution", args->resolution, "grid nodes per axis (ignored for a .npy INPUT)")
       ->capture_default_str()
@@ -37,7 +37,7 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
     auto context = nvd::gpu::Context::create();
     nvd::grid::BoundaryOptions options = nvd::pipeline::boundaryFromFlag(
         args->source, args->weights, "--boundary nvd: no shipped weights found; pass --weights FILE or use --boundary analytic");
-    options.flip_tta = !args->no_tta;
+    options.flip_tta = args->tta;
     options.max_turn_degrees = args->max_turn_degrees;
     const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution,
                                                   nvd::pipeline::udfOptionsFor(options));

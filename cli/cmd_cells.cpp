@@ -22,7 +22,7 @@ namespace {
 
 struct CellsArguments {
   std::string input, output, source = "analytic", weights, frame;
-  bool no_tta = false;
+  bool tta = false;
   int resolution = 256;
   bool no_fill = false;
   int min_cell_voxels = 10;
@@ -39,7 +39,7 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   cmd->add_option("--frame", args->frame,
                   "canonical frame JSON (e.g. a gt.json from `nvd gt`) instead of the input's bounding box, so the "
                   "cells share a ground truth's grid");
-  cmd->add_flag("--no-tta", args->no_tta, "network boundary: one pass instead of the 4-pass flip test-time augmentation (4x faster)");
+  cmd->add_flag("--tta", args->tta, "network boundary: the authors' 4-pass flip test-time augmentation (4x slower, not better in our measurements)");
   cmd->add_option("-o,--output", args->output, "output folder")->required();
   cmd->add_option("--resolution", args->resolution, "grid nodes per axis (ignored for a .npy INPUT)")
       ->capture_default_str()
@@ -51,7 +51,7 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
     auto context = nvd::gpu::Context::create();
     nvd::grid::BoundaryOptions boundary_options = nvd::pipeline::boundaryFromFlag(
         args->source, args->weights, "--boundary nvd: no shipped weights found; pass --weights FILE or use --boundary analytic");
-    boundary_options.flip_tta = !args->no_tta;
+    boundary_options.flip_tta = args->tta;
     nvd::CanonicalFrame frame;
     if (!args->frame.empty()) frame = nvd::io::readFrameJson(args->frame);
     const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution,

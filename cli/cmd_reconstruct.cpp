@@ -39,7 +39,7 @@ struct ReconstructArguments {
   bool resolution_given = false;
   bool quiet = false, json = false, no_residue = false, no_input_points = false, no_solid = false;
   bool no_preview = false;
-  bool no_tta = false;
+  bool tta = false;
   uint64_t seed = 0;
 };
 
@@ -123,7 +123,7 @@ void run(const ReconstructArguments& a) {
   request.fit.residue_ransac = !a.no_residue;
   request.fit.use_input_points = !a.no_input_points;
   request.solid = !a.no_solid;
-  request.boundary.flip_tta = !a.no_tta;
+  request.boundary.flip_tta = a.tta;
   request.layout = a.layout == "brep" ? nvd::fit::LayoutSource::Brep : nvd::fit::LayoutSource::Cells;
 
   auto context = nvd::gpu::Context::create();
@@ -208,7 +208,7 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
                   "valid solid's faces, edges and vertices)")
       ->check(CLI::IsMember({"cells", "brep"}))
       ->capture_default_str();
-  cmd->add_flag("--no-tta", args->no_tta, "network boundary: one pass instead of the 4-pass flip test-time augmentation (4x faster)");
+  cmd->add_flag("--tta", args->tta, "network boundary: the authors' 4-pass flip test-time augmentation (4x slower, not better in our measurements)");
   cmd->add_flag("--no-solid", args->no_solid, "skip the B-Rep solid (model.step, model_mesh.ply)");
 #ifdef NVD_CLI_HAVE_RENDER
   cmd->add_flag("--no-preview", args->no_preview, "skip preview.png (the model) and input.png (the cloud), 512x512 iso");

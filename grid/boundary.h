@@ -23,9 +23,11 @@ struct BoundaryOptions {
   // Analytic: a band voxel is boundary when g turns by more than this between it and a band
   // 26-neighbour, per unit of neighbour distance in voxels.
   float max_turn_degrees = 5.f;
-  // Network: the authors' 4-pass flip test-time augmentation (net/inference.h); off runs one
-  // pass, 4x faster.
-  bool flip_tta = true;
+  // Network: the authors' 4-pass flip test-time augmentation (net/inference.h). Off by default:
+  // on four synthetic test parts it scored no better in `nvd eval` than one pass (surface F1
+  // 0.39 against 0.42, topology FE 0.36 against 0.43) and took 4x as long (112-180 s against
+  // 30-45 s at R = 256 on two cores; bench/results/network.md).
+  bool flip_tta = false;
 };
 
 // Parses "nvd" / "analytic" / anything else as a .npy path.
