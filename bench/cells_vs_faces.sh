@@ -7,6 +7,7 @@
 # ground truth's frame and prints bench/cells_vs_faces.py's table.
 set -euo pipefail
 NVD=$1 OUT=$2
+mkdir -p "$OUT"
 shift 2
 BOUNDARIES=${BOUNDARIES:-gt analytic nvd}
 parts=()
