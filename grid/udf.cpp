@@ -11,6 +11,21 @@
 
 namespace nvd::grid {
 
+// Cells of about 0.047 (6 nodes at R = 256) and at least 4 nodes, but never over 0.065 nor
+// 8 nodes, unless the caller fixes the size. Small cells multiply the per-cell passes (the
+// jump flood, and candidate lists whose radius d_c + 2h + r_max hardly shrinks with the cell:
+// at R = 96 cells of 1 node made the UDF 15x slower than 3), large ones lengthen every node's
+// candidate list, and far nodes keep a seed distance that can exceed the exact one by up to a
+// cell diagonal, so the size is capped in canonical units too. Measured on
+// lavapipe with `nvd-bench udf --cell-nodes C` (box, sphere, cylinder, 10k points): best at
+// C = 3-4 for R = 96, 4-5 for 128, 6 for 256 (2.9 s against 5.2 s with the former 0.03 cells).
+int defaultUdfCellNodes(int resolution) {
+  const double spacing = gridSpacing(resolution);
+  const int preferred = std::max(4, int(std::lround(0.047 / spacing)));
+  const int largest = std::max(1, int(std::floor(0.065 / spacing)));
+  return std::min({preferred, largest, 8});
+}
+
 namespace {
 
 using gpu::Access;
@@ -22,22 +37,9 @@ struct CellGrid {
   float spacing = 0.f;
 };
 
-// Cells of about 0.047 (6 nodes at R = 256) and at least 4 nodes, but never over 0.065 nor
-// 8 nodes, unless the caller fixes the size. Small cells multiply the per-cell passes (the
-// jump flood, and candidate lists whose radius d_c + 2h + r_max hardly shrinks with the cell:
-// at R = 96 cells of 1 node made the UDF 15x slower than 3), large ones lengthen every node's
-// candidate list, and far nodes keep a seed distance that can exceed the exact one by up to a
-// cell diagonal, so the size is capped in canonical units too. Measured on
-// lavapipe with `nvd-bench udf --cell-nodes C` (box, sphere, cylinder, 10k points): best at
-// C = 3-4 for R = 96, 4-5 for 128, 6 for 256 (2.9 s against 5.2 s with the former 0.03 cells).
 CellGrid cellGrid(int resolution, int cell_nodes) {
   CellGrid g;
-  if (cell_nodes <= 0) {
-    const double spacing = gridSpacing(resolution);
-    const int preferred = std::max(4, int(std::lround(0.047 / spacing)));
-    const int largest = std::max(1, int(std::floor(0.065 / spacing)));
-    cell_nodes = std::min({preferred, largest, 8});
-  }
+  if (cell_nodes <= 0) cell_nodes = defaultUdfCellNodes(resolution);
   g.cell_nodes = std::max(1, cell_nodes);
   g.cells = (resolution - 1) / g.cell_nodes + 1;
   g.spacing = float(gridSpacing(resolution));

@@ -32,7 +32,7 @@ struct UdfOptions {
   bool use_input_normals = true;   // when the cloud has normals; else PCA normals
   int neighbours = 10;             // k of the kNN PCA and of the disk radius
   float disk_radius_scale = 0.45f;  // disk radius = scale x distance to the k-th neighbour
-  int cell_nodes = 0;              // cell edge of the acceleration grid in nodes; 0: ~0.03
+  int cell_nodes = 0;              // cell edge of the acceleration grid in nodes; 0: defaultUdfCellNodes
   // Nodes whose seed distance exceeds this keep the seed's distance instead of an exact
   // scan (points: at least blend_end, raw points: at least band; meshes: as given).
   float far_field = 0.105f;
@@ -42,6 +42,10 @@ struct UdfOptions {
   // the grid resolves. 0: no thinning.
   size_t max_points = 250000;
 };
+
+// The acceleration cell edge in nodes that UdfOptions::cell_nodes = 0 picks for R (grid/udf.cpp
+// says how it was measured): about 0.047 in canonical units, 4-8 nodes, at most 0.065.
+int defaultUdfCellNodes(int resolution);
 
 // One tangent disk per input point: centre, radius, unit normal (sign arbitrary).
 struct PointDisk {

@@ -5,21 +5,11 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/splitmix64.h"
 
 namespace nvd::train {
 
 namespace {
-
-struct SplitMix64 {
-  uint64_t state;
-  uint64_t next() {
-    uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * double(next() >> 11) * 0x1.0p-53; }
-};
 
 struct Plane {
   std::array<double, 3> normal;

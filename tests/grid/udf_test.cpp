@@ -47,8 +47,7 @@ TEST_F(GridUdf, PointUdfMatchesReference) {
     const int R = 37;  // odd, not a multiple of the cell size
     const UdfGrid gpu_udf = computePointUdf(context(), cloud, R, o);
     const UdfGrid cpu_udf = computePointUdfReference(cloud, R, o);
-    const double voxel = gridSpacing(R);
-    const double cell = voxel * std::min({std::max(4L, std::lround(0.047 / voxel)), std::max(1L, long(0.065 / voxel)), 8L});
+    const double voxel = gridSpacing(R), cell = voxel * defaultUdfCellNodes(R);
     size_t near = 0, far = 0;
     double far_error = 0;
     for (size_t n = 0; n < gpu_udf.nodeCount(); ++n) {
