@@ -87,6 +87,13 @@ expect_error truncated "" "$WORK/truncated.ply" --resolution 32
 ascii_cloud "$WORK/degenerate.ply" 200 'for i in range(200): print("0.5 0.5 0.5")'
 expect_error degenerate "coincident|degenerate" "$WORK/degenerate.ply" --resolution 32
 expect_error wrong_labels "resolution" "$WORK/gt/points.ply" --boundary "$WORK/gt/labels.npy" --resolution 32
+# --boundary nvd without --weights finds the shipped network (weights/nvdnet.nvdw).
+if "$NVD" boundary "$WORK/gt/points.ply" --boundary nvd --resolution 32 -o "$WORK/shipped.npy" 2> "$WORK/shipped.stderr" &&
+  [[ -s "$WORK/shipped.npy" ]] && grep -q "^nvd boundary: nvd, 32^3" "$WORK/shipped.stderr"; then
+  ok "--boundary nvd uses the shipped weights"
+else
+  bad "--boundary nvd without --weights: $(cat "$WORK/shipped.stderr")"
+fi
 NVD_WEIGHTS="$WORK/no-such.nvdw" expect_error shipped_weights_missing "NVD_WEIGHTS: .*no-such.nvdw is not a file" \
   "$WORK/gt/points.ply" --boundary nvd --resolution 32
 expect_error network_resolution "resolution 40: the network boundary needs a multiple of 16 from 32 \\(e.g. 32 or 48\\)" \
