@@ -24,7 +24,8 @@ python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["finished"] is 
 leftovers() { (cd "$WORK/out" && ls -A | grep -vx result); }
 
 # interrupt SIGNAL WHEN: start a run, send SIGNAL once stderr shows the progress line WHEN
-# (or after WHEN seconds if it is a number), then check OUTDIR and its siblings.
+# (or after WHEN seconds if it is a number, or once the run's temporary folder exists if WHEN is
+# "writing"), then check OUTDIR and its siblings.
 interrupt() {
   local sig=$1 when=$2 name="$1 at '$2'"
   local err="$WORK/run.stderr"
@@ -35,6 +36,11 @@ interrupt() {
   local pid=$!
   if [[ $when =~ ^[0-9.]+$ ]]; then
     sleep "$when"
+  elif [[ $when == writing ]]; then
+    until [[ -d "$OUT.partial-$pid" ]]; do
+      kill -0 "$pid" 2> /dev/null || break
+      sleep 0.005
+    done
   else
     until grep -q "^nvd reconstruct: $when " "$err"; do
       kill -0 "$pid" 2> /dev/null || break
@@ -62,10 +68,12 @@ interrupt() {
 }
 
 # Points: 0.5 s in (the UDF); "cells" (printed as fitting starts); "vertices" (the last fit
-# line, printed as the solid stage starts); "solid" (printed as writing starts: the layout,
-# segmentation, STEP, mesh, model.json and the previews take a few tenths of a second).
+# line, printed as the solid stage starts); "solid" (printed just before writing starts: on a
+# loaded machine the signal can still land before the temporary folder exists); "writing" (the
+# temporary folder exists: the layout, segmentation, STEP, mesh, model.json and the previews
+# take a few tenths of a second).
 for sig in INT TERM KILL; do
-  for when in 0.5 cells vertices solid; do
+  for when in 0.5 cells vertices solid writing; do
     interrupt "$sig" "$when"
   done
 done
@@ -73,8 +81,8 @@ done
 # After the SIGKILLs: a complete run replaces OUTDIR with a finished result and clears the
 # temporary folders the killed runs left (OUTDIR given as "DIR/", the way a shell completes it).
 stale=$(leftovers | wc -l)
-# SIGKILL while writing (at "solid") leaves its temporary folder; without one the cleanup
-# below would go untested.
+# SIGKILL while writing (at "writing", once its temporary folder exists) leaves that folder;
+# without one the cleanup below would go untested.
 [[ $stale -gt 0 ]] || bad "no SIGKILL left a temporary folder beside OUTDIR"
 if "$NVD" reconstruct "$WORK/gt/points.ply" -o "$OUT/" --resolution $R --boundary analytic --quiet > /dev/null 2> "$WORK/final.stderr"; then
   if diff -r "$WORK/reference" "$OUT" > /dev/null; then
