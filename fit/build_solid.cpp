@@ -1064,17 +1064,19 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
       }
       return area > 0 ? covered_area / area : 0.0;
     };
+    double dropped_coverage = 0;
     for (size_t i = 0; i < solids.size(); ++i) {
       const auto& [volume, shape] = solids[i];
-      if (i == 0 || (volume >= o.min_component_share * solids[0].first && coverage(shape) >= o.min_component_coverage))
+      const double covered = i == 0 ? 1.0 : coverage(shape);
+      if (i == 0 || (volume >= o.min_component_share * solids[0].first && covered >= o.min_component_coverage))
         builder.Add(several, shape), ++kept_solids;
-      else ++dropped, dropped_volume += volume;
+      else ++dropped, dropped_volume += volume, dropped_coverage = std::max(dropped_coverage, covered);
     }
     if (kept_solids > 1) solid = several;
     result.solids = kept_solids;
     if (dropped > 0)
       note += "; dropped " + std::to_string(dropped) + " separate solids too small or not covered by the input (volume " +
-              fmt(dropped_volume) + ")";
+              fmt(dropped_volume) + ", at most " + fmt(100.0 * dropped_coverage) + " % of a boundary covered)";
   }
   bool repaired = false;
   SolidCheck check = checkRepaired(solid, h, &repaired);

@@ -49,6 +49,17 @@ std::vector<int32_t> seedOwners(size_t nodes, const std::vector<Instance>& insta
   return owner;
 }
 
+// bestSurface's order of preference: plane < cylinder < sphere < cone < torus.
+int simplicity(SurfaceType type) {
+  switch (type) {
+    case SurfaceType::Plane: return 0;
+    case SurfaceType::Cylinder: return 1;
+    case SurfaceType::Sphere: return 2;
+    case SurfaceType::Cone: return 3;
+    default: return 4;
+  }
+}
+
 std::vector<Surface> surfacesOf(const std::vector<Instance>& instances) {
   std::vector<Surface> s;
   for (const auto& i : instances) s.push_back(i.surface);
@@ -168,62 +179,88 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
     growSurfaces(udf, surfacesOf(instances), owner, claimable, growth);
     return owner;
   };
-  for (int round = 0; round < o.merge_rounds; ++round) {
-    const auto owner = grown();
-    const auto boundaries = commonBoundaries(udf, owner, growth.max_step);
-    std::vector<const CommonBoundary*> order;
-    for (const auto& b : boundaries)
-      if (b.contacts >= min_contacts) order.push_back(&b);
-    std::stable_sort(order.begin(), order.end(), [](auto* x, auto* y) { return x->contacts > y->contacts; });
-    std::vector<int> root(instances.size());
-    std::iota(root.begin(), root.end(), 0);
-    auto find = [&](int i) {
-      while (root[i] != i) i = root[i] = root[root[i]];
-      return i;
-    };
-    int merged = 0;
-    for (const CommonBoundary* b : order) {
-      const int ra = find(b->a), rb = find(b->b);
-      if (ra == rb) continue;
-      Instance& A = instances[std::min(ra, rb)];
-      Instance& B = instances[std::max(ra, rb)];
-      std::vector<size_t> nodes = A.seeds;
-      nodes.insert(nodes.end(), B.seeds.begin(), B.seeds.end());
-      size_t projected = 0;
-      bool from_input = false;
-      const FitPoints fp = preferredFitPoints(supportPoints(nodes, &projected), projected, &from_input);
-      // Same type: refit that type. Different types (one face split into cells that were
-      // fitted apart, e.g. a narrow cone band fitted as two tori): the best type of the union.
-      std::optional<Surface> refit;
-      if (A.surface.type == B.surface.type) {
-        refit = fitSurfaceOfType(A.surface.type, fp);
-      } else if (b->contacts >= 10) {
-        if (auto best = bestSurface(fp, from_input ? tol.slack() : tol.projectedSlack())) refit = best->surface;
-      }
-      if (!refit) continue;
-      const double error = meanSurfaceDistance(*refit, fp.points);
-      // Each part must stay explained on its own: a union's mean is dominated by the larger
-      // or better-sampled part and would let a fillet vanish into the face beside it.
-      auto explains = [&](const Instance& part) {
-        size_t n = 0;
-        bool input = false;
-        const FitPoints own = preferredFitPoints(supportPoints(part.seeds, &n), n, &input);
-        const double e = meanSurfaceDistance(*refit, own.points);
-        return e <= tol.surface() && e <= 1.5 * part.error + (input ? tol.slack() : 0.05 * tol.voxel);
+  // Adjacent surfaces whose union one surface explains become that surface. Run after the
+  // cell fits and again after the residue, whose RANSAC pieces are often facets of a surface
+  // already there.
+  auto mergeAdjacent = [&]() {
+    for (int round = 0; round < o.merge_rounds; ++round) {
+      const auto owner = grown();
+      const auto boundaries = commonBoundaries(udf, owner, growth.max_step);
+      std::vector<const CommonBoundary*> order;
+      for (const auto& b : boundaries)
+        if (b.contacts >= min_contacts) order.push_back(&b);
+      std::stable_sort(order.begin(), order.end(), [](auto* x, auto* y) { return x->contacts > y->contacts; });
+      std::vector<int> root(instances.size());
+      std::iota(root.begin(), root.end(), 0);
+      auto find = [&](int i) {
+        while (root[i] != i) i = root[i] = root[root[i]];
+        return i;
       };
-      if (error > tol.surface() || !explains(A) || !explains(B)) continue;
-      A.surface = *refit;
-      A.error = error;
-      A.seeds = std::move(nodes);
-      A.cells.insert(A.cells.end(), B.cells.begin(), B.cells.end());
-      B.alive = false;
-      B.seeds.clear();
-      root[std::max(ra, rb)] = std::min(ra, rb);
-      ++merged;
+      int merged = 0;
+      for (const CommonBoundary* b : order) {
+        const int ra = find(b->a), rb = find(b->b);
+        if (ra == rb) continue;
+        Instance& A = instances[std::min(ra, rb)];
+        Instance& B = instances[std::max(ra, rb)];
+        std::vector<size_t> nodes = A.seeds;
+        nodes.insert(nodes.end(), B.seeds.begin(), B.seeds.end());
+        size_t projected = 0;
+        bool from_input = false;
+        const FitPoints fp = preferredFitPoints(supportPoints(nodes, &projected), projected, &from_input);
+        // Each part must stay explained on its own: a union's mean is dominated by the larger
+        // or better-sampled part and would let a fillet vanish into the face beside it. A union
+        // of the part's own type or a simpler one may lose up to a tenth of a voxel on a part (a
+        // narrow strip's own fit, a torus even more, follows exact samples far closer than the
+        // union's can); a more flexible type must explain the part as well as its own surface.
+        auto explains = [&](const Surface& surface, const Instance& part) {
+          size_t n = 0;
+          bool input = false;
+          const FitPoints own = preferredFitPoints(supportPoints(part.seeds, &n), n, &input);
+          const double e = meanSurfaceDistance(surface, own.points);
+          // Against the part's own surface on these same points (its recorded error may come
+          // from other points: the input points where they were enough, or the cell's).
+          const double e_own = meanSurfaceDistance(part.surface, own.points);
+          double allowance = input ? tol.slack() : 0.05 * tol.voxel;
+          if (simplicity(surface.type) <= simplicity(part.surface.type))
+            allowance = std::max(allowance, 0.1 * tol.voxel);
+          return e <= tol.surface() && e <= 1.5 * e_own + allowance;
+        };
+        auto accepted = [&](const std::optional<Surface>& s, double* error) {
+          if (!s) return false;
+          *error = meanSurfaceDistance(*s, fp.points);
+          return *error <= tol.surface() && explains(*s, A) && explains(*s, B);
+        };
+        // Same type: refit that type. Otherwise (one face split into cells that were fitted
+        // apart, e.g. a narrow cone band fitted as two tori), or when that refit does not explain
+        // both parts (narrow strips of a wide cylinder, each flat enough to pass as a plane): the
+        // best type of the union.
+        std::optional<Surface> refit;
+        double error = 0;
+        const bool same_type = A.surface.type == B.surface.type;
+        if (same_type) refit = fitSurfaceOfType(A.surface.type, fp);
+        if (!accepted(refit, &error)) {
+          refit.reset();
+          if (b->contacts >= 10)
+            if (auto best = bestSurface(fp, from_input ? tol.slack() : tol.projectedSlack())) refit = best->surface;
+          // Two pieces of one type never become a torus: at coarse grids a ring of holes or
+          // bosses (cylinders in contact through the blurred band) fits one.
+          if (same_type && refit && refit->type == SurfaceType::Torus) continue;
+          if (!accepted(refit, &error)) continue;
+        }
+        A.surface = *refit;
+        A.error = error;
+        A.seeds = std::move(nodes);
+        A.cells.insert(A.cells.end(), B.cells.begin(), B.cells.end());
+        B.alive = false;
+        B.seeds.clear();
+        root[std::max(ra, rb)] = std::min(ra, rb);
+        ++merged;
+      }
+      r.merged_surfaces += merged;
+      if (merged == 0) break;
     }
-    r.merged_surfaces += merged;
-    if (merged == 0) break;
-  }
+  };
+  mergeAdjacent();
   r.times.push_back({"grow and merge", since(t0)});
 
   // 3. The residue: band nodes no surface explains.
@@ -288,6 +325,7 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
     }
     for (const auto& inst : instances)
       for (size_t v : inst.seeds) claimable[v] = 0;
+    if (r.residue_surfaces > 0) mergeAdjacent();
     owner = grown();
   }
   r.times.push_back({"residue ransac", since(t0)});

@@ -17,7 +17,9 @@
 #include <gp_Ax2.hxx>
 
 #include <cstdlib>
+#include <cmath>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -61,13 +63,17 @@ std::map<std::string, int> curveTypes(const fit::Reconstruction& r) {
 
 class ReconstructParts : public testing::GpuTest {
  protected:
-  PartResult run(const TopoDS_Shape& shape, const std::string& name) {
+  // `cut` may add boundary voxels to the ground-truth mask before the cells are extracted (a
+  // boundary source that splits a face into several cells).
+  PartResult run(const TopoDS_Shape& shape, const std::string& name,
+                 const std::function<void(BoundaryMask&)>& cut = nullptr) {
     const cad::GroundTruth gt = cad::extractGroundTruth(shape);
     const cad::PoissonPoints poisson = cad::poissonDiskPoints(gt, 10000, 1);
     PointCloud cloud;  // canonical already; no normals, as from a scanner
     for (const auto& p : poisson.samples.points) cloud.points.push_back(p.cast<float>());
     const UdfGrid udf = grid::computePointUdf(context(), cloud, kResolution);
-    const cad::VoronoiLabels labels = cad::computeVoronoiLabels(gt, kResolution);
+    cad::VoronoiLabels labels = cad::computeVoronoiLabels(gt, kResolution);
+    if (cut) cut(labels.boundary);
     const grid::CellsResult cells = grid::extractCells(context(), udf, labels.boundary);
     PartResult out;
     out.reconstruction = fit::reconstruct(udf, cells.labels, cloud);
@@ -148,6 +154,29 @@ TEST_F(ReconstructParts, Cylinder) {
   for (const auto& c : p.reconstruction.curves) EXPECT_TRUE(c.curve.closed());
   EXPECT_EQ(p.reconstruction.vertices.size(), 0u);
   expectScores(p);
+  expectSolid(p, 3);
+}
+
+// A boundary that cuts a wide cylinder's side into 32 strips, each flat enough to pass as a
+// plane: merging must see that the union of two strips is no plane but a cylinder, and end
+// with the CAD part's one cylinder and two planes.
+TEST_F(ReconstructParts, WideCylinderCutIntoStripsMergesBackIntoOneCylinder) {
+  const int strips = 32;
+  const PartResult p = run(cad::test::makeCylinder(0.5, 0.2), "cylinder_strips", [&](BoundaryMask& mask) {
+    const int R = mask.resolution;
+    const double voxel = 2.0 / (R - 1), pi = std::acos(-1.0);
+    for (int i = 0; i < R; ++i)
+      for (int j = 0; j < R; ++j) {
+        const double x = -1.0 + i * voxel, y = -1.0 + j * voxel, r = std::hypot(x, y);
+        if (r < 0.3) continue;  // the planes' cells stay whole
+        const double step = 2.0 * pi / strips, a = std::atan2(y, x) + pi;
+        const double off = std::abs(a - step * std::round(a / step)) * r;  // distance to the nearest cut
+        if (off > 0.75 * voxel) continue;
+        for (int k = 0; k < R; ++k) mask.data[(size_t(i) * R + j) * R + k] = 1;
+      }
+  });
+  EXPECT_GT(p.reconstruction.cells, 32);
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"cylinder", 1}, {"plane", 2}}));
   expectSolid(p, 3);
 }
 
