@@ -196,12 +196,24 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
         while (root[i] != i) i = root[i] = root[root[i]];
         return i;
       };
+      // Each instance's own support points, gathered once per round (until it absorbs another).
+      std::vector<std::optional<std::pair<FitPoints, bool>>> own_points(instances.size());
+      auto ownPoints = [&](int i) -> const std::pair<FitPoints, bool>& {
+        if (!own_points[i]) {
+          size_t n = 0;
+          bool input = false;
+          FitPoints fp = preferredFitPoints(supportPoints(instances[i].seeds, &n), n, &input);
+          own_points[i].emplace(std::move(fp), input);
+        }
+        return *own_points[i];
+      };
       int merged = 0;
       for (const CommonBoundary* b : order) {
         const int ra = find(b->a), rb = find(b->b);
         if (ra == rb) continue;
-        Instance& A = instances[std::min(ra, rb)];
-        Instance& B = instances[std::max(ra, rb)];
+        const int ia = std::min(ra, rb), ib = std::max(ra, rb);
+        Instance& A = instances[ia];
+        Instance& B = instances[ib];
         std::vector<size_t> nodes = A.seeds;
         nodes.insert(nodes.end(), B.seeds.begin(), B.seeds.end());
         size_t projected = 0;
@@ -212,10 +224,9 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
         // of the part's own type or a simpler one may lose up to a tenth of a voxel on a part (a
         // narrow strip's own fit, a torus even more, follows exact samples far closer than the
         // union's can); a more flexible type must explain the part as well as its own surface.
-        auto explains = [&](const Surface& surface, const Instance& part) {
-          size_t n = 0;
-          bool input = false;
-          const FitPoints own = preferredFitPoints(supportPoints(part.seeds, &n), n, &input);
+        auto explains = [&](const Surface& surface, int index) {
+          const Instance& part = instances[index];
+          const auto& [own, input] = ownPoints(index);
           const double e = meanSurfaceDistance(surface, own.points);
           // Against the part's own surface on these same points (its recorded error may come
           // from other points: the input points where they were enough, or the cell's).
@@ -228,7 +239,7 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
         auto accepted = [&](const std::optional<Surface>& s, double* error) {
           if (!s) return false;
           *error = meanSurfaceDistance(*s, fp.points);
-          return *error <= tol.surface() && explains(*s, A) && explains(*s, B);
+          return *error <= tol.surface() && explains(*s, ia) && explains(*s, ib);
         };
         // Same type: refit that type. Otherwise (one face split into cells that were fitted
         // apart, e.g. a narrow cone band fitted as two tori), or when that refit does not explain
@@ -253,7 +264,9 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
         A.cells.insert(A.cells.end(), B.cells.begin(), B.cells.end());
         B.alive = false;
         B.seeds.clear();
-        root[std::max(ra, rb)] = std::min(ra, rb);
+        own_points[ia].reset();
+        own_points[ib].reset();
+        root[ib] = ia;
         ++merged;
       }
       r.merged_surfaces += merged;
