@@ -54,6 +54,9 @@ void addFit(CLI::App& app, FitFlags& f, int& exit_code) {
   f.checkpoint_flag =
       cmd->add_option("--checkpoint-every", f.checkpoint_every,
                       "write checkpoint.pt every N steps (default 100, or the checkpoint's; 0: only at the end)");
+  cmd->add_option("--init", f.options.init_weights,
+                  "a new run starts from this weight file (e.g. weights/nvdnet.nvdw) instead of random weights")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--seed", f.options.seed, "a new run's initial weights, data order and augmentation")
       ->capture_default_str();
   cmd->footer(

@@ -167,6 +167,8 @@ FitResult runFit(const FitOptions& options, std::ostream& log) {
   std::unique_ptr<torch::optim::Adam> optimizer;
   std::optional<EpochSampler> sampler;
   if (fs::exists(checkpoint_path)) {
+    if (!options.init_weights.empty())
+      throw Error("--init starts a new run, but " + options.run_dir + " already holds checkpoint.pt (resume without --init)");
     LoadedRun run = readRunFile(checkpoint_path.string(), true);
     state = run.state;
     if (options.width) requireSame(*options.width, state.architecture.base_width, "--width", options.run_dir);
@@ -183,8 +185,18 @@ FitResult runFit(const FitOptions& options, std::ostream& log) {
     log << "resuming " << options.run_dir << " at step " << state.step << " (" << state.architecture.describe()
         << ", epoch " << sampler->epoch() << ")\n";
   } else {
-    state.architecture.base_width = options.width.value_or(8);
-    state.architecture.depth = options.depth.value_or(4);
+    std::optional<net::UNetWeights> init;
+    if (!options.init_weights.empty()) {
+      init = net::readUNetWeights(options.init_weights);
+      if ((options.width && *options.width != init->architecture.base_width) ||
+          (options.depth && *options.depth != init->architecture.depth))
+        throw Error("--init " + options.init_weights + " holds " + init->architecture.describe() +
+                    ", which --width/--depth contradict (drop them)");
+      state.architecture = init->architecture;
+    } else {
+      state.architecture.base_width = options.width.value_or(8);
+      state.architecture.depth = options.depth.value_or(4);
+    }
     state.architecture.validate("nvd-train fit");
     state.batch = options.batch.value_or(8);
     state.learning_rate = options.learning_rate.value_or(1e-4);
@@ -192,12 +204,14 @@ FitResult runFit(const FitOptions& options, std::ostream& log) {
     state.checkpoint_every = options.checkpoint_every.value_or(100);
     torch::manual_seed(options.seed);  // the initial weights
     model = UNet3D(state.architecture);
+    if (init) loadUNetWeights(model, *init);
     optimizer =
         std::make_unique<torch::optim::Adam>(model->parameters(), torch::optim::AdamOptions(state.learning_rate));
     sampler.emplace(options.seed);
     fs::remove(best_path, error);  // left by an attempt that stopped before its first checkpoint
     log << "new run " << options.run_dir << ": " << state.architecture.describe() << ", "
-        << net::trainableParameterCount(state.architecture) << " trainable parameters\n";
+        << net::trainableParameterCount(state.architecture) << " trainable parameters"
+        << (init ? ", starting from " + options.init_weights : std::string()) << "\n";
   }
   state.data_dir = fs::absolute(options.data_dir).lexically_normal().string();
   keepRowsUpToStep(run_dir / "train.csv", kTrainCsvHeader, state.step);

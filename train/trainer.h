@@ -30,6 +30,10 @@ struct FitOptions {
   std::optional<int64_t> val_every;         // 200; 0: never validate
   std::optional<int64_t> checkpoint_every;  // 100; 0: only when the fit stops
   uint64_t seed = 1;                        // new runs only: initial weights, data order, augmentation
+  // New runs only: start from this weight file (e.g. the shipped weights/nvdnet.nvdw) instead of
+  // random weights; its architecture is the run's (--width/--depth, when given, must match it).
+  // Adam's moments and the step count start afresh.
+  std::string init_weights;
 };
 
 struct FitResult {

@@ -167,6 +167,56 @@ TEST_F(TrainerTest, RefusesToResumeWithOtherArchitecture) {
   EXPECT_EQ(runFit(other, log).step, 2);
 }
 
+// --init: a new run starts from a weight file (the shipped network, say) with its architecture:
+// before any step the run's network is that file, tensor for tensor; --init on a run that
+// already has a checkpoint, or with a contradicting --width, is a one-line error.
+TEST_F(TrainerTest, InitStartsANewRunFromAWeightFile) {
+  std::ostringstream log;
+  FitOptions first = tinyFit("first", 4);
+  first.learning_rate = 3e-3;
+  runFit(first, log);
+  ExportOptions e;
+  e.run_dir = (dir_ / "first").string();
+  e.which = "last";
+  e.out = (dir_ / "first.nvdw").string();
+  e.threads = 1;
+  runExport(e, log);
+  const net::UNetWeights source = net::readUNetWeights(e.out);
+
+  FitOptions second = tinyFit("second", 0);
+  second.width.reset();  // taken from the file
+  second.init_weights = e.out;
+  second.seed = 99;  // another seed: the weights must come from the file, not the generator
+  EXPECT_EQ(runFit(second, log).step, 0);
+  e.run_dir = (dir_ / "second").string();
+  e.out = (dir_ / "second.nvdw").string();
+  runExport(e, log);
+  const net::UNetWeights started = net::readUNetWeights(e.out);
+  EXPECT_EQ(started.architecture, source.architecture);
+  ASSERT_EQ(started.tensors.size(), source.tensors.size());
+  for (size_t t = 0; t < source.tensors.size(); ++t) {
+    EXPECT_EQ(started.tensors[t].name, source.tensors[t].name);
+    EXPECT_EQ(started.tensors[t].values, source.tensors[t].values) << source.tensors[t].name;
+  }
+  // It trains on from there, resumed like any run.
+  FitOptions more = second;
+  more.init_weights.clear();
+  more.steps = 2;
+  EXPECT_EQ(runFit(more, log).step, 2);
+
+  more.init_weights = (dir_ / "first.nvdw").string();  // the run now holds a checkpoint
+  EXPECT_THROW(runFit(more, log), Error);
+  FitOptions wrong = tinyFit("third", 1);
+  wrong.width = 4;
+  wrong.init_weights = (dir_ / "first.nvdw").string();
+  try {
+    runFit(wrong, log);
+    ADD_FAILURE() << "a contradicting --width was accepted";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("--init"), std::string::npos) << error.what();
+  }
+}
+
 TEST_F(TrainerTest, MissingDataFolderIsOneLineError) {
   FitOptions o = tinyFit("run", 1);
   o.data_dir = (dir_ / "nowhere").string();
