@@ -102,9 +102,19 @@ double meanCurveDistance(const Curve& c, const std::vector<Vec3d>& points) {
   return sum / double(points.size());
 }
 
+int surfaceSimplicity(SurfaceType type) {
+  switch (type) {
+    case SurfaceType::Plane: return 0;
+    case SurfaceType::Cylinder: return 1;
+    case SurfaceType::Sphere: return 2;
+    case SurfaceType::Cone: return 3;
+    default: return 4;
+  }
+}
+
 std::optional<SurfaceFit> bestSurface(const FitPoints& all, double slack) {
   const FitPoints points = subset(all, kMaxFitPoints);
-  std::vector<SurfaceFit> candidates;  // in order of simplicity
+  std::vector<SurfaceFit> candidates;  // in order of surfaceSimplicity
   for (auto fit : {&fitPlane, &fitCylinder, &fitSphere, &fitCone, &fitTorus})
     if (auto s = fit(points)) candidates.push_back({*s, meanSurfaceDistance(*s, points.points)});
   if (candidates.empty()) return std::nullopt;

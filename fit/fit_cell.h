@@ -32,6 +32,10 @@ struct SurfaceFit {
 // type absorbs a little more of the noise. nullopt when no fitter succeeds.
 std::optional<SurfaceFit> bestSurface(const FitPoints& points, double slack);
 
+// bestSurface's order of preference as a rank (0 = plane ... 4 = torus): merging lets a union
+// of a part's own or a simpler type lose a little on that part.
+int surfaceSimplicity(SurfaceType type);
+
 // The fitter of one type (merging refits a union with the type it already has).
 std::optional<Surface> fitSurfaceOfType(SurfaceType type, const FitPoints& points);
 

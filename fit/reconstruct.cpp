@@ -33,7 +33,6 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 struct Instance {
   Surface surface;
-  double error = 0;
   std::vector<size_t> seeds;  // nodes it was fitted on (cells, RANSAC members)
   std::vector<int> cells;
   bool residue = false;
@@ -47,17 +46,6 @@ std::vector<int32_t> seedOwners(size_t nodes, const std::vector<Instance>& insta
     if (instances[s].alive)
       for (size_t v : instances[s].seeds) owner[v] = int32_t(s);
   return owner;
-}
-
-// bestSurface's order of preference: plane < cylinder < sphere < cone < torus.
-int simplicity(SurfaceType type) {
-  switch (type) {
-    case SurfaceType::Plane: return 0;
-    case SurfaceType::Cylinder: return 1;
-    case SurfaceType::Sphere: return 2;
-    case SurfaceType::Cone: return 3;
-    default: return 4;
-  }
 }
 
 std::vector<Surface> surfacesOf(const std::vector<Instance>& instances) {
@@ -143,13 +131,13 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
     if (f.kind != CellKind::Surface) continue;
     if (f.ransac) ++r.ransac_cells;
     if (f.surfaces.size() == 1) {
-      instances.push_back({f.surfaces[0].surface, f.surfaces[0].error, cell_nodes[c], {c}, false, true});
+      instances.push_back({f.surfaces[0].surface, cell_nodes[c], {c}, false, true});
       continue;
     }
     // Several surfaces in one cell: every node of the cell goes to the closest of them
     // within the inlier tolerance; the rest stay free for growth.
     const size_t first = instances.size();
-    for (const auto& cs : f.surfaces) instances.push_back({cs.surface, cs.error, {}, {c}, false, true});
+    for (const auto& cs : f.surfaces) instances.push_back({cs.surface, {}, {c}, false, true});
     for (size_t v : cell_nodes[c]) {
       const Vec3d q = projectedPoint(udf, v);
       double best = tol.inlier();
@@ -232,34 +220,30 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
           // from other points: the input points where they were enough, or the cell's).
           const double e_own = meanSurfaceDistance(part.surface, own.points);
           double allowance = input ? tol.slack() : 0.05 * tol.voxel;
-          if (simplicity(surface.type) <= simplicity(part.surface.type))
+          if (surfaceSimplicity(surface.type) <= surfaceSimplicity(part.surface.type))
             allowance = std::max(allowance, 0.1 * tol.voxel);
           return e <= tol.surface() && e <= 1.5 * e_own + allowance;
         };
-        auto accepted = [&](const std::optional<Surface>& s, double* error) {
-          if (!s) return false;
-          *error = meanSurfaceDistance(*s, fp.points);
-          return *error <= tol.surface() && explains(*s, ia) && explains(*s, ib);
+        auto accepted = [&](const std::optional<Surface>& s) {
+          return s && meanSurfaceDistance(*s, fp.points) <= tol.surface() && explains(*s, ia) && explains(*s, ib);
         };
         // Same type: refit that type. Otherwise (one face split into cells that were fitted
         // apart, e.g. a narrow cone band fitted as two tori), or when that refit does not explain
         // both parts (narrow strips of a wide cylinder, each flat enough to pass as a plane): the
         // best type of the union.
         std::optional<Surface> refit;
-        double error = 0;
         const bool same_type = A.surface.type == B.surface.type;
         if (same_type) refit = fitSurfaceOfType(A.surface.type, fp);
-        if (!accepted(refit, &error)) {
+        if (!accepted(refit)) {
           refit.reset();
           if (b->contacts >= 10)
             if (auto best = bestSurface(fp, from_input ? tol.slack() : tol.projectedSlack())) refit = best->surface;
           // Two pieces of one type never become a torus: at coarse grids a ring of holes or
           // bosses (cylinders in contact through the blurred band) fits one.
           if (same_type && refit && refit->type == SurfaceType::Torus) continue;
-          if (!accepted(refit, &error)) continue;
+          if (!accepted(refit)) continue;
         }
         A.surface = *refit;
-        A.error = error;
         A.seeds = std::move(nodes);
         A.cells.insert(A.cells.end(), B.cells.begin(), B.cells.end());
         B.alive = false;
@@ -332,7 +316,7 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
       if (same >= 0) {
         instances[same].seeds.insert(instances[same].seeds.end(), nodes.begin(), nodes.end());
       } else {
-        instances.push_back({cs.surface, cs.error, nodes, {}, true, true});
+        instances.push_back({cs.surface, nodes, {}, true, true});
         ++r.residue_surfaces;
       }
     }
