@@ -112,11 +112,13 @@ int surfaceSimplicity(SurfaceType type) {
   }
 }
 
-std::optional<SurfaceFit> bestSurface(const FitPoints& all, double slack) {
+std::optional<SurfaceFit> bestSurface(const FitPoints& all, double slack, int most_flexible) {
   const FitPoints points = subset(all, kMaxFitPoints);
   std::vector<SurfaceFit> candidates;  // in order of surfaceSimplicity
+  int rank = 0;
   for (auto fit : {&fitPlane, &fitCylinder, &fitSphere, &fitCone, &fitTorus})
-    if (auto s = fit(points)) candidates.push_back({*s, meanSurfaceDistance(*s, points.points)});
+    if (rank++ <= most_flexible)
+      if (auto s = fit(points)) candidates.push_back({*s, meanSurfaceDistance(*s, points.points)});
   if (candidates.empty()) return std::nullopt;
   double best = candidates[0].error;
   for (const auto& c : candidates) best = std::min(best, c.error);

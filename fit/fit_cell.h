@@ -29,8 +29,9 @@ struct SurfaceFit {
 // Fits every surface type and keeps the simplest (plane < cylinder < sphere < cone < torus)
 // whose mean error is at most 1.5 x the best one plus `slack`, so a plane beats a
 // huge-radius cylinder and a cylinder a near-zero-angle cone even when the more flexible
-// type absorbs a little more of the noise. nullopt when no fitter succeeds.
-std::optional<SurfaceFit> bestSurface(const FitPoints& points, double slack);
+// type absorbs a little more of the noise. nullopt when no fitter succeeds. Types above
+// `most_flexible` (a surfaceSimplicity rank) are not tried.
+std::optional<SurfaceFit> bestSurface(const FitPoints& points, double slack, int most_flexible = 4);
 
 // bestSurface's order of preference as a rank (0 = plane ... 4 = torus): merging lets a union
 // of a part's own or a simpler type lose a little on that part.

@@ -55,6 +55,7 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
   std::mt19937_64 rng(seed);
   const double radii[] = {3 * tol.voxel, 6 * tol.voxel, 12 * tol.voxel};
   const double inlier = tol.inlier(), step = 2.0 * tol.voxel;
+  const int most_flexible = o.tori ? surfaceSimplicity(SurfaceType::Torus) : surfaceSimplicity(SurfaceType::Cone);
   while (int(out.size()) < o.max_surfaces && free_count >= o.min_inliers) {
     std::vector<int> free_idx;
     for (size_t i = 0; i < points.size(); ++i)
@@ -75,7 +76,7 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
         for (size_t k = 0; k < 300; ++k) thin.push_back(nb[k * nb.size() / 300]);
         nb.swap(thin);
       }
-      const auto fit = bestSurface(gather(points, nb), tol.projectedSlack());
+      const auto fit = bestSurface(gather(points, nb), tol.projectedSlack(), most_flexible);
       if (!fit || fit->error > tol.surface()) continue;
       auto members = connectedInliers(points, tree, free_point, fit->surface, inlier, step, s);
       if (members.size() > best_members.size()) {
@@ -85,7 +86,7 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
     }
     if (best_members.size() < o.min_inliers) break;
     // Refit on the members, then take the members of the refit surface.
-    if (auto refit = bestSurface(gather(points, best_members), tol.projectedSlack()); refit && refit->error <= tol.surface()) {
+    if (auto refit = bestSurface(gather(points, best_members), tol.projectedSlack(), most_flexible); refit && refit->error <= tol.surface()) {
       auto members = connectedInliers(points, tree, free_point, refit->surface, inlier, step, best_members[0]);
       if (members.size() >= best_members.size()) {
         best_members = std::move(members);

@@ -271,10 +271,8 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
     std::vector<size_t> unowned;
     for (size_t v = 0; v < N; ++v)
       if (owner[v] < 0 && udf.data[4 * v] <= o.band) unowned.push_back(v);
-    std::vector<char> unexplained(unowned.size(), 0);
-    tbb::parallel_for(size_t(0), unowned.size(), [&](size_t n) {
-      const size_t v = unowned[n];
-      const Vec3d q = projectedPoint(udf, v);
+    // Whether a surface owning a node within 3 voxels of node v passes within `bar` of q.
+    auto explainedNear = [&](size_t v, const Vec3d& q, double bar) {
       const int i = int(v / (size_t(R) * R)), j = int((v / R) % R), k = int(v % R);
       int32_t checked[8];
       int count = 0;
@@ -285,20 +283,48 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
             if (x < 0 || y < 0 || z < 0 || x >= R || y >= R || z >= R) continue;
             const int32_t s = owner[(size_t(x) * R + y) * R + z];
             if (s < 0 || std::find(checked, checked + count, s) != checked + count) continue;
-            if (surfaceDistance(instances[s].surface, q) <= tol.joint()) return;
+            if (surfaceDistance(instances[s].surface, q) <= bar) return true;
             if (count < 8) checked[count++] = s;
           }
-      unexplained[n] = 1;
+      return false;
+    };
+    std::vector<char> unexplained(unowned.size(), 0);
+    tbb::parallel_for(size_t(0), unowned.size(), [&](size_t n) {
+      unexplained[n] = !explainedNear(unowned[n], projectedPoint(udf, unowned[n]), tol.joint());
     });
     std::vector<size_t> residue;
     for (size_t i = 0; i < unowned.size(); ++i)
       if (unexplained[i]) residue.push_back(unowned[i]);
     std::vector<size_t> residue_kept;
-    const FitPoints fp = projectedPoints(udf, residue, thin, &residue_kept);
+    FitPoints fp = projectedPoints(udf, residue, thin, &residue_kept);
+    // Input points that no surface near them comes close to. A face only a few voxels wide
+    // between two others (a low step, a narrow band) has no cell of its own, and its band
+    // nodes are owned by or blurred into its neighbours; but its input points are exact
+    // samples that sit voxels away from both. The bar is twice the inlier distance: the
+    // fitted surfaces miss clean samples by a fraction of a voxel, and noise by its spread.
+    const double point_bar = 2.0 * tol.inlier();
+    std::vector<char> point_unexplained(node_points.size(), 0);
+    tbb::parallel_for(size_t(0), node_points.size(), [&](size_t n) {
+      const Vec3d q = points.points[node_points[n].second].cast<double>();
+      point_unexplained[n] = !explainedNear(node_points[n].first, q, point_bar);
+    });
+    for (size_t n = 0; n < node_points.size(); ++n) {
+      if (!point_unexplained[n]) continue;
+      const size_t v = node_points[n].first;
+      fp.points.push_back(points.points[node_points[n].second].cast<double>());
+      fp.normals.push_back(points.hasNormals() ? Vec3d(points.normals[node_points[n].second].cast<double>())
+                                               : projectedNormal(udf, v));
+      residue_kept.push_back(v);
+      ++r.residue_points;
+    }
     RansacOptions ro;
     // About a 5 x 5 voxel patch (projected nodes are about one per voxel of surface).
     ro.min_inliers = 25;
     ro.max_surfaces = 32;
+    // The residue is scattered over what the cells missed, often bits of several faces side
+    // by side, and a torus bends through several of them (at R = 72 one covered a flange's
+    // rim: its cylinder, fillet and chamfer). A missing fillet ring is rare by comparison.
+    ro.tori = false;
     const auto found = ransacSurfaces(fp, tol, o.seed ^ 0x9e3779b97f4a7c15ULL, ro);
     for (const auto& cs : found) {
       std::vector<size_t> nodes;

@@ -3,8 +3,9 @@
 //   1. projected points of every cell, one fit per cell in parallel (fit/fit_cell.h);
 //   2. surfaces grow into the boundary layer (fit/grow_surfaces.h), and adjacent surfaces of
 //      the same type that one primitive explains are merged; twice, as grow -> merge;
-//   3. the residue (band nodes no surface took) goes through sequential RANSAC, which
-//      recovers faces whose cells were lost to the boundary, and everything grows again;
+//   3. the residue (band nodes no surface took, and input points no surface near them comes
+//      close to) goes through sequential RANSAC, which recovers faces whose cells were lost
+//      to the boundary (a face a few voxels wide has none), and everything grows again;
 //   4. FF from where grown surfaces meet; per pair, the intersection curves that run along
 //      the common boundary, or a curve fitted to the boundary where there is none (tangent
 //      joints); curve cells only add evidence;

@@ -180,6 +180,33 @@ TEST_F(ReconstructParts, WideCylinderCutIntoStripsMergesBackIntoOneCylinder) {
   expectSolid(p, 3);
 }
 
+// A block with a low step on top (0.05 high, 4 voxels): the boundary here leaves the step's
+// wall no cell at all (every voxel within 3 voxels of it is boundary), so no cell fit can find
+// it. Its input points sit voxels away from both top planes, and the residue RANSAC over the
+// points no surface explains must recover it: 8 planes and a solid of the CAD's volume, where
+// a missing wall leaves a slab of the wrong side (9 % of the volume).
+TEST_F(ReconstructParts, StepWallWithoutCellIsFoundFromItsPoints) {
+  const TopoDS_Shape block = cad::test::makeBox(1.0, 0.8, 0.3);
+  const TopoDS_Shape cut = BRepPrimAPI_MakeBox(gp_Pnt(0.5, -0.1, 0.25), gp_Pnt(1.1, 0.9, 0.4)).Shape();
+  const TopoDS_Shape stepped = BRepAlgoAPI_Cut(block, cut).Shape();
+  const CanonicalFrame frame = cad::extractGroundTruth(stepped).frame;
+  const Vec3d wall_low = frame.toCanonical(Vec3d(0.5, 0.0, 0.25)), wall_high = frame.toCanonical(Vec3d(0.5, 0.0, 0.3));
+  const PartResult p = run(stepped, "step_wall", [&](BoundaryMask& mask) {
+    const int R = mask.resolution;
+    const double voxel = 2.0 / (R - 1);
+    for (int i = 0; i < R; ++i)
+      for (int k = 0; k < R; ++k) {
+        const double x = -1.0 + i * voxel, z = -1.0 + k * voxel;
+        if (std::abs(x - wall_low.x()) > 3 * voxel || z < wall_low.z() - 3 * voxel || z > wall_high.z() + 3 * voxel)
+          continue;
+        for (int j = 0; j < R; ++j) mask.data[(size_t(i) * R + j) * R + k] = 1;
+      }
+  });
+  EXPECT_GE(p.reconstruction.residue_points, 20);
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"plane", 8}}));
+  expectSolid(p, 8);
+}
+
 TEST_F(ReconstructParts, BoxWithFilletedVerticalEdges) {
   const TopoDS_Shape box = cad::test::makeBox(1.0, 0.8, 0.6);
   BRepFilletAPI_MakeFillet fillet(box);
