@@ -4,14 +4,8 @@
 #include <BOPAlgo_MakerVolume.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
-#include <signal.h>
-#include <sys/mman.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <optional>
-#include <thread>
 #include <Message_ProgressIndicator.hxx>
 #include <Message_ProgressScope.hxx>
 #include <BOPTools_AlgoTools3D.hxx>
@@ -54,6 +48,7 @@
 
 #include "core/kd_tree.h"
 #include "fit/occ_geometry.h"
+#include "fit/unify_faces.h"
 
 namespace nvd::fit {
 
@@ -585,64 +580,6 @@ class DeadlineProgress : public Message_ProgressIndicator {
   Clock::time_point deadline_;
 };
 
-// ShapeUpgrade_UnifySameDomain polls no progress indicator and, on some shapes, runs for
-// many minutes; so it runs in a child process (fork) that writes the result as a BRep file,
-// and is killed at the time limit. nullopt: it failed, crashed or ran out of time.
-std::optional<TopoDS_Shape> unifyWithTimeLimit(const TopoDS_Shape& shape, double seconds, std::string& why) {
-  // The result travels through an anonymous memory file, so a killed run leaves nothing in
-  // /tmp; the child dies with its parent.
-  const int fd = memfd_create("nvd-unify", 0);
-  if (fd < 0) return why = "no memory file", std::nullopt;
-  const std::string path = "/proc/self/fd/" + std::to_string(fd);
-  const pid_t parent = getpid();
-  const pid_t child = fork();
-  if (child < 0) {
-    close(fd);
-    return why = "fork failed", std::nullopt;
-  }
-  if (child == 0) {
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() != parent) _exit(3);
-    int code = 1;
-    try {
-      ShapeUpgrade_UnifySameDomain unify(shape, Standard_True, Standard_True, Standard_False);
-      unify.Build();
-      code = BRepTools::Write(unify.Shape(), path.c_str()) ? 0 : 1;
-    } catch (...) {
-      code = 2;
-    }
-    _exit(code);
-  }
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-  int status = 0;
-  bool done = false;
-  while (!done) {
-    const pid_t r = waitpid(child, &status, WNOHANG);
-    if (r == child) {
-      done = true;
-    } else if (r < 0 || Clock::now() > deadline) {
-      kill(child, SIGKILL);
-      waitpid(child, &status, 0);
-      close(fd);
-      return why = "did not finish within " + fmt(seconds) + " s", std::nullopt;
-    } else {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-  }
-  std::optional<TopoDS_Shape> out;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-    TopoDS_Shape read;
-    BRep_Builder builder;
-    if (BRepTools::Read(read, path.c_str(), builder) && !read.IsNull()) out = read;
-    else why = "its result did not read back";
-  } else if (WIFSIGNALED(status)) {
-    why = "crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
-  } else {
-    why = WEXITSTATUS(status) == 2 ? "raised an exception" : "could not write its result";
-  }
-  close(fd);
-  return out;
-}
 
 }  // namespace
 
@@ -1087,23 +1024,35 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
     note += "; UnifySameDomain skipped (" + std::to_string(check.faces) + " faces > " +
             std::to_string(o.max_unify_faces) + "), kept the split faces";
   } else if (o.unify && check.valid) {
-    std::string why;
-    const std::optional<TopoDS_Shape> unified = unifyWithTimeLimit(solid, o.max_unify_seconds, why);
-    if (!unified) {
-      note += "; UnifySameDomain " + why + ", kept the split faces";
-    } else try {
-      const TopoDS_Shape& u = *unified;
-      SolidCheck uc = checkSolid(u);
-      const double change = std::abs(uc.volume - check.volume) / std::max(1e-12, std::abs(check.volume));
-      if (uc.valid && change <= 1e-4) {
-        solid = u;
-        check = uc;
-        result.unified = true;
-      } else {
-        note += "; UnifySameDomain's result failed the check (" + (uc.valid ? "volume changed by " + fmt(100 * change) + " %" : uc.problem) + "), kept the split faces";
+    // One attempt on the solid as built; when that fails, one on its STEP round trip.
+    auto unifyChecked = [&](bool via_step, std::string& why) -> std::optional<std::pair<TopoDS_Shape, SolidCheck>> {
+      const std::optional<TopoDS_Shape> unified = unifyFacesWithTimeLimit(solid, o.max_unify_seconds, why, via_step);
+      if (!unified) {
+        why = " " + why;
+        return std::nullopt;
       }
-    } catch (const Standard_Failure&) {
-      note += "; UnifySameDomain raised, kept the split faces";
+      try {
+        SolidCheck uc = checkSolid(*unified);
+        const double change = std::abs(uc.volume - check.volume) / std::max(1e-12, std::abs(check.volume));
+        if (uc.valid && change <= 1e-4) return std::make_pair(*unified, uc);
+        why = "'s result failed the check (" + (uc.valid ? "volume changed by " + fmt(100 * change) + " %" : uc.problem) + ")";
+      } catch (const Standard_Failure&) {
+        why = " raised";
+      }
+      return std::nullopt;
+    };
+    std::string why, step_why;
+    auto unified = unifyChecked(false, why);
+    if (!unified) {
+      unified = unifyChecked(true, step_why);
+      if (unified) note += "; UnifySameDomain" + why + ", unified after a STEP round trip";
+    }
+    if (unified) {
+      solid = unified->first;
+      check = unified->second;
+      result.unified = true;
+    } else {
+      note += "; UnifySameDomain" + why + " (after a STEP round trip:" + step_why + "), kept the split faces";
     }
   }
   stage("unify");

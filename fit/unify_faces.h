@@ -1,0 +1,21 @@
+#pragma once
+// Faces of one surface merged into one (ShapeUpgrade_UnifySameDomain), with a time limit.
+// UnifySameDomain polls no progress indicator and, on some shapes, runs for many minutes; so
+// it runs in a child process (fork) that hands its result back as a BRep file in an anonymous
+// memory file (a killed run leaves nothing in /tmp; the child dies with its parent) and is
+// killed at the limit. via_step: the child first writes the shape as STEP and reads it back,
+// which rebuilds every edge's pcurves and tolerances as a CAD import does; on the
+// arrangement's split faces that often turns a unify whose result fails the check into one
+// that passes (measured on a synthetic part: 55 faces -> 25, the CAD part has 28).
+// nullopt, with `why` set: it failed, crashed or ran out of time. The caller checks the result.
+#include <optional>
+#include <string>
+
+#include <TopoDS_Shape.hxx>
+
+namespace nvd::fit {
+
+std::optional<TopoDS_Shape> unifyFacesWithTimeLimit(const TopoDS_Shape& shape, double seconds, std::string& why,
+                                                    bool via_step = false);
+
+}  // namespace nvd::fit
