@@ -1034,7 +1034,10 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
       try {
         SolidCheck uc = checkSolid(*unified);
         const double change = std::abs(uc.volume - check.volume) / std::max(1e-12, std::abs(check.volume));
-        if (uc.valid && change <= 1e-4) return std::make_pair(*unified, uc);
+        // A thousandth of the volume: far below the surfaces' own accuracy (a tenth of a voxel
+        // over the part's area is about 1 %), far above nothing; a unify gone wrong changes far
+        // more (0.011 % and 0.012 % were measured on valid unified results refused at 1e-4).
+        if (uc.valid && change <= 1e-3) return std::make_pair(*unified, uc);
         why = "'s result failed the check (" + (uc.valid ? "volume changed by " + fmt(100 * change) + " %" : uc.problem) + ")";
       } catch (const Standard_Failure&) {
         why = " raised";
