@@ -271,8 +271,9 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
     std::vector<size_t> unowned;
     for (size_t v = 0; v < N; ++v)
       if (owner[v] < 0 && udf.data[4 * v] <= o.band) unowned.push_back(v);
-    // Whether a surface owning a node within 3 voxels of node v passes within `bar` of q.
-    auto explainedNear = [&](size_t v, const Vec3d& q, double bar) {
+    // Whether a surface owning a node within 3 voxels of node v passes within `bar` of q;
+    // `owners` (optional) receives how many such surfaces there are (at most 8).
+    auto explainedNear = [&](size_t v, const Vec3d& q, double bar, int* owners = nullptr) {
       const int i = int(v / (size_t(R) * R)), j = int((v / R) % R), k = int(v % R);
       int32_t checked[8];
       int count = 0;
@@ -286,6 +287,7 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
             if (surfaceDistance(instances[s].surface, q) <= bar) return true;
             if (count < 8) checked[count++] = s;
           }
+      if (owners) *owners = count;
       return false;
     };
     std::vector<char> unexplained(unowned.size(), 0);
@@ -297,16 +299,20 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
       if (unexplained[i]) residue.push_back(unowned[i]);
     std::vector<size_t> residue_kept;
     FitPoints fp = projectedPoints(udf, residue, thin, &residue_kept);
-    // Input points that no surface near them comes close to. A face only a few voxels wide
-    // between two others (a low step, a narrow band) has no cell of its own, and its band
-    // nodes are owned by or blurred into its neighbours; but its input points are exact
-    // samples that sit voxels away from both. The bar is twice the inlier distance: the
+    // Input points that the surfaces around them do not come close to. A face only a few
+    // voxels wide between two others (a low step, a narrow band) has no cell of its own, and
+    // its band nodes are owned by or blurred into its neighbours; but its input points are
+    // exact samples that sit voxels away from both. The bar is twice the inlier distance: the
     // fitted surfaces miss clean samples by a fraction of a voxel, and noise by its spread.
+    // Points with no surface around at all are left out: their nodes are in the residue
+    // already, and where the cells failed wholesale (half an occt-misc part's points) they
+    // flood the RANSAC with pieces of many faces.
     const double point_bar = 2.0 * tol.inlier();
     std::vector<char> point_unexplained(node_points.size(), 0);
     tbb::parallel_for(size_t(0), node_points.size(), [&](size_t n) {
       const Vec3d q = points.points[node_points[n].second].cast<double>();
-      point_unexplained[n] = !explainedNear(node_points[n].first, q, point_bar);
+      int owners = 0;
+      point_unexplained[n] = !explainedNear(node_points[n].first, q, point_bar, &owners) && owners > 0;
     });
     for (size_t n = 0; n < node_points.size(); ++n) {
       if (!point_unexplained[n]) continue;
