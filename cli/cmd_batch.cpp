@@ -28,6 +28,7 @@
 #include "cli/command.h"
 #include "cli/progress_display.h"
 #include "core/error.h"
+#include "core/number_text.h"
 #include "io/output_file.h"
 
 extern char** environ;
@@ -590,12 +591,6 @@ std::string csvField(const std::string& s) {
   return q + "\"";
 }
 
-std::string formatVolume(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
-  return buffer;
-}
-
 // One row's fields: index, name, input, status, exit_code, seconds, surfaces, curves, vertices,
 // solid_valid, volume, message (empty where it does not apply).
 std::vector<std::string> summaryFields(const BatchInput& input, const Outcome& o) {
@@ -607,7 +602,7 @@ std::vector<std::string> summaryFields(const BatchInput& input, const Outcome& o
     f.push_back(std::to_string(o.model->curves));
     f.push_back(std::to_string(o.model->vertices));
     f.push_back(o.model->solid_valid ? (*o.model->solid_valid ? "true" : "false") : "");
-    f.push_back(o.model->volume ? formatVolume(*o.model->volume) : "");
+    f.push_back(o.model->volume ? nvd::numberText(*o.model->volume) : "");
   } else {
     f.insert(f.end(), 5, "");
   }

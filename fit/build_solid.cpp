@@ -37,7 +37,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <map>
@@ -47,6 +46,7 @@
 #include <unordered_set>
 
 #include "core/kd_tree.h"
+#include "core/number_text.h"
 #include "fit/occ_geometry.h"
 #include "fit/unify_faces.h"
 
@@ -506,11 +506,6 @@ std::optional<TopoDS_Shape> boundarySolid(const std::vector<TopoDS_Shape>& faces
   return shape;
 }
 
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -562,7 +557,7 @@ SolidCheck checkSolid(const TopoDS_Shape& shape) {
   else if (!brep_valid) c.problem = "BRepCheck_Analyzer reports an invalid shape";
   else if (!c.closed) c.problem = std::to_string(free_edges) + " free edges";
   else if (!c.manifold) c.problem = std::to_string(nonmanifold) + " non-manifold edges";
-  else if (!(c.volume > 0)) c.problem = "volume " + fmt(c.volume) + " is not positive";
+  else if (!(c.volume > 0)) c.problem = "volume " + numberText(c.volume) + " is not positive";
   c.valid = c.problem.empty();
   return c;
 }
@@ -702,7 +697,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
   }
   if (Clock::now() > deadline)
     return finish("the arrangement of " + std::to_string(result.input_faces) + " faces ran past the " +
-                  fmt(o.max_seconds) + " s budget: no solid");
+                  numberText(o.max_seconds) + " s budget: no solid");
   if (maker.HasErrors()) return finish("BOPAlgo_MakerVolume failed on " + std::to_string(result.input_faces) + " faces");
   const TopoDS_Shape arrangement = maker.Shape();
 
@@ -936,7 +931,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
       Handle(DeadlineProgress) merge_progress = new DeadlineProgress(deadline);
       cells.Perform(merge_progress->Start());
       if (Clock::now() > deadline)
-        return finish("merging " + std::to_string(result.inside_cells) + " cells ran past the " + fmt(o.max_seconds) +
+        return finish("merging " + std::to_string(result.inside_cells) + " cells ran past the " + numberText(o.max_seconds) +
                       " s budget: no solid (boundary shell: " + shell_problem + ")");
       if (cells.HasErrors()) return finish("BOPAlgo_CellsBuilder failed on " + std::to_string(result.inside_cells) + " cells");
       cells.AddAllToResult(1, Standard_False);
@@ -972,8 +967,8 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
       builder.MakeCompound(shells);
       for (TopExp_Explorer ex(merged, TopAbs_SHELL); ex.More(); ex.Next()) builder.Add(shells, ex.Current());
       result.shape = shells;
-      return finish("the merged cells are not a valid solid: their volume " + fmt(merged_volume) +
-                    " is not the inside cells' " + fmt(cells_volume) + note);
+      return finish("the merged cells are not a valid solid: their volume " + numberText(merged_volume) +
+                    " is not the inside cells' " + numberText(cells_volume) + note);
     }
   }
   std::stable_sort(solids.begin(), solids.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
@@ -1013,7 +1008,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
     result.solids = kept_solids;
     if (dropped > 0)
       note += "; dropped " + std::to_string(dropped) + " separate solids too small or not covered by the input (volume " +
-              fmt(dropped_volume) + ", at most " + fmt(100.0 * dropped_coverage) + " % of a boundary covered)";
+              numberText(dropped_volume) + ", at most " + numberText(100.0 * dropped_coverage) + " % of a boundary covered)";
   }
   bool repaired = false;
   SolidCheck check = checkRepaired(solid, h, &repaired);
@@ -1038,7 +1033,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
         // over the part's area is about 1 %), far above nothing; a unify gone wrong changes far
         // more (0.011 % and 0.012 % were measured on valid unified results refused at 1e-4).
         if (uc.valid && change <= 1e-3) return std::make_pair(*unified, uc);
-        why = "'s result failed the check (" + (uc.valid ? "volume changed by " + fmt(100 * change) + " %" : uc.problem) + ")";
+        why = "'s result failed the check (" + (uc.valid ? "volume changed by " + numberText(100 * change) + " %" : uc.problem) + ")";
       } catch (const Standard_Failure&) {
         why = " raised";
       }
@@ -1128,7 +1123,7 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
     whole.fuzzy = 0.02 * gridSpacing(occupancy.resolution);
     SolidResult fuzzy = buildSolidOnce(input, occupancy, points, whole, supports);
     fuzzy.seconds += second.seconds;
-    if (fuzzy.valid) fuzzy.status += "; with a fuzzy tolerance of " + fmt(whole.fuzzy);
+    if (fuzzy.valid) fuzzy.status += "; with a fuzzy tolerance of " + numberText(whole.fuzzy);
     second = fuzzy;
   }
   second.seconds += first.seconds;

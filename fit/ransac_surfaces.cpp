@@ -55,7 +55,7 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
   std::mt19937_64 rng(seed);
   const double radii[] = {3 * tol.voxel, 6 * tol.voxel, 12 * tol.voxel};
   const double inlier = tol.inlier(), step = 2.0 * tol.voxel;
-  const int most_flexible = o.tori ? surfaceSimplicity(SurfaceType::Torus) : surfaceSimplicity(SurfaceType::Cone);
+  const int most_flexible = surfaceSimplicity(o.most_flexible);
   while (int(out.size()) < o.max_surfaces && free_count >= o.min_inliers) {
     std::vector<int> free_idx;
     for (size_t i = 0; i < points.size(); ++i)

@@ -17,7 +17,7 @@ struct RansacOptions {
   int iterations = 48;       // candidates per round
   int max_surfaces = 12;
   size_t min_inliers = 30;
-  bool tori = true;  // false: candidates are planes, cylinders, spheres and cones only
+  SurfaceType most_flexible = SurfaceType::Torus;  // no candidate type more flexible (bestSurface's order)
 };
 
 std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolerances& tolerances, uint64_t seed,

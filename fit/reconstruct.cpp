@@ -330,7 +330,7 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
     // The residue is scattered over what the cells missed, often bits of several faces side
     // by side, and a torus bends through several of them (at R = 72 one covered a flange's
     // rim: its cylinder, fillet and chamfer). A missing fillet ring is rare by comparison.
-    ro.tori = false;
+    ro.most_flexible = SurfaceType::Cone;
     const auto found = ransacSurfaces(fp, tol, o.seed ^ 0x9e3779b97f4a7c15ULL, ro);
     for (const auto& cs : found) {
       std::vector<size_t> nodes;

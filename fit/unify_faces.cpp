@@ -14,9 +14,9 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <thread>
 
+#include "core/number_text.h"
 #include "io/occ_messages.h"
 
 namespace nvd::fit {
@@ -24,12 +24,6 @@ namespace nvd::fit {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string secondsText(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -84,7 +78,7 @@ std::optional<TopoDS_Shape> unifyFacesWithTimeLimit(const TopoDS_Shape& shape, d
       kill(child, SIGKILL);
       waitpid(child, &status, 0);
       close(fd);
-      return why = "did not finish within " + secondsText(seconds) + " s", std::nullopt;
+      return why = "did not finish within " + numberText(seconds) + " s", std::nullopt;
     } else {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
