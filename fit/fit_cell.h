@@ -77,7 +77,7 @@ struct CellFit {
 // sampled surface), which would blur the choice between types.
 // `from_input` (optional) tells which set it is: the type choice on projected nodes needs
 // FitTolerances::projectedSlack, since every type sits on the same error floor there.
-constexpr size_t kMinInputPoints = 40;
+constexpr size_t kMinInputPoints = 16;
 FitPoints preferredFitPoints(const FitPoints& points, size_t projected, bool* from_input = nullptr);
 
 // two_sided: fit/two_sided_share.h of the cell's nodes; only a one-sided cell (below

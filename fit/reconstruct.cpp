@@ -111,6 +111,13 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
     }
     return fp;
   };
+  // The points to fit the surface of `nodes` on. Two statements on purpose: as arguments of
+  // one call, the count could be read before supportPoints has set it.
+  auto preferredSupport = [&](const std::vector<size_t>& nodes, bool* from_input = nullptr) {
+    size_t projected = 0;
+    const FitPoints support = supportPoints(nodes, &projected);
+    return preferredFitPoints(support, projected, from_input);
+  };
   std::vector<CellFit> fits(cells);
   tbb::parallel_for(0, cells, [&](int c) {
     size_t projected = 0;
@@ -188,9 +195,8 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
       std::vector<std::optional<std::pair<FitPoints, bool>>> own_points(instances.size());
       auto ownPoints = [&](int i) -> const std::pair<FitPoints, bool>& {
         if (!own_points[i]) {
-          size_t n = 0;
           bool input = false;
-          FitPoints fp = preferredFitPoints(supportPoints(instances[i].seeds, &n), n, &input);
+          FitPoints fp = preferredSupport(instances[i].seeds, &input);
           own_points[i].emplace(std::move(fp), input);
         }
         return *own_points[i];
@@ -204,9 +210,8 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
         Instance& B = instances[ib];
         std::vector<size_t> nodes = A.seeds;
         nodes.insert(nodes.end(), B.seeds.begin(), B.seeds.end());
-        size_t projected = 0;
         bool from_input = false;
-        const FitPoints fp = preferredFitPoints(supportPoints(nodes, &projected), projected, &from_input);
+        const FitPoints fp = preferredSupport(nodes, &from_input);
         // Each part must stay explained on its own: a union's mean is dominated by the larger
         // or better-sampled part and would let a fillet vanish into the face beside it. A union
         // of the part's own type or a simpler one may lose up to a tenth of a voxel on a part (a
@@ -359,6 +364,42 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
   }
   r.times.push_back({"residue ransac", since(t0)});
 
+  // A cell a few voxels tall holds too few input points for its fit, so its type was chosen
+  // on projected nodes, whose UDF bends towards the faces beside it near an edge; a torus or
+  // sphere follows that bend better than the cylinder the face is (the corner rounds of a
+  // plate, a short hole). Grown over the whole face, the support holds enough exact samples
+  // to choose again by bestSurface's rule among the types up to the one it has; the pieces of
+  // one face that became the same surface then merge.
+  {
+    std::vector<std::vector<size_t>> owned(instances.size());
+    for (size_t v = 0; v < N; ++v)
+      if (owner[v] >= 0) owned[owner[v]].push_back(v);
+    std::vector<std::optional<Surface>> simpler(instances.size());
+    tbb::parallel_for(size_t(0), instances.size(), [&](size_t s) {
+      const Instance& inst = instances[s];
+      const int rank = surfaceSimplicity(inst.surface.type);
+      if (!inst.alive || rank < surfaceSimplicity(SurfaceType::Sphere)) return;
+      bool from_input = false;
+      const FitPoints fp = preferredSupport(owned[s], &from_input);
+      const auto best = bestSurface(fp, tol.slack(), rank);
+      if (!from_input) return;
+      if (best && surfaceSimplicity(best->surface.type) < rank && best->error <= tol.surface())
+        simpler[s] = best->surface;
+    });
+    for (size_t s = 0; s < instances.size(); ++s)
+      if (simpler[s]) {
+        instances[s].surface = *simpler[s];
+        instances[s].seeds = std::move(owned[s]);  // what it was chosen on, for the merge below
+        ++r.simpler_types;
+      }
+    // The pieces of one face that were given flexible types apart (a chamfer cone split into
+    // three tori) are now the same surface, and two coincident faces break the arrangement.
+    if (r.simpler_types > 0) {
+      mergeAdjacent();
+      owner = grown();
+    }
+  }
+
   // Final surfaces: the live instances, renumbered.
   std::vector<int> index(instances.size(), -1);
   for (size_t s = 0; s < instances.size(); ++s) {
@@ -379,8 +420,7 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
     std::vector<FitPoints> supports;
     std::vector<Surface> surfaces;
     for (const auto& s : r.surfaces) {
-      size_t projected = 0;
-      supports.push_back(preferredFitPoints(supportPoints(s.nodes, &projected), projected));
+      supports.push_back(preferredSupport(s.nodes));
       surfaces.push_back(s.surface);
     }
     r.snapped_axes = snapAxes(surfaces, supports);
@@ -414,3 +454,4 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
 }
 
 }  // namespace nvd::fit
+

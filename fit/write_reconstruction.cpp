@@ -323,6 +323,7 @@ nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionI
   j["merged_surfaces"] = r.merged_surfaces;
   j["residue_surfaces"] = r.residue_surfaces;
   j["residue_points"] = r.residue_points;
+  j["simpler_types"] = r.simpler_types;
   j["snapped_axes"] = r.snapped_axes;
   std::vector<std::vector<int>> fe(r.surfaces.size()), fv(r.surfaces.size());
   for (size_t c = 0; c < r.curves.size(); ++c)

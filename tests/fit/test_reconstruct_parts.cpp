@@ -239,6 +239,29 @@ TEST_F(ReconstructParts, BoxWithFilletedVerticalEdges) {
   expectSolid(p, 10);
 }
 
+// A thin plate (0.085 thick on a 1.0 part) with its four vertical corners rounded: each
+// round's cell, between the boundary bands of the plate's faces, holds too few input points
+// for its type to be chosen on them, and on its projected nodes (which bend towards the faces
+// beside it) a torus can beat the cylinder (synthetic part 110006 at R = 256: four corner
+// tori, +12.6 % of the volume). Grown over the whole round, the support holds enough points to
+// choose again. Without that second choice, two of these four rounds come out as tori.
+TEST_F(ReconstructParts, ThinPlateCornerRoundsAreCylinders) {
+  const TopoDS_Shape plate = cad::test::makeBox(1.0, 0.8, 0.085);
+  BRepFilletAPI_MakeFillet fillet(plate);
+  for (TopExp_Explorer ex(plate, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const TopoDS_Edge e = TopoDS::Edge(ex.Current());
+    TopExp_Explorer v(e, TopAbs_VERTEX);
+    const gp_Pnt a = BRep_Tool::Pnt(TopoDS::Vertex(v.Current()));
+    v.Next();
+    const gp_Pnt b = BRep_Tool::Pnt(TopoDS::Vertex(v.Current()));
+    if (std::abs(a.Z() - b.Z()) > 1e-9) fillet.Add(0.1, e);
+  }
+  fillet.Build();
+  const PartResult p = run(fillet.Shape(), "thin_plate_rounds");
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"cylinder", 4}, {"plane", 6}}));
+  expectSolid(p, 10);
+}
+
 TEST_F(ReconstructParts, PlateWithFourHoles) {
   TopoDS_Shape plate = cad::test::makeBox(1.2, 0.9, 0.2);
   for (const auto& [x, y] : {std::pair{0.25, 0.25}, {0.95, 0.25}, {0.25, 0.65}, {0.95, 0.65}}) {
