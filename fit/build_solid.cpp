@@ -511,7 +511,9 @@ std::optional<TopoDS_Shape> boundarySolid(const std::vector<TopoDS_Shape>& faces
 
 std::string solidSummary(const SolidResult& r) {
   const std::string solids = r.solids > 1 ? std::to_string(r.solids) + " valid closed solids, " : "valid closed solid, ";
-  return solids + std::to_string(r.faces) + " faces" + (r.reaches_box ? ", but it reaches the padded box (a surface is missing)" : "");
+  std::string text = solids + std::to_string(r.faces) + " faces";
+  if (r.points_on_faces >= 0) text += ", " + std::to_string(int(std::floor(100 * r.points_on_faces))) + " % of the points on them";
+  return text + (r.reaches_box ? ", but it reaches the padded box (a surface is missing)" : "");
 }
 
 SolidCheck checkSolid(const TopoDS_Shape& shape) {

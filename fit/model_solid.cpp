@@ -1,7 +1,11 @@
 #include "fit/model_solid.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 
+#include "fit/fit_tolerances.h"
+#include "fit/points_on_faces.h"
 #include "fit/solid_occupancy.h"
 #include "fit/surface.h"
 
@@ -25,7 +29,48 @@ SolidResult buildModelSolid(const Reconstruction& r, const UdfGrid& udf, const P
       support.push_back(closestSurfacePoint(s.surface, p));
     }
   }
-  return buildSolid(surfaces, occupancy, oriented, {}, supports);
+  // Twice the inlier distance, the bar the residue uses for points no surface explains.
+  FitTolerances tol;
+  tol.voxel = gridSpacing(udf.resolution);
+  tol.noise = r.noise;
+  const double within = 2.0 * tol.inlier();
+  auto attempt = [&](const SolidOptions& options) {
+    SolidResult solid = buildSolid(surfaces, occupancy, oriented, options, supports);
+    if (solid.faces > 0 && !points.points.empty()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      solid.points_on_faces = shareOfPointsOnFaces(solid.shape, points.points, within);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      solid.stage_seconds.push_back({"points on faces", seconds});
+      solid.seconds += seconds;
+    }
+    return solid;
+  };
+  SolidResult solid = attempt({});
+  // Faces bounded to their supports keep the arrangement small, but a support that stops
+  // short (a face the cells split, an axis snapped a little) can leave a gap the labelling
+  // closes wrongly. The whole faces, bounded only by the box, are the slower second try.
+  if (!solid.valid || solid.points_on_faces < kMinPointsOnFaces) {
+    SolidOptions whole;
+    whole.local_faces = false;
+    SolidResult second = attempt(whole);
+    const bool better = second.valid && (!solid.valid || second.points_on_faces > solid.points_on_faces + 0.05);
+    const std::string first = solid.valid ? std::to_string(int(std::floor(100 * solid.points_on_faces))) +
+                                                " % of the points on the faces bounded to their supports"
+                                          : "no valid solid from the faces bounded to their supports";
+    const double seconds = solid.seconds + second.seconds;
+    if (better) {
+      solid = std::move(second);
+      solid.construction += ", whole faces";
+      solid.status += "; whole faces (" + first + ")";
+    } else {
+      solid.status += "; whole faces did no better";
+    }
+    solid.seconds = seconds;
+  }
+  if (solid.valid && solid.points_on_faces >= 0 && solid.points_on_faces < kMinPointsOnFaces)
+    solid.status += "; only " + std::to_string(int(std::floor(100 * solid.points_on_faces))) +
+                    " % of the input points lie on its faces (a surface is missing, or cells were labelled wrongly)";
+  return solid;
 }
 
 }  // namespace nvd::fit

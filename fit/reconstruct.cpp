@@ -381,8 +381,8 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
       if (!inst.alive || rank < surfaceSimplicity(SurfaceType::Sphere)) return;
       bool from_input = false;
       const FitPoints fp = preferredSupport(owned[s], &from_input);
-      const auto best = bestSurface(fp, tol.slack(), rank);
       if (!from_input) return;
+      const auto best = bestSurface(fp, tol.slack(), rank);
       if (best && surfaceSimplicity(best->surface.type) < rank && best->error <= tol.surface())
         simpler[s] = best->surface;
     });
@@ -423,7 +423,8 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
       supports.push_back(preferredSupport(s.nodes));
       surfaces.push_back(s.surface);
     }
-    r.snapped_axes = snapAxes(surfaces, supports);
+    // A twentieth of a voxel: a fraction of a degree on a face, far below what a real tilt costs.
+    r.snapped_axes = snapAxes(surfaces, supports, 0.05 * tol.voxel);
     for (size_t s = 0; s < r.surfaces.size(); ++s) {
       r.surfaces[s].surface = surfaces[s];
       r.surfaces[s].error = meanSurfaceDistance(surfaces[s], supports[s].points);
@@ -454,4 +455,3 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
 }
 
 }  // namespace nvd::fit
-

@@ -39,7 +39,8 @@ Surface withAxis(const Surface& s, const Vec3d& axis, const FitPoints& support) 
 
 }  // namespace
 
-int snapAxes(std::vector<Surface>& surfaces, const std::vector<FitPoints>& supports, double max_degrees) {
+int snapAxes(std::vector<Surface>& surfaces, const std::vector<FitPoints>& supports, double allowance,
+             double max_degrees) {
   const double cos_max = std::cos(max_degrees * M_PI / 180.0);
   std::vector<size_t> order(surfaces.size());
   std::iota(order.begin(), order.end(), 0);
@@ -76,7 +77,7 @@ int snapAxes(std::vector<Surface>& surfaces, const std::vector<FitPoints>& suppo
     const Surface snapped = withAxis(surfaces[i], target, supports[i]);
     const double before = meanSurfaceDistance(surfaces[i], supports[i].points);
     const double after = meanSurfaceDistance(snapped, supports[i].points);
-    if (supports[i].points.empty() || after <= 1.5 * before + 1e-12) {
+    if (supports[i].points.empty() || after <= 1.5 * before + allowance + 1e-12) {
       surfaces[i] = snapped;
       ++changed;
     }

@@ -7,7 +7,8 @@
 //    `max_degrees` to an already accepted direction (sign-free, largest support first) take
 //    it; planes keep their centroid, cylinders refit centre and radius with the axis fixed,
 //    cones and tori rotate about their location. A snap that raises a surface's mean error
-//    by more than half is undone.
+//    by more than half, plus `allowance`, is undone (the allowance matters on exact samples,
+//    whose errors are so small that a snap by 1e-4 rad more than doubles them).
 //  - snapNearCircle: an ellipse whose semi-axes differ by less than `relative` becomes the
 //    circle of their mean radius.
 #include <vector>
@@ -20,7 +21,8 @@ namespace nvd::fit {
 
 // supports[i]: the points surface i was fitted on (for the refits and the error check).
 // Returns how many surfaces changed direction.
-int snapAxes(std::vector<Surface>& surfaces, const std::vector<FitPoints>& supports, double max_degrees = 2.0);
+int snapAxes(std::vector<Surface>& surfaces, const std::vector<FitPoints>& supports, double allowance,
+             double max_degrees = 2.0);
 
 void snapNearCircle(Curve& c, double relative = 0.01);
 

@@ -367,6 +367,7 @@ nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionI
                  {"solids", solid->solids},
                  {"reaches_box", solid->reaches_box},
                  {"volume", solid->volume / scale3},
+                 {"points_on_faces", solid->points_on_faces},
                  {"faces", solid->faces},
                  {"edges", solid->edges},
                  {"vertices", solid->vertices},

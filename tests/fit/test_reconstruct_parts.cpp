@@ -16,6 +16,7 @@
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <gp_Ax2.hxx>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cmath>
 #include <filesystem>
@@ -65,8 +66,10 @@ class ReconstructParts : public testing::GpuTest {
  protected:
   // `cut` may add boundary voxels to the ground-truth mask before the cells are extracted (a
   // boundary source that splits a face into several cells).
+  // `edit` may change the reconstruction before its solid is built.
   PartResult run(const TopoDS_Shape& shape, const std::string& name,
-                 const std::function<void(BoundaryMask&)>& cut = nullptr) {
+                 const std::function<void(BoundaryMask&)>& cut = nullptr,
+                 const std::function<void(fit::Reconstruction&, const UdfGrid&)>& edit = nullptr) {
     const cad::GroundTruth gt = cad::extractGroundTruth(shape);
     const cad::PoissonPoints poisson = cad::poissonDiskPoints(gt, 10000, 1);
     PointCloud cloud;  // canonical already; no normals, as from a scanner
@@ -77,6 +80,7 @@ class ReconstructParts : public testing::GpuTest {
     const grid::CellsResult cells = grid::extractCells(context(), udf, labels.boundary);
     PartResult out;
     out.reconstruction = fit::reconstruct(udf, cells.labels, cloud);
+    if (edit) edit(out.reconstruction, udf);
     out.solid = fit::buildModelSolid(out.reconstruction, udf, cloud);
     GProp_GProps props;
     BRepGProp::VolumeProperties(gt.shape, props);
@@ -117,6 +121,7 @@ class ReconstructParts : public testing::GpuTest {
     EXPECT_TRUE(p.solid.closed);
     EXPECT_EQ(p.solid.faces, faces);
     EXPECT_NEAR(p.solid.volume / p.cad_volume, 1.0, 0.01);
+    EXPECT_GE(p.solid.points_on_faces, 0.98);
   }
 
   static void expectScores(const PartResult& p) {
@@ -144,6 +149,29 @@ TEST_F(ReconstructParts, Box) {
   EXPECT_EQ(curveTypes(p.reconstruction), (std::map<std::string, int>{{"line", 12}}));
   EXPECT_EQ(p.reconstruction.vertices.size(), 8u);
   expectScores(p);
+  expectSolid(p, 6);
+}
+
+// The top plane's support cut to the half x < 0: bounded to it, the top face stops short
+// and the labelling closes the other half wrongly, so few input points lie on the solid's
+// faces; the second try with whole faces gives the box back.
+TEST_F(ReconstructParts, FaceBoundedShortOfItsSupportIsTriedWhole) {
+  const PartResult p = run(cad::test::makeBox(1.0, 0.8, 0.6), "box_short_top", nullptr,
+                           [](fit::Reconstruction& r, const UdfGrid& udf) {
+                             const size_t R = size_t(udf.resolution);
+                             int top = -1;
+                             for (size_t s = 0; s < r.surfaces.size(); ++s)
+                               if (r.surfaces[s].surface.type == SurfaceType::Plane &&
+                                   std::abs(r.surfaces[s].surface.axis.z()) > 0.99 &&
+                                   (top < 0 || r.surfaces[s].surface.location.z() > r.surfaces[top].surface.location.z()))
+                                 top = int(s);
+                             ASSERT_GE(top, 0);
+                             auto& nodes = r.surfaces[top].nodes;
+                             nodes.erase(std::remove_if(nodes.begin(), nodes.end(),
+                                                        [&](size_t v) { return udf.position(int(v / (R * R)), 0, 0).x() > 0; }),
+                                         nodes.end());
+                           });
+  EXPECT_NE(p.solid.construction.find("whole faces"), std::string::npos) << p.solid.status;
   expectSolid(p, 6);
 }
 
