@@ -586,6 +586,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
                            const SolidOptions& o, const std::vector<std::vector<Vec3d>>& supports) {
   const auto t0 = Clock::now();
   SolidResult result;
+  result.whole_faces = !o.local_faces || supports.empty();
   auto stage_start = t0;
   auto stage = [&](const char* name) {
     const auto now = Clock::now();

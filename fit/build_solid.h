@@ -86,6 +86,7 @@ struct SolidResult {
   int repairs = 0;                // cells flipped to repair non-manifold edges
   int input_faces = 0;            // surfaces that gave a face inside the box
   std::string construction = "arrangement";
+  bool whole_faces = false;       // the faces were the whole surfaces in the box, not bounded to their supports
   double seconds = 0;
   std::vector<std::pair<std::string, double>> stage_seconds;  // faces, arrangement, cells, votes, cut, merge, unify
   std::string status;             // "ok", or one line saying what failed

@@ -46,22 +46,21 @@ SolidResult buildModelSolid(const Reconstruction& r, const UdfGrid& udf, const P
     return solid;
   };
   SolidResult solid = attempt({});
-  // Faces bounded to their supports keep the arrangement small, but a support that stops
-  // short (a face the cells split, an axis snapped a little) can leave a gap the labelling
-  // closes wrongly. The whole faces, bounded only by the box, are the slower second try.
-  if (!solid.valid || solid.points_on_faces < kMinPointsOnFaces) {
+  // buildSolid tries whole faces already when the faces bounded to their supports give no
+  // valid solid. A valid one can still be wrong: a support that stops short (a face the cells
+  // split, an axis snapped a little) can leave a gap the labelling closes wrongly, and then
+  // few input points lie on its faces. The whole faces are the slower second try, under
+  // buildSolid's own bound on retries.
+  if (solid.valid && !solid.whole_faces && solid.points_on_faces < kMinPointsOnFaces &&
+      solid.seconds <= SolidOptions{}.max_retry_seconds) {
     SolidOptions whole;
     whole.local_faces = false;
     SolidResult second = attempt(whole);
-    const bool better = second.valid && (!solid.valid || second.points_on_faces > solid.points_on_faces + 0.05);
-    const std::string first = solid.valid ? std::to_string(int(std::floor(100 * solid.points_on_faces))) +
-                                                " % of the points on the faces bounded to their supports"
-                                          : "no valid solid from the faces bounded to their supports";
     const double seconds = solid.seconds + second.seconds;
-    if (better) {
+    if (second.valid && second.points_on_faces > solid.points_on_faces + 0.05) {
+      second.status += "; whole faces (" + std::to_string(int(std::floor(100 * solid.points_on_faces))) +
+                       " % of the points on the faces bounded to their supports)";
       solid = std::move(second);
-      solid.construction += ", whole faces";
-      solid.status += "; whole faces (" + first + ")";
     } else {
       solid.status += "; whole faces did no better";
     }

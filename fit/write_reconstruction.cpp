@@ -372,6 +372,7 @@ nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionI
                  {"edges", solid->edges},
                  {"vertices", solid->vertices},
                  {"construction", solid->construction},
+                 {"whole_faces", solid->whole_faces},
                  {"cells", solid->cells},
                  {"inside_cells", solid->inside_cells},
                  {"snapped_surfaces", solid->snapped},

@@ -171,7 +171,7 @@ TEST_F(ReconstructParts, FaceBoundedShortOfItsSupportIsTriedWhole) {
                                                         [&](size_t v) { return udf.position(int(v / (R * R)), 0, 0).x() > 0; }),
                                          nodes.end());
                            });
-  EXPECT_NE(p.solid.construction.find("whole faces"), std::string::npos) << p.solid.status;
+  EXPECT_TRUE(p.solid.whole_faces) << p.solid.status;
   expectSolid(p, 6);
 }
 
