@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The B-Rep solids of `nvd reconstruct` over ground-truth folders made by `nvd gt`
 # (`make compare` writes them under $WORK/gt/<set>/<part>/), one line per part:
-#   PART VALID|invalid faces F gtfaces G solids S dV E t SECONDS solid_s SECONDS | status
+#   PART VALID|invalid faces F gtfaces G solids S dV E t SECONDS solid_s SECONDS pof P | status
+# (pof: the share of the input points on the solid's faces, model.json brep.points_on_faces)
 # dV is |V - V_cad| / V_cad against the volume gt.json records (GProp of the CAD part).
 # Usage: bench/brep_solids.sh NVD OUT_DIR GT_PART_DIR... > lines.txt
 #   BOUNDARY=analytic uses the analytic rule instead of each part's labels.npy.
@@ -31,7 +32,7 @@ try:
     dv = abs(v - gv) / gv if (v and gv) else None
     print(p, "VALID" if b.get("valid") else "invalid", "faces", b.get("faces"), "gtfaces", len(gj["surfaces"]),
           "solids", b.get("solids"), "dV", None if dv is None else round(dv, 4), "t", round(float(e) - float(s), 1),
-          "solid_s", round(b.get("seconds", 0), 1), "|", b.get("status"))
+          "solid_s", round(b.get("seconds", 0), 1), "pof", b.get("points_on_faces"), "|", b.get("status"))
 except Exception as ex:
     print(p, "ERR", ex)
 PY

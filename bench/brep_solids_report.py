@@ -25,7 +25,7 @@ def read(path):
             continue
         rows.append(dict(part=f[0], valid=f[1] == "VALID", faces=int(f[3]) if f[3] != "None" else 0, gt_faces=int(f[5]),
                          dv=None if f[9] == "None" else float(f[9]), seconds=float(f[11]), solid_seconds=float(f[13]),
-                         status=status.strip()))
+                         pof=float(f[15]) if len(f) > 15 and f[15] != "None" else None, status=status.strip()))
     return rows
 
 
@@ -37,9 +37,14 @@ def closed_cad(root, part):
     return counts["fe"] == 2 * counts["curves"]
 
 
+def pof_text(valid):
+    measured = [r for r in valid if r.get("pof") is not None]
+    return f"{sum(r['pof'] >= 0.9 for r in measured)}/{len(valid)}" if measured else "-"
+
+
 def main():
-    print("| set | parts | valid solids | median dV/V | p95 dV/V | within 2 % | faces = CAD faces | reaching the box | solid s mean / max | part s mean |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| set | parts | valid solids | median dV/V | p95 dV/V | within 2 % | faces = CAD faces | reaching the box | >= 90 % of the points on its faces | solid s mean / max | part s mean |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     notes = []
     for spec in sys.argv[1:]:
         name, _, rest = spec.partition("=")
@@ -54,6 +59,7 @@ def main():
         print(f"| {name} | {len(rows)} | {len(valid)}/{len(rows)} ({100 * len(valid) / max(1, len(rows)):.0f} %) | "
               f"{statistics.median(dvs) if dvs else float('nan'):.4f} | {pct(0.95):.4f} | {sum(v <= 0.02 for v in dvs)}/{len(valid)} | "
               f"{sum(r['faces'] == r['gt_faces'] for r in valid)}/{len(valid)} | {sum('padded box' in r['status'] for r in valid)}/{len(valid)} | "
+              f"{pof_text(valid)} | "
               f"{statistics.mean(r['solid_seconds'] for r in timed):.1f} / {max(r['solid_seconds'] for r in timed):.1f} | "
               f"{statistics.mean(r['seconds'] for r in timed):.1f} |")
         failures = {}
