@@ -48,6 +48,7 @@
 #include "core/kd_tree.h"
 #include "core/number_text.h"
 #include "fit/occ_geometry.h"
+#include "fit/step_round_trip.h"
 #include "fit/unify_faces.h"
 
 namespace nvd::fit {
@@ -408,9 +409,10 @@ std::vector<int> cellsOfFaces(const Arrangement& a, const std::vector<int>& face
 }
 
 // checkSolid, and when the solids fail it only in BRepCheck (a self-intersecting wire
-// from edges the booleans left a tolerance apart), ShapeFix: its result replaces `shape`
-// when it checks valid with the same volume.
-SolidCheck checkRepaired(TopoDS_Shape& shape, double h, bool* repaired = nullptr) {
+// from edges the booleans left a tolerance apart), ShapeFix, then a STEP round trip
+// (fit/step_round_trip.h): the first result that checks valid with the same volume replaces
+// `shape`, and `repaired` names the repair.
+SolidCheck checkRepaired(TopoDS_Shape& shape, double h, std::string* repaired = nullptr) {
   SolidCheck check = checkSolid(shape);
   if (check.valid || check.solids < 1 || !(check.volume > 0)) return check;
   try {
@@ -421,8 +423,20 @@ SolidCheck checkRepaired(TopoDS_Shape& shape, double h, bool* repaired = nullptr
     const SolidCheck fixed = checkSolid(fix.Shape());
     if (fixed.valid && std::abs(fixed.volume - check.volume) <= 1e-3 * check.volume) {
       shape = fix.Shape();
-      if (repaired) *repaired = true;
+      if (repaired) *repaired = "ShapeFix";
       return fixed;
+    }
+  } catch (const Standard_Failure&) {
+  }
+  // The same shape read back from STEP, with its pcurves and tolerances rebuilt.
+  try {
+    if (const std::optional<TopoDS_Shape> read = stepRoundTrip(shape)) {
+      const SolidCheck back = checkSolid(*read);
+      if (back.valid && std::abs(back.volume - check.volume) <= 1e-3 * check.volume) {
+        shape = *read;
+        if (repaired) *repaired = "a STEP round trip";
+        return back;
+      }
     }
   } catch (const Standard_Failure&) {
   }
@@ -435,7 +449,7 @@ SolidCheck checkRepaired(TopoDS_Shape& shape, double h, bool* repaired = nullptr
 // A compound of the components' solids; nullopt when an edge is used by more than two faces
 // or by one, or the result fails checkRepaired.
 std::optional<TopoDS_Shape> boundarySolid(const std::vector<TopoDS_Shape>& faces, double h, int& components,
-                                          std::string& why) {
+                                          std::string& why, std::string& repaired) {
   components = 0;
   if (faces.empty()) return why = "no boundary face", std::nullopt;
   std::unordered_map<const void*, std::vector<int>> edge_faces;
@@ -501,7 +515,7 @@ std::optional<TopoDS_Shape> boundarySolid(const std::vector<TopoDS_Shape>& faces
   builder.MakeCompound(all);
   for (const TopoDS_Solid& solid : solids) builder.Add(all, solid);
   TopoDS_Shape shape = all;
-  const SolidCheck check = checkRepaired(shape, h);
+  const SolidCheck check = checkRepaired(shape, h, &repaired);
   if (!check.valid) return why = check.problem, std::nullopt;
   return shape;
 }
@@ -905,7 +919,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
   // the outer shell of each component and its cavities (boundarySolid). A non-manifold edge
   // or a shell that fails the check sends the merge to BOPAlgo_CellsBuilder.
   TopoDS_Shape merged;
-  std::string shell_problem;
+  std::string shell_problem, shell_repair;
   if (result.inside_cells > 1) {
     std::vector<TopoDS_Shape> faces;
     for (int c = 0; c < nc; ++c) {
@@ -916,7 +930,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
       }
     }
     int components = 0;
-    const std::optional<TopoDS_Shape> direct = boundarySolid(faces, h, components, shell_problem);
+    const std::optional<TopoDS_Shape> direct = boundarySolid(faces, h, components, shell_problem, shell_repair);
     if (direct) {
       merged = *direct;
       result.construction = "arrangement (boundary shell)";
@@ -952,6 +966,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
     solids.push_back({volumeOf(ex.Current()), ex.Current()});
   std::string note;
   if (!shell_problem.empty()) note += "; boundary shell: " + shell_problem + ", merged by BOPAlgo_CellsBuilder";
+  if (!merged.IsNull() && !shell_repair.empty() && shell_problem.empty()) note += "; boundary shell repaired by " + shell_repair;
   if (a.out_of_budget)
     note += "; point classification stopped after " + std::to_string(a.classifications) + " point-in-cell tests (some votes lost)";
   if (solids.empty()) {
@@ -990,7 +1005,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
         const double fa = areaOf(ex.Current());
         area += fa;
         const int f = a.face_cells.FindIndex(ex.Current());
-        if (f == 0) continue;
+        if (f == 0) continue;  // not an arrangement face (one a STEP round trip rebuilt): uncovered
         std::vector<int> cs;
         for (TopTools_ListIteratorOfListOfShape it(a.face_cells(f)); it.More(); it.Next()) cs.push_back(a.cell_map.FindIndex(it.Value()) - 1);
         if (cs.size() < 2) continue;
@@ -1013,9 +1028,9 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
       note += "; dropped " + std::to_string(dropped) + " separate solids too small or not covered by the input (volume " +
               numberText(dropped_volume) + ", at most " + numberText(100.0 * dropped_coverage) + " % of a boundary covered)";
   }
-  bool repaired = false;
+  std::string repaired;
   SolidCheck check = checkRepaired(solid, h, &repaired);
-  if (repaired) note += "; repaired by ShapeFix";
+  if (!repaired.empty()) note += "; repaired by " + repaired;
 
   // 9. Unify faces of one surface; kept only when it still checks with the same volume.
   if (o.unify && check.valid && check.faces > o.max_unify_faces) {

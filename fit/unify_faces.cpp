@@ -2,10 +2,6 @@
 
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
-#include <IFSelect_ReturnStatus.hxx>
-#include <Interface_Static.hxx>
-#include <STEPControl_Reader.hxx>
-#include <STEPControl_Writer.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <signal.h>
 #include <sys/mman.h>
@@ -17,7 +13,7 @@
 #include <thread>
 
 #include "core/number_text.h"
-#include "io/occ_messages.h"
+#include "fit/step_round_trip.h"
 
 namespace nvd::fit {
 
@@ -47,17 +43,9 @@ std::optional<TopoDS_Shape> unifyFacesWithTimeLimit(const TopoDS_Shape& shape, d
     try {
       TopoDS_Shape input = shape;
       if (via_step) {
-        const int step_fd = memfd_create("nvd-unify-step", 0);
-        if (step_fd < 0) _exit(1);
-        const std::string step_path = "/proc/self/fd/" + std::to_string(step_fd);
-        io::silenceOpenCascadeMessages();
-        STEPControl_Writer writer;
-        Interface_Static::SetCVal("write.step.unit", "MM");
-        if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone || writer.Write(step_path.c_str()) != IFSelect_RetDone)
-          _exit(1);
-        STEPControl_Reader reader;
-        if (reader.ReadFile(step_path.c_str()) != IFSelect_RetDone || reader.TransferRoots() == 0) _exit(1);
-        input = reader.OneShape();
+        const std::optional<TopoDS_Shape> read = stepRoundTrip(shape);
+        if (!read) _exit(1);
+        input = *read;
       }
       ShapeUpgrade_UnifySameDomain unify(input, Standard_True, Standard_True, Standard_False);
       unify.Build();
