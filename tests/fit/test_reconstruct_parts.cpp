@@ -62,6 +62,21 @@ std::map<std::string, int> curveTypes(const fit::Reconstruction& r) {
   return m;
 }
 
+// The part with every edge parallel to z rounded to `radius`.
+TopoDS_Shape withVerticalEdgesFilleted(const TopoDS_Shape& part, double radius) {
+  BRepFilletAPI_MakeFillet fillet(part);
+  for (TopExp_Explorer ex(part, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const TopoDS_Edge e = TopoDS::Edge(ex.Current());
+    TopExp_Explorer v(e, TopAbs_VERTEX);
+    const gp_Pnt a = BRep_Tool::Pnt(TopoDS::Vertex(v.Current()));
+    v.Next();
+    const gp_Pnt b = BRep_Tool::Pnt(TopoDS::Vertex(v.Current()));
+    if (std::abs(a.Z() - b.Z()) > 1e-9) fillet.Add(radius, e);
+  }
+  fillet.Build();
+  return fillet.Shape();
+}
+
 class ReconstructParts : public testing::GpuTest {
  protected:
   // `cut` may add boundary voxels to the ground-truth mask before the cells are extracted (a
@@ -236,18 +251,7 @@ TEST_F(ReconstructParts, StepWallWithoutCellIsFoundFromItsPoints) {
 }
 
 TEST_F(ReconstructParts, BoxWithFilletedVerticalEdges) {
-  const TopoDS_Shape box = cad::test::makeBox(1.0, 0.8, 0.6);
-  BRepFilletAPI_MakeFillet fillet(box);
-  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) {
-    const TopoDS_Edge e = TopoDS::Edge(ex.Current());
-    TopExp_Explorer v(e, TopAbs_VERTEX);
-    const gp_Pnt a = BRep_Tool::Pnt(TopoDS::Vertex(v.Current()));
-    v.Next();
-    const gp_Pnt b = BRep_Tool::Pnt(TopoDS::Vertex(v.Current()));
-    if (std::abs(a.Z() - b.Z()) > 1e-9) fillet.Add(0.12, e);  // the four vertical edges
-  }
-  fillet.Build();
-  const PartResult p = run(fillet.Shape(), "filleted_box");
+  const PartResult p = run(withVerticalEdgesFilleted(cad::test::makeBox(1.0, 0.8, 0.6), 0.12), "filleted_box");
   EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"cylinder", 4}, {"plane", 6}}));
   // 8 tangent lines along the fillets, 8 lines and 8 arcs around the top and bottom faces,
   // 16 vertices where arcs meet lines tangentially. Tangent joints are the known gap
@@ -274,18 +278,7 @@ TEST_F(ReconstructParts, BoxWithFilletedVerticalEdges) {
 // tori, +12.6 % of the volume). Grown over the whole round, the support holds enough points to
 // choose again. Without that second choice, two of these four rounds come out as tori.
 TEST_F(ReconstructParts, ThinPlateCornerRoundsAreCylinders) {
-  const TopoDS_Shape plate = cad::test::makeBox(1.0, 0.8, 0.085);
-  BRepFilletAPI_MakeFillet fillet(plate);
-  for (TopExp_Explorer ex(plate, TopAbs_EDGE); ex.More(); ex.Next()) {
-    const TopoDS_Edge e = TopoDS::Edge(ex.Current());
-    TopExp_Explorer v(e, TopAbs_VERTEX);
-    const gp_Pnt a = BRep_Tool::Pnt(TopoDS::Vertex(v.Current()));
-    v.Next();
-    const gp_Pnt b = BRep_Tool::Pnt(TopoDS::Vertex(v.Current()));
-    if (std::abs(a.Z() - b.Z()) > 1e-9) fillet.Add(0.1, e);
-  }
-  fillet.Build();
-  const PartResult p = run(fillet.Shape(), "thin_plate_rounds");
+  const PartResult p = run(withVerticalEdgesFilleted(cad::test::makeBox(1.0, 0.8, 0.085), 0.1), "thin_plate_rounds");
   EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"cylinder", 4}, {"plane", 6}}));
   expectSolid(p, 10);
 }
