@@ -1,5 +1,6 @@
 #pragma once
-// A number for a message or a table: six significant digits, no trailing zeros ("%.6g").
+// Numbers for messages and tables. numberText: six significant digits, no trailing zeros ("%.6g").
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -10,5 +11,8 @@ inline std::string numberText(double v) {
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
+
+// A share in [0, 1] as whole percent, rounded down so that "100 %" means all: "93 %".
+inline std::string percentText(double share) { return std::to_string(int(std::floor(100.0 * share))) + " %"; }
 
 }  // namespace nvd

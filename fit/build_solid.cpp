@@ -48,6 +48,7 @@
 #include "core/kd_tree.h"
 #include "core/number_text.h"
 #include "fit/occ_geometry.h"
+#include "fit/points_on_faces.h"
 #include "fit/step_round_trip.h"
 #include "fit/unify_faces.h"
 
@@ -526,7 +527,7 @@ std::optional<TopoDS_Shape> boundarySolid(const std::vector<TopoDS_Shape>& faces
 std::string solidSummary(const SolidResult& r) {
   const std::string solids = r.solids > 1 ? std::to_string(r.solids) + " valid closed solids, " : "valid closed solid, ";
   std::string text = solids + std::to_string(r.faces) + " faces";
-  if (r.points_on_faces >= 0) text += ", " + std::to_string(int(std::floor(100 * r.points_on_faces))) + " % of the points on them";
+  if (r.points_on_faces >= 0) text += ", " + percentText(r.points_on_faces) + " of the points on them";
   return text + (r.reaches_box ? ", but it reaches the padded box (a surface is missing)" : "");
 }
 
@@ -1123,10 +1124,8 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
   return finish("ok" + note);
 }
 
-}  // namespace
-
-SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& occupancy, const PointCloud& points,
-                       const SolidOptions& o, const std::vector<std::vector<Vec3d>>& supports) {
+SolidResult buildSolidRetried(const std::vector<Surface>& input, const Grid3<int8_t>& occupancy, const PointCloud& points,
+                              const SolidOptions& o, const std::vector<std::vector<Vec3d>>& supports) {
   SolidResult first = buildSolidOnce(input, occupancy, points, o, supports);
   if (first.valid || !o.local_faces || supports.empty() || first.seconds > o.max_retry_seconds) return first;
   // Faces bounded to supports that stop short (a part thinner than the margin, a support
@@ -1152,6 +1151,49 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
   }
   second.status += "; whole faces (faces bounded to their supports gave: " + first.status + ")";
   return second;
+}
+
+// points_on_faces of `input_points`, timed as a stage of the solid.
+void measurePointsOnFaces(SolidResult& solid, const std::vector<Vec3f>& input_points, double within) {
+  if (within <= 0 || solid.faces == 0 || input_points.empty()) return;
+  const auto t0 = Clock::now();
+  solid.points_on_faces = shareOfPointsOnFaces(solid.shape, input_points, within);
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  solid.stage_seconds.push_back({"points on faces", seconds});
+  solid.seconds += seconds;
+}
+
+}  // namespace
+
+SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& occupancy, const PointCloud& points,
+                       const SolidOptions& o, const std::vector<std::vector<Vec3d>>& supports,
+                       const std::vector<Vec3f>& input_points) {
+  SolidResult solid = buildSolidRetried(input, occupancy, points, o, supports);
+  measurePointsOnFaces(solid, input_points, o.points_within);
+  // A valid solid can still be wrong: a support that stops short (a face the cells split, an
+  // axis snapped a little) can leave a gap the labelling closes wrongly, and then few input
+  // points lie on its faces. The whole faces are the slower second try, under the same bound
+  // on retries as for an invalid solid.
+  if (solid.valid && !solid.whole_faces && solid.points_on_faces >= 0 && solid.points_on_faces < o.min_points_on_faces &&
+      solid.seconds <= o.max_retry_seconds) {
+    SolidOptions whole = o;
+    whole.local_faces = false;
+    SolidResult second = buildSolidOnce(input, occupancy, points, whole, supports);
+    measurePointsOnFaces(second, input_points, o.points_within);
+    const double seconds = solid.seconds + second.seconds;
+    if (second.valid && second.points_on_faces > solid.points_on_faces + 0.05) {
+      second.status += "; whole faces (" + percentText(solid.points_on_faces) +
+                       " of the points on the faces bounded to their supports)";
+      solid = std::move(second);
+    } else {
+      solid.status += "; whole faces did no better";
+    }
+    solid.seconds = seconds;
+  }
+  if (solid.valid && solid.points_on_faces >= 0 && solid.points_on_faces < o.min_points_on_faces)
+    solid.status += "; only " + percentText(solid.points_on_faces) +
+                    " of the input points lie on its faces (a surface is missing, or cells were labelled wrongly)";
+  return solid;
 }
 
 }  // namespace nvd::fit

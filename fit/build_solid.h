@@ -67,6 +67,11 @@ struct SolidOptions {
   bool local_faces = true;        // bound faces to their supports (see buildSolid)
   double local_margin_voxels = 8.0;
   double max_retry_seconds = 10.0;  // a failed local-face attempt that took less is retried with whole faces
+  // > 0: the share of buildSolid's input_points within this of the solid's faces is measured
+  // (points_on_faces); a valid solid below min_points_on_faces is retried with whole faces
+  // and, if still below, reported as probably wrong.
+  double points_within = 0;
+  double min_points_on_faces = 0.9;
 };
 
 struct SolidResult {
@@ -101,9 +106,11 @@ struct SolidResult {
 // with options.local_faces, planes, cylinders and cones enter the arrangement only over
 // their support's parameter range widened by local_margin_voxels, which keeps the
 // arrangement of many surfaces small (each face meets its neighbours, not the whole part).
+// input_points: the cloud as given (canonical frame), for options.points_within.
 SolidResult buildSolid(const std::vector<Surface>& surfaces, const Grid3<int8_t>& occupancy,
                        const PointCloud& points, const SolidOptions& options = {},
-                       const std::vector<std::vector<Vec3d>>& supports = {});
+                       const std::vector<std::vector<Vec3d>>& supports = {},
+                       const std::vector<Vec3f>& input_points = {});
 
 // "valid closed solid, 12 faces" (or "3 valid closed solids, ...", and "..., a surface is
 // missing" when it reaches the padded box); for a valid result.

@@ -1,18 +1,14 @@
 #pragma once
 // The B-Rep stage of a reconstruction: the occupancy of the UDF grid (fit/solid_occupancy.h),
 // oriented surface points from the grid plus the input points, and the arrangement of the
-// fitted surfaces labelled inside/outside (fit/build_solid.h); then how many input points its
-// faces explain (fit/points_on_faces.h).
+// fitted surfaces labelled inside/outside (fit/build_solid.h), which also measures how many of
+// the input points its faces explain (fit/points_on_faces.h).
 #include "core/geometry.h"
 #include "core/grid.h"
 #include "fit/build_solid.h"
 #include "fit/reconstruction.h"
 
 namespace nvd::fit {
-
-// A valid solid whose faces pass by fewer of the input points than this is reported as
-// probably wrong (SolidResult::points_on_faces, in its status).
-constexpr double kMinPointsOnFaces = 0.9;
 
 SolidResult buildModelSolid(const Reconstruction& r, const UdfGrid& udf, const PointCloud& canonical_points);
 
