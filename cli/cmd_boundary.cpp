@@ -40,8 +40,8 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
     options.flip_tta = args->tta;
     options.max_turn_degrees = args->max_turn_degrees;
     const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution,
-                                                  nvd::pipeline::udfOptionsFor(options));
-    const nvd::BoundaryMask mask = nvd::grid::computeBoundary(*context, in.udf, options);
+                                                  nvd::pipeline::maskOnlyUdfOptions(options));
+    const nvd::BoundaryMask mask = nvd::pipeline::boundaryOf(*context, in, options);
     nvd::io::writeGridNpy(args->output, mask);
     size_t ones = 0;
     for (uint8_t m : mask.data) ones += m != 0;

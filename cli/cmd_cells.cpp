@@ -54,10 +54,9 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
     boundary_options.flip_tta = args->tta;
     nvd::CanonicalFrame frame;
     if (!args->frame.empty()) frame = nvd::io::readFrameJson(args->frame);
-    const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution,
-                                                  nvd::pipeline::udfOptionsFor(boundary_options),
+    const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution, {},
                                                   args->frame.empty() ? nullptr : &frame);
-    const nvd::BoundaryMask boundary = nvd::grid::computeBoundary(*context, in.udf, boundary_options);
+    const nvd::BoundaryMask boundary = nvd::pipeline::boundaryOf(*context, in, boundary_options);
     nvd::grid::CellsOptions options;
     options.fill_holes = !args->no_fill;
     options.graph.min_cell_voxels = args->min_cell_voxels;

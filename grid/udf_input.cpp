@@ -40,6 +40,7 @@ UdfInput loadOrComputeUdf(gpu::Context& context, const std::string& path, int re
       in.kind = "point cloud thinned to " + std::to_string(m) + " points";
     }
     in.udf = computePointUdf(context, in.points, resolution, options);
+    in.input_normals = options.use_input_normals && in.points.hasNormals();
   }
   in.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return in;

@@ -20,6 +20,7 @@ struct UdfInput {
   PointCloud points;     // the input's points (a mesh's vertices) in the canonical frame; empty for a grid
   std::string kind;  // "point cloud", "mesh" or "udf grid"
   size_t elements = 0;  // points or triangles (0 for a grid)
+  bool input_normals = false;  // the UDF used the cloud's own normals (UdfOptions::use_input_normals)
   double seconds = 0;   // UDF computation time
 };
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "core/error.h"
+#include "core/number_text.h"
 #include "engine/context.h"
 #include "fit/model_solid.h"
 #include "grid/udf.h"
@@ -50,8 +51,9 @@ grid::UdfInput pointsUdf(gpu::Context& context, const ReconstructionRequest& req
   if (!request.frame) throw Error(request.input + ": in-memory points need the canonical frame they are in");
   grid::UdfInput in;
   const auto t0 = Clock::now();
-  in.udf = grid::computePointUdf(context, *request.points, request.resolution, udfOptionsFor(request.boundary));
+  in.udf = grid::computePointUdf(context, *request.points, request.resolution);
   in.seconds = since(t0);
+  in.input_normals = request.points->hasNormals();
   in.frame = *request.frame;
   in.points = *request.points;
   in.kind = "point cloud";
@@ -71,10 +73,21 @@ std::string defaultBoundaryFlag(const std::string& weights) {
   return grid::networkBoundaryAvailable() && !weights.empty() ? "nvd" : "analytic";
 }
 
-grid::UdfOptions udfOptionsFor(const grid::BoundaryOptions& boundary) {
+grid::UdfOptions maskOnlyUdfOptions(const grid::BoundaryOptions& boundary) {
   grid::UdfOptions options;
   options.use_input_normals = boundary.source != grid::BoundarySource::Network;
   return options;
+}
+
+BoundaryMask boundaryOf(gpu::Context& context, const grid::UdfInput& in, const grid::BoundaryOptions& options,
+                        double* feature_seconds) {
+  if (feature_seconds) *feature_seconds = 0;
+  if (options.source != grid::BoundarySource::Network || !in.input_normals)
+    return grid::computeBoundary(context, in.udf, options);
+  const auto t0 = Clock::now();
+  const UdfGrid bare = grid::computePointUdf(context, in.points, in.udf.resolution, maskOnlyUdfOptions(options));
+  if (feature_seconds) *feature_seconds = since(t0);
+  return grid::computeBoundary(context, bare, options);
 }
 
 grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::string& weights,
@@ -121,8 +134,7 @@ ReconstructionRun computeCells(gpu::Context& context, const ReconstructionReques
                 std::to_string(std::max(32, (request.resolution + 15) / 16 * 16)) + "), or use --boundary analytic");
   announce(started, "udf");
   run.input = request.points ? pointsUdf(context, request)
-                             : grid::loadOrComputeUdf(context, request.input, request.resolution,
-                                                       udfOptionsFor(request.boundary), request.frame);
+                             : grid::loadOrComputeUdf(context, request.input, request.resolution, {}, request.frame);
   const grid::UdfInput& in = run.input;
   checkGridBinding(context, in.udf.resolution);
   info.frame = in.frame;
@@ -134,9 +146,11 @@ ReconstructionRun computeCells(gpu::Context& context, const ReconstructionReques
 
   announce(started, "boundary");
   auto t0 = Clock::now();
-  const BoundaryMask mask = grid::computeBoundary(context, in.udf, request.boundary);
+  double feature_seconds = 0;
+  const BoundaryMask mask = boundaryOf(context, in, request.boundary, &feature_seconds);
   info.times.push_back({"boundary", since(t0)});
-  report(progress, "boundary", since(t0), info.boundary);
+  report(progress, "boundary", since(t0),
+         info.boundary + (feature_seconds > 0 ? ", of it " + numberText(std::round(feature_seconds * 100) / 100) + " s the bare-cloud UDF" : ""));
 
   announce(started, "cells");
   t0 = Clock::now();

@@ -44,10 +44,17 @@ void checkResolution(int resolution);
 grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::string& weights,
                                        const std::string& missing_weights_message);
 
-// The UDF options for a boundary source. The network was trained on the UDF of bare clouds
-// (PCA tangent disks, train/build_patches.h), so it is given that UDF even when the cloud
-// brings normals; the other sources use the cloud's normals.
-grid::UdfOptions udfOptionsFor(const grid::BoundaryOptions& boundary);
+// The UDF options when the boundary mask is all that is wanted (`nvd boundary`): the network's
+// own features (below), else the cloud's normals.
+grid::UdfOptions maskOnlyUdfOptions(const grid::BoundaryOptions& boundary);
+
+// The boundary mask of an input. The network was trained on the UDF of bare clouds (PCA
+// tangent disks, train/build_patches.h), so when `in`'s UDF used the cloud's own normals the
+// network is given a second UDF of the same points without them (timed in *feature_seconds).
+// The cells and the fitting keep the UDF with normals: it follows the surface better
+// (bench/results/brep.md, 2026-12-21 evening).
+BoundaryMask boundaryOf(gpu::Context& context, const grid::UdfInput& in, const grid::BoundaryOptions& options,
+                        double* feature_seconds = nullptr);
 
 // The default boundary of `nvd reconstruct` and the Python module: "nvd" when this build has
 // the network and a weight file is given, else "analytic". The shipped network
