@@ -1,7 +1,9 @@
 // nvd-bench cells: hole filling + 26-connected components at R^3 on the GPU against the CPU
 // references, same input, same run. Input: the exact UDF of the analytic box mesh (computed
 // once on the GPU, not timed here) and its analytic boundary mask with band/border marking.
-// Prints one JSON object.
+// With --input (a part's cloud, mesh or UDF .npy) and --boundary (analytic or a mask .npy):
+// the whole cells stage of `nvd reconstruct` (grid::extractCells) on that part, split into its
+// steps. Prints one JSON object.
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -13,8 +15,10 @@
 #include "grid/analytic_shapes.h"
 #include "grid/boundary.h"
 #include "grid/ccl.h"
+#include "grid/cells.h"
 #include "grid/hole_filling.h"
 #include "grid/udf.h"
+#include "grid/udf_input.h"
 
 namespace nvd::bench {
 
@@ -24,6 +28,7 @@ struct CellsBenchOptions {
   int resolution = 256;
   int repeats = 2;
   bool cpu = true;
+  std::string input, boundary = "analytic";
 };
 
 template <class Fn>
@@ -33,10 +38,48 @@ double seconds(Fn&& fn) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+double loadAverage() {
+  std::ifstream f("/proc/loadavg");
+  double load = -1;
+  f >> load;
+  return load;
+}
+
+// The cells stage of a real part, as `nvd reconstruct` runs it (its first call pays for the
+// pipelines, as a reconstruction does; the best of the repeats is the warm figure).
+void runPartCellsBench(gpu::Context& ctx, const CellsBenchOptions& o) {
+  const grid::UdfInput in = grid::loadOrComputeUdf(ctx, o.input, o.resolution);
+  const BoundaryMask mask = grid::computeBoundary(ctx, in.udf, grid::boundaryOptionsFromFlag(o.boundary));
+  nlohmann::json runs = nlohmann::json::array();
+  double best = 1e30;
+  grid::CellsResult r;
+  for (int k = 0; k < std::max(1, o.repeats) + 1; ++k) {
+    const double total = seconds([&] { r = grid::extractCells(ctx, in.udf, mask); });
+    runs.push_back({{"seconds", total},
+                    {"fill_holes", r.seconds_fill_holes},
+                    {"components", r.seconds_components},
+                    {"graph", r.seconds_graph}});
+    if (k > 0) best = std::min(best, total);
+  }
+  std::cout << nlohmann::json{{"bench", "cells"},
+                              {"device", ctx.info().name},
+                              {"input", o.input},
+                              {"boundary", o.boundary},
+                              {"resolution", in.udf.resolution},
+                              {"cells", r.graph.cell_voxels.size()},
+                              {"components", r.components},
+                              {"runs", runs},
+                              {"best_warm_seconds", best},
+                              {"load_average_1m", loadAverage()}}
+                   .dump(2)
+            << std::endl;
+}
+
 void runCellsBench(const CellsBenchOptions& o) {
   gpu::ContextOptions context_options;
   context_options.profiling = std::getenv("NVD_GRID_PROFILE") != nullptr;
   auto ctx = gpu::Context::create(context_options);
+  if (!o.input.empty()) return runPartCellsBench(*ctx, o);
   const auto box = grid::AnalyticShape::make(grid::ShapeKind::Box);
   const UdfGrid udf = grid::computeMeshUdf(*ctx, box.boxMesh(), o.resolution);
   const BoundaryMask marked = grid::markBandAndBorder(udf, grid::analyticBoundary(udf));
@@ -63,12 +106,7 @@ void runCellsBench(const CellsBenchOptions& o) {
                            {"gpu_ccl_seconds", ccl_best},
                            {"gpu_fill_holes_plus_ccl_seconds", fill_best + ccl_best},
                            {"note", "GPU times include host packing and transfers; best of repeats"}};
-  {
-    std::ifstream f("/proc/loadavg");
-    double load = -1;
-    f >> load;
-    result["load_average_1m"] = load;
-  }
+  result["load_average_1m"] = loadAverage();
   if (o.cpu) {
     BoundaryMask cpu_filled;
     grid::Components cpu_cells;
@@ -90,6 +128,9 @@ const Registrar cells_bench([](CLI::App& app) {
   cmd->add_option("--resolution", options->resolution, "grid resolution R")->capture_default_str();
   cmd->add_option("--repeats", options->repeats, "GPU repetitions (best is reported)")->capture_default_str();
   cmd->add_flag("!--no-cpu", options->cpu, "skip the CPU references");
+  cmd->add_option("--input", options->input,
+                  "a part's point cloud, mesh or UDF .npy: time nvd reconstruct's whole cells stage on it instead");
+  cmd->add_option("--boundary", options->boundary, "with --input: analytic or a boundary mask .npy")->capture_default_str();
   cmd->callback([options] { runCellsBench(*options); });
 });
 

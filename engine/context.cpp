@@ -295,30 +295,84 @@ void Context::throwDeviceMemoryError(VkDeviceSize bytes, const std::string& what
   throw Error(msg + ", " + limit + "; use a lower --resolution");
 }
 
-void Context::reserveDeviceMemory(VkDeviceSize bytes, uint32_t heap_index, const std::string& what) {
-  std::unique_lock<std::mutex> lock(memory_mutex_);
-  if (memory_budget_ && (bytes > memory_budget_ || memory_in_use_ > memory_budget_ - bytes)) {
-    lock.unlock();
-    throwDeviceMemoryError(bytes, what, "over the " + formatBytes(memory_budget_) + " budget (NVD_DEVICE_MEMORY_BUDGET)");
+void Context::keepMemoryBlock(const MemoryBlock& block) {
+  std::lock_guard<std::mutex> lock(memory_mutex_);
+  kept_blocks_.push_back(block);
+}
+
+VkDeviceSize Context::keptBytesLocked(uint32_t heap_index) const {
+  VkDeviceSize total = 0;
+  for (const MemoryBlock& b : kept_blocks_)
+    if (heap_index == kAllHeaps || b.heap_index == heap_index) total += b.size;
+  return total;
+}
+
+bool Context::takeMemoryBlock(uint32_t memory_type, bool mapped, VkDeviceSize min_size, MemoryBlock& block) {
+  std::lock_guard<std::mutex> lock(memory_mutex_);
+  // Taking a block makes it live again, so it must fit the budget as a new one would.
+  const VkDeviceSize live = memory_in_use_ - keptBytesLocked(kAllHeaps);
+  int best = -1;
+  for (size_t i = 0; i < kept_blocks_.size(); ++i) {
+    const MemoryBlock& b = kept_blocks_[i];
+    if (b.memory_type != memory_type || (b.mapped != nullptr) != mapped || b.size < min_size) continue;
+    if (memory_budget_ && (b.size > memory_budget_ || live > memory_budget_ - b.size)) continue;
+    if (best < 0 || b.size < kept_blocks_[size_t(best)].size) best = int(i);
   }
+  if (best < 0) return false;
+  block = kept_blocks_[size_t(best)];
+  kept_blocks_.erase(kept_blocks_.begin() + best);
+  return true;
+}
+
+void Context::releaseKeptMemory() {
+  std::vector<MemoryBlock> blocks;
+  {
+    std::lock_guard<std::mutex> lock(memory_mutex_);
+    blocks.swap(kept_blocks_);
+  }
+  for (const MemoryBlock& b : blocks) {
+    if (b.mapped) vkUnmapMemory(device_, b.memory);
+    vkFreeMemory(device_, b.memory, nullptr);
+    releaseDeviceMemory(b.size, b.heap_index);
+  }
+}
+
+VkDeviceSize Context::keptMemoryBytes() const {
+  std::lock_guard<std::mutex> lock(memory_mutex_);
+  return keptBytesLocked(kAllHeaps);
+}
+
+std::string Context::refusalLocked(VkDeviceSize bytes, uint32_t heap_index) const {
+  if (memory_budget_ && (bytes > memory_budget_ || memory_in_use_ > memory_budget_ - bytes))
+    return "over the " + formatBytes(memory_budget_) + " budget (NVD_DEVICE_MEMORY_BUDGET)";
   if (info_.type == "cpu") {
     // Device memory is host memory here: what the host still has is the real limit.
     const uint64_t host = hostMemoryAvailable();
-    if (host && bytes > host) {
-      lock.unlock();
-      throwDeviceMemoryError(bytes, what,
-                             "over the " + formatBytes(host) + " of host memory available (" + hostMemoryLimitName() +
-                                 ") to " + info_.name + ", a CPU device");
-    }
-    if (heap_index < memory_properties_.memoryHeapCount) heap_in_use_[heap_index] += bytes;
+    if (host && bytes > host)
+      return "over the " + formatBytes(host) + " of host memory available (" + hostMemoryLimitName() + ") to " +
+             info_.name + ", a CPU device";
   } else if (heap_index < memory_properties_.memoryHeapCount) {
     const VkDeviceSize heap = memory_properties_.memoryHeaps[heap_index].size;
-    if (heap && (bytes > heap || heap_in_use_[heap_index] > heap - bytes)) {
-      lock.unlock();
-      throwDeviceMemoryError(bytes, what, "over the " + formatBytes(heap) + " memory heap of " + info_.name);
-    }
-    heap_in_use_[heap_index] += bytes;
+    if (heap && (bytes > heap || heap_in_use_[heap_index] > heap - bytes))
+      return "over the " + formatBytes(heap) + " memory heap of " + info_.name;
   }
+  return {};
+}
+
+void Context::reserveDeviceMemory(VkDeviceSize bytes, uint32_t heap_index, const std::string& what) {
+  std::unique_lock<std::mutex> lock(memory_mutex_);
+  std::string refusal = refusalLocked(bytes, heap_index);
+  if (!refusal.empty() && !kept_blocks_.empty()) {  // kept blocks give way first
+    lock.unlock();
+    releaseKeptMemory();
+    lock.lock();
+    refusal = refusalLocked(bytes, heap_index);
+  }
+  if (!refusal.empty()) {
+    lock.unlock();
+    throwDeviceMemoryError(bytes, what, refusal);
+  }
+  if (heap_index < memory_properties_.memoryHeapCount) heap_in_use_[heap_index] += bytes;
   memory_in_use_ += bytes;
 }
 
@@ -331,18 +385,22 @@ void Context::releaseDeviceMemory(VkDeviceSize bytes, uint32_t heap_index) {
 
 VkDeviceSize Context::deviceMemoryInUse() const {
   std::lock_guard<std::mutex> lock(memory_mutex_);
-  return memory_in_use_;
+  return memory_in_use_ - keptBytesLocked(kAllHeaps);
 }
 
 VkDeviceSize Context::deviceMemoryAvailable(uint32_t heap_index) const {
   std::lock_guard<std::mutex> lock(memory_mutex_);
+  // Kept blocks count as available: reserveDeviceMemory frees them when it needs the room.
+  const VkDeviceSize kept_on_heap = keptBytesLocked(heap_index);
+  const VkDeviceSize in_use = memory_in_use_ - keptBytesLocked(kAllHeaps);
   VkDeviceSize left = ~VkDeviceSize(0);
-  if (memory_budget_) left = memory_budget_ > memory_in_use_ ? memory_budget_ - memory_in_use_ : 0;
+  if (memory_budget_) left = memory_budget_ > in_use ? memory_budget_ - in_use : 0;
   if (info_.type == "cpu") {
-    if (const uint64_t host = hostMemoryAvailable()) left = std::min<VkDeviceSize>(left, host);
+    if (const uint64_t host = hostMemoryAvailable()) left = std::min<VkDeviceSize>(left, host + kept_on_heap);
   } else if (heap_index < memory_properties_.memoryHeapCount && memory_properties_.memoryHeaps[heap_index].size) {
     const VkDeviceSize heap = memory_properties_.memoryHeaps[heap_index].size;
-    left = std::min(left, heap > heap_in_use_[heap_index] ? heap - heap_in_use_[heap_index] : VkDeviceSize(0));
+    const VkDeviceSize heap_used = heap_in_use_[heap_index] - std::min(kept_on_heap, heap_in_use_[heap_index]);
+    left = std::min(left, heap > heap_used ? heap - heap_used : VkDeviceSize(0));
   }
   return left;
 }
@@ -438,6 +496,7 @@ void Context::initCommon(const ContextOptions& options) {
 
 Context::~Context() {
   if (device_) vkDeviceWaitIdle(device_);
+  if (device_) releaseKeptMemory();
   pipelines_.clear();
   if (pipeline_cache_) vkDestroyPipelineCache(device_, pipeline_cache_, nullptr);
   if (fence_) vkDestroyFence(device_, fence_, nullptr);

@@ -117,15 +117,41 @@ class Context {
   void releaseDeviceMemory(VkDeviceSize bytes, uint32_t heap_index);
   VkDeviceSize memoryBudget() const { return memory_budget_; }  // 0: none
   void setMemoryBudget(VkDeviceSize bytes) { memory_budget_ = bytes; }
-  VkDeviceSize deviceMemoryInUse() const;
+  VkDeviceSize deviceMemoryInUse() const;  // held by arenas (not the kept blocks below)
   // Bytes the budget and the heap still allow (the smaller of the two).
   VkDeviceSize deviceMemoryAvailable(uint32_t heap_index) const;
   // The one-line error for an allocation that failed or would exceed `limit`.
   [[noreturn]] void throwDeviceMemoryError(VkDeviceSize bytes, const std::string& what, const std::string& limit) const;
 
+  // Memory blocks that arenas gave back, kept for the next arena instead of freed. On a CPU
+  // device (lavapipe) a fresh block's pages are first touched inside the dispatch that writes
+  // them, which on the CI-class VM costs about 2 ms per MB (a 256^3 label grid: 150 ms, more
+  // than the pass itself); a kept block's pages are already there. A kept block stays counted
+  // against the budget and the heap (not in deviceMemoryInUse); reserveDeviceMemory frees the kept
+  // blocks before it would refuse an allocation, and releaseKeptMemory frees them when a caller
+  // is done with the GPU for now.
+  // Contents are whatever the last arena left (Vulkan promises nothing for new memory either).
+  struct MemoryBlock {
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize size = 0;
+    uint32_t memory_type = 0;
+    uint32_t heap_index = 0;
+    uint8_t* mapped = nullptr;  // mapped for the whole block, or null
+  };
+  void keepMemoryBlock(const MemoryBlock& block);
+  // The smallest kept block of `memory_type`, mapped or not as asked, of at least `min_size`.
+  bool takeMemoryBlock(uint32_t memory_type, bool mapped, VkDeviceSize min_size, MemoryBlock& block);
+  void releaseKeptMemory();
+  VkDeviceSize keptMemoryBytes() const;
+
  private:
   Context() = default;
   void initCommon(const ContextOptions& options);
+  // Why `bytes` more on `heap_index` cannot be had (the limit, for throwDeviceMemoryError), or
+  // empty; memory_mutex_ held.
+  std::string refusalLocked(VkDeviceSize bytes, uint32_t heap_index) const;
+  static constexpr uint32_t kAllHeaps = ~0u;
+  VkDeviceSize keptBytesLocked(uint32_t heap_index) const;  // kept blocks on heap_index (or all)
 
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
@@ -143,6 +169,7 @@ class Context {
   mutable std::mutex memory_mutex_;
   VkDeviceSize memory_in_use_ = 0;
   VkDeviceSize heap_in_use_[VK_MAX_MEMORY_HEAPS] = {};
+  std::vector<MemoryBlock> kept_blocks_;  // guarded by memory_mutex_
   DeviceInfo info_;
   VkPhysicalDeviceMemoryProperties memory_properties_{};
   std::mutex pipelines_mutex_;

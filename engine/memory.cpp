@@ -64,11 +64,7 @@ Arena::~Arena() { reset(); }
 void Arena::reset() {
   for (auto& b : buffers_) vkDestroyBuffer(ctx_.device(), b->handle, nullptr);
   buffers_.clear();
-  for (auto& blk : blocks_) {
-    if (blk.mapped) vkUnmapMemory(ctx_.device(), blk.memory);
-    vkFreeMemory(ctx_.device(), blk.memory, nullptr);
-    ctx_.releaseDeviceMemory(blk.size, heap_index_);
-  }
+  for (auto& blk : blocks_) ctx_.keepMemoryBlock({blk.memory, blk.size, memory_type_, heap_index_, blk.mapped});
   blocks_.clear();
 }
 
@@ -88,11 +84,23 @@ Arena::Block& Arena::blockFor(const VkMemoryRequirements& req, const std::string
   VkDeviceSize block = std::min(block_size_, ctx_.deviceMemoryAvailable(heap_index_));
   if (ctx_.info().max_buffer_size) block = std::min(block, ctx_.info().max_buffer_size);
   blk.size = std::max(block, needed);
+  Context::MemoryBlock kept;
+  if (ctx_.takeMemoryBlock(memory_type_, host_visible_, blk.size, kept)) {
+    blk.memory = kept.memory;
+    blk.size = kept.size;
+    blk.mapped = kept.mapped;
+    blocks_.push_back(blk);
+    return blocks_.back();
+  }
   ctx_.reserveDeviceMemory(blk.size, heap_index_, what);
   VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   mai.allocationSize = blk.size;
   mai.memoryTypeIndex = memory_type_;
   VkResult r = vkAllocateMemory(ctx_.device(), &mai, nullptr, &blk.memory);
+  if ((r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY) && ctx_.keptMemoryBytes()) {
+    ctx_.releaseKeptMemory();  // the driver's own limit: kept blocks give way, then try once more
+    r = vkAllocateMemory(ctx_.device(), &mai, nullptr, &blk.memory);
+  }
   if (r != VK_SUCCESS) {
     ctx_.releaseDeviceMemory(blk.size, heap_index_);
     if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY)

@@ -155,6 +155,9 @@ ReconstructionRun computeCells(gpu::Context& context, const ReconstructionReques
   announce(started, "cells");
   t0 = Clock::now();
   run.cells = grid::extractCells(context, in.udf, mask);
+  // The GPU half is done: the memory blocks its stages handed on to each other go back now,
+  // not after the fitting (gpu::Context::keepMemoryBlock).
+  context.releaseKeptMemory();
   info.times.push_back({"cells", since(t0)});
   report(progress, "cells", since(t0), std::to_string(run.cells.graph.cell_voxels.size()) + " cells");
   return run;

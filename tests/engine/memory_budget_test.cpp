@@ -167,3 +167,46 @@ TEST(MemoryBudgetContext, OptionAndEnvironmentSetTheBudget) {
   ::unsetenv("NVD_DEVICE_MEMORY_BUDGET");
   EXPECT_NE(m.find("NVD_DEVICE_MEMORY_BUDGET='lots' is not a memory size"), std::string::npos) << m;
 }
+
+// Blocks an arena gives back are kept for the next arena (their pages already touched), give
+// way to an allocation the budget would otherwise refuse, and go when released.
+TEST_F(MemoryBudget, FreedBlocksAreKeptForTheNextArenaAndGiveWay) {
+  BudgetGuard guard(context());
+  context().setMemoryBudget(0);
+  context().releaseKeptMemory();
+  const VkDeviceSize base = context().deviceMemoryInUse();
+  {
+    Arena first(context(), MemoryClass::Activations, 8ull << 20);
+    const Buffer& a = first.allocate(6ull << 20);
+    std::vector<uint32_t> data(1024, 0xabcdu);
+    upload(context(), a, data.data(), data.size() * 4);
+  }
+  EXPECT_EQ(context().deviceMemoryInUse(), base);
+  EXPECT_EQ(context().keptMemoryBytes(), 8ull << 20);
+  {
+    Arena second(context(), MemoryClass::Activations, 8ull << 20);
+    const Buffer& b = second.allocate(4ull << 20);
+    EXPECT_EQ(context().keptMemoryBytes(), 0u) << "the kept block serves the next arena";
+    std::vector<uint32_t> data(1024, 7u), back(1024, 0u);
+    upload(context(), b, data.data(), data.size() * 4);
+    download(context(), b, back.data(), back.size() * 4);
+    EXPECT_EQ(back, data);
+    // A buffer larger than the kept block gets a new one.
+    second.allocate(12ull << 20);
+  }
+  EXPECT_EQ(context().keptMemoryBytes(), 20ull << 20);
+
+  // With a budget that the kept blocks plus a new one would exceed, they are freed first.
+  context().setMemoryBudget(base + (24ull << 20));
+  {
+    Arena third(context(), MemoryClass::Activations, 16ull << 20);
+    EXPECT_NO_THROW(third.allocate(10ull << 20));  // a new 16 MiB block: 20 kept + 16 > 24
+    EXPECT_EQ(context().keptMemoryBytes(), 0u);
+    const std::string m = messageOf([&] { third.allocate(10ull << 20, "the test grid"); });
+    EXPECT_NE(m.find("over the 24 MiB budget"), std::string::npos) << m;  // 16 + 10 > 24: still refused
+  }
+  EXPECT_EQ(context().keptMemoryBytes(), 16ull << 20);
+  context().releaseKeptMemory();
+  EXPECT_EQ(context().keptMemoryBytes(), 0u);
+  EXPECT_EQ(context().deviceMemoryInUse(), base);
+}

@@ -55,7 +55,7 @@ TEST_F(ShippedWeights, VulkanAndCpuMatchLibtorch) {
   net::CpuReferenceBackend cpu(folded);
   const double cpu_error = worstProbabilityError(cpu, in, count, expected);
   std::printf("  %s, %d parity patches: max |p - p_torch| Vulkan %.3g (%d Winograd layers), CPU reference %.3g\n",
-              weights.architecture.describe().c_str(), count, vulkan.winogradLayerCount(), vulkan_error, cpu_error);
+              weights.architecture.describe().c_str(), count, vulkan_error, vulkan.winogradLayerCount(), cpu_error);
   EXPECT_LE(vulkan_error, kMaxAbsError);
   EXPECT_LE(cpu_error, kMaxAbsError);
 }
