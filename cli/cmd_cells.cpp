@@ -56,12 +56,14 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
     if (!args->frame.empty()) frame = nvd::io::readFrameJson(args->frame);
     const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution, {},
                                                   args->frame.empty() ? nullptr : &frame);
-    const nvd::BoundaryMask boundary = nvd::pipeline::boundaryOf(*context, in, boundary_options);
+    nvd::UdfGrid features;  // the network's own UDF, when it differs from in.udf (as in nvd reconstruct)
+    const nvd::BoundaryMask boundary = nvd::pipeline::boundaryOf(*context, in, boundary_options, nullptr, &features);
     nvd::grid::CellsOptions options;
     options.fill_holes = !args->no_fill;
     options.graph.min_cell_voxels = args->min_cell_voxels;
     options.graph.max_growth = args->max_growth;
-    const nvd::grid::CellsResult cells = nvd::grid::extractCells(*context, in.udf, boundary, options);
+    const nvd::grid::CellsResult cells =
+        nvd::grid::extractCells(*context, features.data.empty() ? in.udf : features, boundary, options);
     std::error_code ec;
     std::filesystem::create_directories(args->output, ec);
     if (ec) throw nvd::Error(args->output + ": cannot create the output folder: " + ec.message());

@@ -80,14 +80,16 @@ grid::UdfOptions maskOnlyUdfOptions(const grid::BoundaryOptions& boundary) {
 }
 
 BoundaryMask boundaryOf(gpu::Context& context, const grid::UdfInput& in, const grid::BoundaryOptions& options,
-                        double* feature_seconds) {
+                        double* feature_seconds, UdfGrid* features) {
   if (feature_seconds) *feature_seconds = 0;
   if (options.source != grid::BoundarySource::Network || !in.input_normals)
     return grid::computeBoundary(context, in.udf, options);
   const auto t0 = Clock::now();
-  const UdfGrid bare = grid::computePointUdf(context, in.points, in.udf.resolution, maskOnlyUdfOptions(options));
+  UdfGrid bare = grid::computePointUdf(context, in.points, in.udf.resolution, maskOnlyUdfOptions(options));
   if (feature_seconds) *feature_seconds = since(t0);
-  return grid::computeBoundary(context, bare, options);
+  BoundaryMask mask = grid::computeBoundary(context, bare, options);
+  if (features) *features = std::move(bare);
+  return mask;
 }
 
 grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::string& weights,
@@ -147,14 +149,15 @@ ReconstructionRun computeCells(gpu::Context& context, const ReconstructionReques
   announce(started, "boundary");
   auto t0 = Clock::now();
   double feature_seconds = 0;
-  const BoundaryMask mask = boundaryOf(context, in, request.boundary, &feature_seconds);
+  UdfGrid features;  // the network's own UDF, when it differs from in.udf
+  const BoundaryMask mask = boundaryOf(context, in, request.boundary, &feature_seconds, &features);
   info.times.push_back({"boundary", since(t0)});
   report(progress, "boundary", since(t0),
          info.boundary + (feature_seconds > 0 ? ", of it " + numberText(std::round(feature_seconds * 100) / 100) + " s the bare-cloud UDF" : ""));
 
   announce(started, "cells");
   t0 = Clock::now();
-  run.cells = grid::extractCells(context, in.udf, mask);
+  run.cells = grid::extractCells(context, features.data.empty() ? in.udf : features, mask);
   // The GPU half is done: the memory blocks its stages handed on to each other go back now,
   // not after the fitting (gpu::Context::keepMemoryBlock).
   context.releaseKeptMemory();

@@ -50,11 +50,13 @@ grid::UdfOptions maskOnlyUdfOptions(const grid::BoundaryOptions& boundary);
 
 // The boundary mask of an input. The network was trained on the UDF of bare clouds (PCA
 // tangent disks, train/build_patches.h), so when `in`'s UDF used the cloud's own normals the
-// network is given a second UDF of the same points without them (timed in *feature_seconds).
-// The cells and the fitting keep the UDF with normals: it follows the surface better
-// (bench/results/brep.md, 2026-12-21 evening).
+// network is given a second UDF of the same points without them (timed in *feature_seconds,
+// handed out in *features; both untouched otherwise: features stays empty). The cells are cut
+// on that same field, so that the mask and the band it splits agree, and the fitting keeps the
+// UDF with normals, which follows the surface better (bench/results/brep.md, 2026-12-21
+// evening).
 BoundaryMask boundaryOf(gpu::Context& context, const grid::UdfInput& in, const grid::BoundaryOptions& options,
-                        double* feature_seconds = nullptr);
+                        double* feature_seconds = nullptr, UdfGrid* features = nullptr);
 
 // The default boundary of `nvd reconstruct` and the Python module: "nvd" when this build has
 // the network and a weight file is given, else "analytic". The shipped network

@@ -1,5 +1,6 @@
-// pipeline::boundaryOf: the network sees the UDF of the bare cloud it was trained on, whatever
-// UDF the cells and the fitting use; the other sources use the input's UDF as it is.
+// pipeline::boundaryOf: the network sees the UDF of the bare cloud it was trained on (and hands
+// it out for the cells), whatever UDF the fitting uses; the other sources use the input's UDF
+// as it is.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -34,10 +35,12 @@ TEST_F(BoundaryOf, NetworkGetsTheBareCloudUdfWhenTheCloudHasNormals) {
   const grid::BoundaryOptions network =
       pipeline::boundaryFromFlag("nvd", std::string(NVD_SOURCE_DIR) + "/weights/nvdnet.nvdw", "no weights");
   double feature_seconds = -1;
-  const BoundaryMask mask = pipeline::boundaryOf(context(), in, network, &feature_seconds);
+  UdfGrid features;
+  const BoundaryMask mask = pipeline::boundaryOf(context(), in, network, &feature_seconds, &features);
   EXPECT_GT(feature_seconds, 0.0);
 
   const UdfGrid bare = grid::computePointUdf(context(), in.points, kResolution, pipeline::maskOnlyUdfOptions(network));
+  EXPECT_EQ(features.data, bare.data) << "the network's UDF is handed out for the cells";
   EXPECT_EQ(mask.data, grid::computeBoundary(context(), bare, network).data);
   // The two UDFs give different masks here, so the check above can tell which one was used.
   EXPECT_NE(mask.data, grid::computeBoundary(context(), in.udf, network).data);
@@ -46,8 +49,10 @@ TEST_F(BoundaryOf, NetworkGetsTheBareCloudUdfWhenTheCloudHasNormals) {
   grid::UdfInput bare_in = in;
   bare_in.udf = bare;
   bare_in.input_normals = false;
-  EXPECT_EQ(pipeline::boundaryOf(context(), bare_in, network, &feature_seconds).data, mask.data);
+  UdfGrid none;
+  EXPECT_EQ(pipeline::boundaryOf(context(), bare_in, network, &feature_seconds, &none).data, mask.data);
   EXPECT_EQ(feature_seconds, 0.0);
+  EXPECT_TRUE(none.data.empty());
 }
 
 TEST_F(BoundaryOf, AnalyticUsesTheInputUdf) {
