@@ -1,10 +1,9 @@
-#include <malloc.h>
-
 #include <cstdio>
 #include <new>
 
 #include "bench/bench_registry.h"
 #include "core/error.h"
+#include "core/reuse_freed_memory.h"
 
 namespace nvd::bench {
 std::vector<BenchSetup>& benchRegistry() {
@@ -14,12 +13,10 @@ std::vector<BenchSetup>& benchRegistry() {
 }  // namespace nvd::bench
 
 int main(int argc, char** argv) {
-  // Keep freed memory in the heap: glibc otherwise returns large blocks to the kernel, and a
-  // runner that allocates its tensors per call (libtorch) then page-faults on every call.
-  // How often that happens depends on what else the process allocated (the Vulkan driver's
-  // memory), which made libtorch up to 2x slower next to the Vulkan runner (measured).
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, -1);
+  // As nvd does: otherwise a runner that allocates its tensors per call (libtorch) page-faults
+  // on every call, as often as what else the process allocated (the Vulkan driver's memory)
+  // decides, which made libtorch up to 2x slower next to the Vulkan runner (measured).
+  nvd::keepFreedMemoryForReuse();
   CLI::App app{"nvd-bench: timings of nvd stages against their baselines (one JSON object per run)"};
   app.require_subcommand(1);
   for (auto& setup : nvd::bench::benchRegistry()) setup(app);

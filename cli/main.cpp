@@ -8,6 +8,7 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/reuse_freed_memory.h"
 
 namespace nvd::cli {
 std::vector<CommandSetup>& commandRegistry() {
@@ -17,6 +18,7 @@ std::vector<CommandSetup>& commandRegistry() {
 }  // namespace nvd::cli
 
 int main(int argc, char** argv) {
+  nvd::keepFreedMemoryForReuse();
   CLI::App app{"nvd: point cloud / mesh / distance field to B-Rep CAD (Split-and-Fit)"};
   app.require_subcommand(1);
   app.fallthrough();

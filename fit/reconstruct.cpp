@@ -176,10 +176,11 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
   };
   // Adjacent surfaces whose union one surface explains become that surface. Run after the
   // cell fits and again after the residue, whose RANSAC pieces are often facets of a surface
-  // already there.
+  // already there. Returns the grown owners of the surfaces it leaves (a round that merged
+  // nothing changed no instance, so its growth is that of the result).
   auto mergeAdjacent = [&]() {
     for (int round = 0; round < o.merge_rounds; ++round) {
-      const auto owner = grown();
+      auto owner = grown();
       const auto boundaries = commonBoundaries(udf, owner, growth.max_step);
       std::vector<const CommonBoundary*> order;
       for (const auto& b : boundaries)
@@ -259,15 +260,15 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
         ++merged;
       }
       r.merged_surfaces += merged;
-      if (merged == 0) break;
+      if (merged == 0) return owner;
     }
+    return grown();
   };
-  mergeAdjacent();
+  std::vector<int32_t> owner = mergeAdjacent();
   r.times.push_back({"grow and merge", since(t0)});
 
   // 3. The residue: band nodes no surface explains.
   t0 = Clock::now();
-  std::vector<int32_t> owner = grown();
   if (o.residue_ransac) {
     // Band nodes that no surface took and that no surface owning a node close by (within 3
     // voxels) comes near (within the joint tolerance): nodes just off a fitted surface are
@@ -359,10 +360,10 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
     }
     for (const auto& inst : instances)
       for (size_t v : inst.seeds) claimable[v] = 0;
-    if (r.residue_surfaces > 0) mergeAdjacent();
-    owner = grown();
+    owner = r.residue_surfaces > 0 ? mergeAdjacent() : grown();
   }
   r.times.push_back({"residue ransac", since(t0)});
+  t0 = Clock::now();
 
   // A cell a few voxels tall holds too few input points for its fit, so its type was chosen
   // on projected nodes, whose UDF bends towards the faces beside it near an edge; a torus or
@@ -395,8 +396,7 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
     // The pieces of one face that were given flexible types apart (a chamfer cone split into
     // three tori) are now the same surface, and two coincident faces break the arrangement.
     if (r.simpler_types > 0) {
-      mergeAdjacent();
-      owner = grown();
+      owner = mergeAdjacent();
     }
   }
 
@@ -431,6 +431,7 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
     }
   }
 
+  r.times.push_back({"retype and merge", since(t0)});
   // 4. FF and curves along the common boundaries.
   t0 = Clock::now();
   const double joint = tol.joint();

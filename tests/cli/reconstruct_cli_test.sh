@@ -46,7 +46,7 @@ assert m["frame"]["source"].endswith("gt.json"), m["frame"]["source"]
 assert m["frame"]["scale"] == 1.0 and m["frame"]["center"] == [0.0, 0.0, 0.0]
 assert len(m["surfaces"]) >= 5, len(m["surfaces"])
 stages = [t["stage"] for t in m["times"]]
-for s in ["udf", "boundary", "cells", "fit cells", "curves", "vertices"]:
+for s in ["udf", "boundary", "cells", "fit cells", "grow and merge", "residue ransac", "retype and merge", "curves", "vertices"]:
     assert s in stages, s
 assert "brep" in m and m["layout"] == "cells"
 assert isinstance(m["brep"]["valid"], bool) and m["brep"]["status"]

@@ -1,2 +1,3 @@
 nvd_add_test(test_core_kd_tree SOURCES test_kd_tree.cpp LIBS nvd_core)
 nvd_add_test(test_core_closest_point_on_triangle SOURCES test_closest_point_on_triangle.cpp LIBS nvd_core)
+nvd_add_test(test_core_reuse_freed_memory SOURCES test_reuse_freed_memory.cpp LIBS nvd_core)
