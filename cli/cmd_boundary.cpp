@@ -39,8 +39,8 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
         args->source, args->weights, "--boundary nvd: no shipped weights found; pass --weights FILE or use --boundary analytic");
     options.flip_tta = args->tta;
     options.max_turn_degrees = args->max_turn_degrees;
-    const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution,
-                                                  nvd::pipeline::maskOnlyUdfOptions(options));
+    auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution,
+                                          nvd::pipeline::maskOnlyUdfOptions(options));
     const nvd::BoundaryMask mask = nvd::pipeline::boundaryOf(*context, in, options);
     nvd::io::writeGridNpy(args->output, mask);
     size_t ones = 0;

@@ -54,16 +54,18 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
     boundary_options.flip_tta = args->tta;
     nvd::CanonicalFrame frame;
     if (!args->frame.empty()) frame = nvd::io::readFrameJson(args->frame);
-    const auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution, {},
-                                                  args->frame.empty() ? nullptr : &frame);
-    nvd::UdfGrid features;  // the network's own UDF, when it differs from in.udf (as in nvd reconstruct)
-    const nvd::BoundaryMask boundary = nvd::pipeline::boundaryOf(*context, in, boundary_options, nullptr, &features);
+    // Only the field the cells are cut on: for the network that is the bare cloud's, as in
+    // nvd reconstruct, which also needs the one with normals for its fitting.
+    auto in = nvd::grid::loadOrComputeUdf(*context, args->input, args->resolution,
+                                          nvd::pipeline::maskOnlyUdfOptions(boundary_options),
+                                          args->frame.empty() ? nullptr : &frame);
+    const nvd::BoundaryMask boundary = nvd::pipeline::boundaryOf(*context, in, boundary_options);
     nvd::grid::CellsOptions options;
     options.fill_holes = !args->no_fill;
     options.graph.min_cell_voxels = args->min_cell_voxels;
     options.graph.max_growth = args->max_growth;
     const nvd::grid::CellsResult cells =
-        nvd::grid::extractCells(*context, features.data.empty() ? in.udf : features, boundary, options);
+        nvd::grid::extractCells(*context, nvd::pipeline::cellField(in, boundary_options), boundary, options);
     std::error_code ec;
     std::filesystem::create_directories(args->output, ec);
     if (ec) throw nvd::Error(args->output + ": cannot create the output folder: " + ec.message());

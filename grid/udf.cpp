@@ -54,8 +54,8 @@ void checkResolution(int resolution) {
 
 // The R^3 x 16-byte grid is downloaded into host memory; on a CPU device its device copy is
 // host memory too. Refuse before allocating what the host does not have (an OOM kill else).
-void checkUdfHostMemory(const gpu::Context& ctx, int resolution) {
-  const uint64_t grid = uint64_t(resolution) * resolution * resolution * 16;
+void checkUdfHostMemory(const gpu::Context& ctx, int resolution, int grids = 1) {
+  const uint64_t grid = uint64_t(grids) * resolution * resolution * resolution * 16;
   const bool cpu = ctx.info().type == "cpu";
   const uint64_t need = cpu ? 2 * grid : grid;
   const uint64_t avail = gpu::hostMemoryAvailable();
@@ -64,8 +64,8 @@ void checkUdfHostMemory(const gpu::Context& ctx, int resolution) {
                 (cpu ? " (" + gpu::formatBytes(grid) + " on the host + " + gpu::formatBytes(grid) + " on " +
                            ctx.info().name + ", a CPU device)"
                      : "") +
-                ", over the " + gpu::formatBytes(avail) + " available (" + gpu::hostMemoryLimitName() +
-                "); use a lower --resolution");
+                (grids > 1 ? " for " + std::to_string(grids) + " grids" : "") + ", over the " + gpu::formatBytes(avail) +
+                " available (" + gpu::hostMemoryLimitName() + "); use a lower --resolution");
 }
 
 // Primitives of one kind sorted into cells: offsets (cells^3 + 1) and entries.
@@ -116,6 +116,19 @@ void checkFinite(const std::vector<Vec3f>& points, const char* what) {
     if (!p.allFinite()) throw Error(std::string("udf: the ") + what + " has a non-finite coordinate");
 }
 
+// The checks of every point UDF, then the points on the device in the disk layout.
+const gpu::Buffer& uploadPointCentres(gpu::Context& ctx, gpu::Arena& arena, const PointCloud& cloud) {
+  if (cloud.size() == 0) throw Error("udf: the point cloud is empty");
+  checkFinite(cloud.points, "point cloud");
+  const auto packed = packPointsAsDisks(cloud);
+  const gpu::Buffer& centres = arena.allocate(checkedBindingBytes(
+      ctx, cloud.size(), 32,
+      "udf: the point cloud of " + std::to_string(cloud.size()) + " points (at most " +
+          std::to_string(ctx.info().max_storage_buffer_range / 32) + " on this device)"));
+  gpu::upload(ctx, centres, packed.data(), packed.size() * 4);
+  return centres;
+}
+
 // Runs the kNN disk pass; returns the disk buffer (2 vec4 per point).
 const gpu::Buffer& pointDisksOnDevice(gpu::Context& ctx, gpu::Arena& arena, const PointCloud& cloud,
                                       const CellGrid& cg, const UdfOptions& o, const gpu::Buffer& centres) {
@@ -150,10 +163,12 @@ const gpu::Buffer& pointDisksOnDevice(gpu::Context& ctx, gpu::Arena& arena, cons
   return disks;
 }
 
-// Seeds, then every node in slabs of x-slices.
+// Seeds, then every node in slabs of x-slices. With second_disks (the same disks with other
+// normals), *second gets their grid from the same pass (udf_nodes.comp, `paired`).
 UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& prims, uint32_t count, int kind,
                       const CellGrid& cg, int resolution, float band, float blend_end, float exact_limit,
-                      float max_radius) {
+                      float max_radius, const gpu::Buffer* second_disks = nullptr, UdfGrid* second = nullptr) {
+  const bool paired = second_disks != nullptr;
   Binned bins = binPrimitives(ctx, arena, prims, count, kind, cg);
   const uint64_t cells = uint64_t(cg.cells) * cg.cells * cg.cells;
   const gpu::Buffer* seeds[2] = {&arena.allocate(cells * 4), &arena.allocate(cells * 4)};
@@ -233,14 +248,17 @@ UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& p
   if (slab * slice_bytes > limit) throw Error("udf: no aligned slab fits the device's maxStorageBufferRange");
   slab = std::min<uint64_t>(slab, std::max<uint64_t>(quantum, (R / 4 + quantum - 1) / quantum * quantum));
   const gpu::Buffer& out = arena.allocate(R * slice_bytes, "the " + std::to_string(R) + "^3 UDF");
+  const gpu::Buffer& second_out =
+      arena.allocate(paired ? R * slice_bytes : 16, "the second " + std::to_string(R) + "^3 UDF");
+  const gpu::Buffer& no_second_disks = arena.allocate(16);
   struct NodePush {
     int32_t resolution, first_x, count_x, cells;
     float cell_size;
     int32_t cell_nodes;
     float spacing, band, blend_end, exact_limit;
   } np{int32_t(R), 0, 0, cg.cells, cg.cell_size, cg.cell_nodes, cg.spacing, band, blend_end, exact_limit};
-  const auto& nodes =
-      storagePipeline(ctx, "udf_nodes", {kWorkgroupSize, uint32_t(kind), use_lists ? 1u : 0u}, 9, sizeof np);
+  const auto& nodes = storagePipeline(ctx, "udf_nodes",
+                                      {kWorkgroupSize, uint32_t(kind), use_lists ? 1u : 0u, paired ? 1u : 0u}, 11, sizeof np);
   for (uint64_t first = 0; first < R; first += slab) {
     const uint64_t n = std::min<uint64_t>(slab, R - first);
     np.first_x = int32_t(first);
@@ -249,13 +267,41 @@ UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& p
                    {{prims, Access::Read}, {*bins.offsets, Access::Read}, {*bins.entries, Access::Read},
                     {*seeds[current], Access::Read}, {gpu::BufferRange(out, first * slice_bytes, n * slice_bytes), Access::Write},
                     {list_offsets, Access::Read}, {lists, Access::Read}, {far_seeds, Access::Read},
-                    {near_cells, Access::Read}},
+                    {near_cells, Access::Read}, {paired ? *second_disks : no_second_disks, Access::Read},
+                    {paired ? gpu::BufferRange(second_out, first * slice_bytes, n * slice_bytes) : second_out,
+                     Access::Write}},
                    &np, sizeof np, n * R * R, "udf_nodes");
   }
   submitAndReport(rec, ctx);
   UdfGrid grid(resolution, 4);
   gpu::download(ctx, out, grid.data.data(), grid.data.size() * 4);
+  if (paired) {
+    *second = UdfGrid(resolution, 4);
+    gpu::download(ctx, second_out, second->data.data(), second->data.size() * 4);
+  }
   return grid;
+}
+
+// The tangent-disk UDF of uploaded centres; with pca_normals, also the grid of the same disks
+// with PCA normals, from the same pass. The radius comes from the k-th neighbour alone, so
+// the two disk sets differ only in their normals.
+UdfGrid tangentDiskUdf(gpu::Context& ctx, gpu::Arena& arena, const PointCloud& cloud, const CellGrid& cg,
+                       int resolution, const UdfOptions& o, const gpu::Buffer& centres, UdfGrid* pca_normals) {
+  const uint32_t n = uint32_t(cloud.size());
+  const gpu::Buffer& disks = pointDisksOnDevice(ctx, arena, cloud, cg, o, centres);
+  const gpu::Buffer* pca_disks = nullptr;
+  if (pca_normals) {
+    UdfOptions pca = o;
+    pca.use_input_normals = false;
+    pca_disks = &pointDisksOnDevice(ctx, arena, cloud, cg, pca, centres);
+  }
+  const float blend_end = std::max(o.blend_end, o.band);
+  std::vector<float> raw(size_t(n) * 8);
+  gpu::download(ctx, disks, raw.data(), raw.size() * 4);
+  float max_radius = 0.f;
+  for (size_t i = 0; i < n; ++i) max_radius = std::max(max_radius, raw[8 * i + 3]);
+  return evaluateNodes(ctx, arena, disks, n, 0, cg, resolution, o.band, blend_end, std::max(o.far_field, blend_end),
+                       max_radius, pca_disks, pca_normals);
 }
 
 }  // namespace
@@ -285,28 +331,29 @@ std::vector<PointDisk> computePointDisks(gpu::Context& context, const PointCloud
 UdfGrid computePointUdf(gpu::Context& context, const PointCloud& canonical, int resolution, const UdfOptions& options) {
   checkResolution(resolution);
   checkUdfHostMemory(context, resolution);
-  if (canonical.size() == 0) throw Error("udf: the point cloud is empty");
-  checkFinite(canonical.points, "point cloud");
   const CellGrid cg = cellGrid(resolution, options.cell_nodes);
   gpu::Arena arena(context, gpu::MemoryClass::Activations);
-  const auto packed = packPointsAsDisks(canonical);
-  const gpu::Buffer& centres = arena.allocate(checkedBindingBytes(context, canonical.size(), 32,
-                                     "udf: the point cloud of " + std::to_string(canonical.size()) + " points (at most " +
-                                         std::to_string(context.info().max_storage_buffer_range / 32) +
-                                         " on this device)"));
-  gpu::upload(context, centres, packed.data(), packed.size() * 4);
-  const uint32_t n = uint32_t(canonical.size());
+  const gpu::Buffer& centres = uploadPointCentres(context, arena, canonical);
   if (!options.surface_aware)  // raw nearest-point distance: exact up to far_field
-    return evaluateNodes(context, arena, centres, n, 0, cg, resolution, -1.f, -1.f,
+    return evaluateNodes(context, arena, centres, uint32_t(canonical.size()), 0, cg, resolution, -1.f, -1.f,
                          std::max(options.far_field, options.band), 0.f);
-  const gpu::Buffer& disks = pointDisksOnDevice(context, arena, canonical, cg, options, centres);
-  const float blend_end = std::max(options.blend_end, options.band);
-  std::vector<float> raw(size_t(n) * 8);
-  gpu::download(context, disks, raw.data(), raw.size() * 4);
-  float max_radius = 0.f;
-  for (size_t i = 0; i < n; ++i) max_radius = std::max(max_radius, raw[8 * i + 3]);
-  return evaluateNodes(context, arena, disks, n, 0, cg, resolution, options.band, blend_end,
-                       std::max(options.far_field, blend_end), max_radius);
+  return tangentDiskUdf(context, arena, canonical, cg, resolution, options, centres, nullptr);
+}
+
+PointUdfPair computePointUdfPair(gpu::Context& context, const PointCloud& canonical, int resolution,
+                                 const UdfOptions& options) {
+  checkResolution(resolution);
+  checkUdfHostMemory(context, resolution, 2);
+  if (canonical.size() > 0 && (!canonical.hasNormals() || !options.surface_aware))
+    throw Error("udf: the pair of UDFs needs a point cloud with normals and tangent disks");
+  const CellGrid cg = cellGrid(resolution, options.cell_nodes);
+  gpu::Arena arena(context, gpu::MemoryClass::Activations);
+  const gpu::Buffer& centres = uploadPointCentres(context, arena, canonical);
+  UdfOptions with = options;
+  with.use_input_normals = true;
+  PointUdfPair pair;
+  pair.with_normals = tangentDiskUdf(context, arena, canonical, cg, resolution, with, centres, &pair.pca_normals);
+  return pair;
 }
 
 UdfGrid computeMeshUdf(gpu::Context& context, const TriangleMesh& canonical, int resolution, const UdfOptions& options) {

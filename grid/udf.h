@@ -59,6 +59,16 @@ UdfGrid computePointUdf(gpu::Context& context, const PointCloud& canonical, int 
                         const UdfOptions& options = {});
 UdfGrid computeMeshUdf(gpu::Context& context, const TriangleMesh& canonical, int resolution,
                        const UdfOptions& options = {});
+// A cloud with normals: its UDF with those normals and with PCA normals (use_input_normals
+// true and false), in one pass. Only the disks' normals differ, so the binning, the seeds,
+// the candidate lists and the walk over them are shared, and each grid is the one
+// computePointUdf gives. The network is trained on the PCA one; the fitting uses the other.
+struct PointUdfPair {
+  UdfGrid with_normals;
+  UdfGrid pca_normals;
+};
+PointUdfPair computePointUdfPair(gpu::Context& context, const PointCloud& canonical, int resolution,
+                                 const UdfOptions& options = {});
 std::vector<PointDisk> computePointDisks(gpu::Context& context, const PointCloud& canonical, int resolution,
                                          const UdfOptions& options = {});
 

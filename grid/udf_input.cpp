@@ -11,7 +11,7 @@
 namespace nvd::grid {
 
 UdfInput loadOrComputeUdf(gpu::Context& context, const std::string& path, int resolution, const UdfOptions& options,
-                          const CanonicalFrame* given_frame) {
+                          const CanonicalFrame* given_frame, bool with_pca_udf) {
   UdfInput in;
   const auto t0 = std::chrono::steady_clock::now();
   if (io::fileExtension(path) == ".npy") {
@@ -39,11 +39,22 @@ UdfInput loadOrComputeUdf(gpu::Context& context, const std::string& path, int re
       in.points = std::move(thinned);
       in.kind = "point cloud thinned to " + std::to_string(m) + " points";
     }
-    in.udf = computePointUdf(context, in.points, resolution, options);
-    in.input_normals = options.use_input_normals && in.points.hasNormals();
+    computeCloudUdf(context, in, resolution, options, with_pca_udf);
   }
   in.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return in;
+}
+
+void computeCloudUdf(gpu::Context& context, UdfInput& in, int resolution, const UdfOptions& options,
+                     bool with_pca_udf) {
+  in.input_normals = options.use_input_normals && in.points.hasNormals();
+  if (with_pca_udf && in.input_normals && options.surface_aware) {
+    PointUdfPair pair = computePointUdfPair(context, in.points, resolution, options);
+    in.udf = std::move(pair.with_normals);
+    in.pca_udf = std::move(pair.pca_normals);
+  } else {
+    in.udf = computePointUdf(context, in.points, resolution, options);
+  }
 }
 
 }  // namespace nvd::grid

@@ -21,12 +21,21 @@ struct UdfInput {
   std::string kind;  // "point cloud", "mesh" or "udf grid"
   size_t elements = 0;  // points or triangles (0 for a grid)
   bool input_normals = false;  // the UDF used the cloud's own normals (UdfOptions::use_input_normals)
-  double seconds = 0;   // UDF computation time
+  // The same points' UDF with PCA normals, where it was asked for and `udf` used the cloud's
+  // normals (the network's features, pipeline::boundaryOf); else empty.
+  UdfGrid pca_udf;
+  double seconds = 0;   // UDF computation time (both grids)
 };
 
 // `given_frame` replaces the input's bounding-box frame (ignored for a grid, which is already
-// canonical).
+// canonical). with_pca_udf: a cloud whose UDF uses its normals also gets pca_udf, from the
+// same pass (computePointUdfPair).
 UdfInput loadOrComputeUdf(gpu::Context& context, const std::string& path, int resolution,
-                          const UdfOptions& options = {}, const CanonicalFrame* given_frame = nullptr);
+                          const UdfOptions& options = {}, const CanonicalFrame* given_frame = nullptr,
+                          bool with_pca_udf = false);
+
+// The UDF of in.points (canonical) into in.udf, and in.pca_udf as above; sets input_normals.
+void computeCloudUdf(gpu::Context& context, UdfInput& in, int resolution, const UdfOptions& options,
+                     bool with_pca_udf);
 
 }  // namespace nvd::grid

@@ -47,18 +47,22 @@ void announce(const StageStarted& started, const char* stage) {
 
 // Points already in memory and canonical: only their UDF is computed (timed like
 // loadOrComputeUdf, which also times reading the file).
-grid::UdfInput pointsUdf(gpu::Context& context, const ReconstructionRequest& request) {
+grid::UdfInput pointsUdf(gpu::Context& context, const ReconstructionRequest& request, bool with_pca_udf) {
   if (!request.frame) throw Error(request.input + ": in-memory points need the canonical frame they are in");
   grid::UdfInput in;
-  const auto t0 = Clock::now();
-  in.udf = grid::computePointUdf(context, *request.points, request.resolution);
-  in.seconds = since(t0);
-  in.input_normals = request.points->hasNormals();
-  in.frame = *request.frame;
   in.points = *request.points;
+  const auto t0 = Clock::now();
+  grid::computeCloudUdf(context, in, request.resolution, {}, with_pca_udf);
+  in.seconds = since(t0);
+  in.frame = *request.frame;
   in.kind = "point cloud";
   in.elements = in.points.size();
   return in;
+}
+
+// The network needs the bare cloud's field when the input's UDF used the cloud's normals.
+bool networkWantsPcaUdf(const grid::UdfInput& in, const grid::BoundaryOptions& options) {
+  return options.source == grid::BoundarySource::Network && in.input_normals;
 }
 
 }  // namespace
@@ -79,17 +83,19 @@ grid::UdfOptions maskOnlyUdfOptions(const grid::BoundaryOptions& boundary) {
   return options;
 }
 
-BoundaryMask boundaryOf(gpu::Context& context, const grid::UdfInput& in, const grid::BoundaryOptions& options,
-                        double* feature_seconds, UdfGrid* features) {
+BoundaryMask boundaryOf(gpu::Context& context, grid::UdfInput& in, const grid::BoundaryOptions& options,
+                        double* feature_seconds) {
   if (feature_seconds) *feature_seconds = 0;
-  if (options.source != grid::BoundarySource::Network || !in.input_normals)
-    return grid::computeBoundary(context, in.udf, options);
-  const auto t0 = Clock::now();
-  UdfGrid bare = grid::computePointUdf(context, in.points, in.udf.resolution, maskOnlyUdfOptions(options));
-  if (feature_seconds) *feature_seconds = since(t0);
-  BoundaryMask mask = grid::computeBoundary(context, bare, options);
-  if (features) *features = std::move(bare);
-  return mask;
+  if (networkWantsPcaUdf(in, options) && in.pca_udf.data.empty()) {
+    const auto t0 = Clock::now();
+    in.pca_udf = grid::computePointUdf(context, in.points, in.udf.resolution, maskOnlyUdfOptions(options));
+    if (feature_seconds) *feature_seconds = since(t0);
+  }
+  return grid::computeBoundary(context, cellField(in, options), options);
+}
+
+const UdfGrid& cellField(const grid::UdfInput& in, const grid::BoundaryOptions& options) {
+  return networkWantsPcaUdf(in, options) && !in.pca_udf.data.empty() ? in.pca_udf : in.udf;
 }
 
 grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::string& weights,
@@ -135,29 +141,33 @@ ReconstructionRun computeCells(gpu::Context& context, const ReconstructionReques
                 std::to_string(std::max(32, request.resolution / 16 * 16)) + " or " +
                 std::to_string(std::max(32, (request.resolution + 15) / 16 * 16)) + "), or use --boundary analytic");
   announce(started, "udf");
-  run.input = request.points ? pointsUdf(context, request)
-                             : grid::loadOrComputeUdf(context, request.input, request.resolution, {}, request.frame);
-  const grid::UdfInput& in = run.input;
+  // The network's own field comes from the same pass (boundaryOf).
+  const bool network = request.boundary.source == grid::BoundarySource::Network;
+  run.input = request.points ? pointsUdf(context, request, network)
+                             : grid::loadOrComputeUdf(context, request.input, request.resolution, {}, request.frame,
+                                                      network);
+  grid::UdfInput& in = run.input;
   checkGridBinding(context, in.udf.resolution);
   info.frame = in.frame;
   info.input_kind = in.kind;
   info.times.push_back({"udf", in.seconds});
   report(progress, "udf", in.seconds,
          in.kind + (in.elements ? ", " + std::to_string(in.elements) + " elements" : std::string()) + ", " +
-             std::to_string(in.udf.resolution) + "^3, frame: " + info.frame_source);
+             std::to_string(in.udf.resolution) + "^3" +
+             (in.pca_udf.data.empty() ? "" : ", with the bare-cloud UDF for the network") +
+             ", frame: " + info.frame_source);
 
   announce(started, "boundary");
   auto t0 = Clock::now();
   double feature_seconds = 0;
-  UdfGrid features;  // the network's own UDF, when it differs from in.udf
-  const BoundaryMask mask = boundaryOf(context, in, request.boundary, &feature_seconds, &features);
+  const BoundaryMask mask = boundaryOf(context, in, request.boundary, &feature_seconds);
   info.times.push_back({"boundary", since(t0)});
   report(progress, "boundary", since(t0),
          info.boundary + (feature_seconds > 0 ? ", of it " + numberText(std::round(feature_seconds * 100) / 100) + " s the bare-cloud UDF" : ""));
 
   announce(started, "cells");
   t0 = Clock::now();
-  run.cells = grid::extractCells(context, features.data.empty() ? in.udf : features, mask);
+  run.cells = grid::extractCells(context, cellField(in, request.boundary), mask);
   // The GPU half is done: the memory blocks its stages handed on to each other go back now,
   // not after the fitting (gpu::Context::keepMemoryBlock).
   context.releaseKeptMemory();

@@ -50,13 +50,15 @@ grid::UdfOptions maskOnlyUdfOptions(const grid::BoundaryOptions& boundary);
 
 // The boundary mask of an input. The network was trained on the UDF of bare clouds (PCA
 // tangent disks, train/build_patches.h), so when `in`'s UDF used the cloud's own normals the
-// network is given a second UDF of the same points without them (timed in *feature_seconds,
-// handed out in *features; both untouched otherwise: features stays empty). The cells are cut
-// on that same field, so that the mask and the band it splits agree, and the fitting keeps the
-// UDF with normals, which follows the surface better (bench/results/brep.md, 2026-12-21
-// evening).
-BoundaryMask boundaryOf(gpu::Context& context, const grid::UdfInput& in, const grid::BoundaryOptions& options,
-                        double* feature_seconds = nullptr, UdfGrid* features = nullptr);
+// network is given in.pca_udf, the same points' UDF with PCA normals: computed here (timed in
+// *feature_seconds) unless loadOrComputeUdf made it beside the other (with_pca_udf, which
+// costs far less). The cells are cut on the field the mask came from (cellField), so that the
+// mask and the band it splits agree, and the fitting keeps the UDF with normals, which follows
+// the surface better (bench/results/brep.md, 2026-12-21 evening).
+BoundaryMask boundaryOf(gpu::Context& context, grid::UdfInput& in, const grid::BoundaryOptions& options,
+                        double* feature_seconds = nullptr);
+// The field boundaryOf's mask came from: in.pca_udf for the network when there is one, else in.udf.
+const UdfGrid& cellField(const grid::UdfInput& in, const grid::BoundaryOptions& options);
 
 // The default boundary of `nvd reconstruct` and the Python module: "nvd" when this build has
 // the network and a weight file is given, else "analytic". The shipped network

@@ -11,10 +11,15 @@
 //      disks are only trusted near the samples). Triangles: d = exact triangle distance.
 // g = unit vector from the node to the closest point (the disk normal, or the triangle normal,
 // when the node lies on the surface).
+// paired (disks only): the same disks with a second set of normals (binding 9, in the disk
+// layout) give a second grid (binding 10) in the same pass. Only the disk distance depends on
+// the normals, so both grids equal what two passes would write, for the cost of one candidate
+// walk (the pipeline's UDF with the cloud's normals and the network's with PCA normals).
 #extension GL_GOOGLE_include_directive : require
 layout(local_size_x_id = 0) in;
 layout(constant_id = 1) const int kind = 0;
 layout(constant_id = 2) const bool useLists = false;
+layout(constant_id = 3) const bool paired = false;
 #include "cells_dispatch.glsl"
 #include "udf_geometry.glsl"
 
@@ -27,6 +32,8 @@ layout(std430, binding = 5) readonly buffer ListOffsets { uint listOffsets[]; };
 layout(std430, binding = 6) readonly buffer Lists { uint lists[]; };
 layout(std430, binding = 7) readonly buffer FarSeeds { uint farSeeds[]; };  // udf_far_seeds.comp
 layout(std430, binding = 8) readonly buffer Near { uint nearCell[]; };        // udf_cell_lists.comp
+layout(std430, binding = 9) readonly buffer SecondDisks { vec4 secondDisks[]; };  // paired: 2 vec4 per disk
+layout(std430, binding = 10) writeonly buffer SecondOut { vec4 secondUdf[]; };   // paired: the slab's second grid
 layout(push_constant) uniform Push {
   int resolution;
   int firstX;
@@ -51,10 +58,26 @@ vec3 surfaceNormal(uint i) {
 
 vec3 towards(vec3 q, vec3 x, float d, uint i) { return d > 0.0 ? (q - x) / d : -surfaceNormal(i); }
 
+// The closest disk of a set so far: squared distance, index, closest point.
+struct DiskBest {
+  float d2;
+  uint i;
+  vec3 q;
+};
+
+// Disk i with normal n against the set's best, skipped when its centre minus its radius is
+// already too far (`lower`: distance to the centre minus the radius).
+void evaluateDisk(uint i, vec3 x, vec3 centre, vec3 n, float radius, float lower, inout DiskBest best) {
+  if (lower > 0.0 && lower * lower > best.d2) return;
+  vec3 qd = closestOnDisk(x, centre, n, radius);
+  vec3 w = qd - x;
+  keepCloser(best.d2, best.i, best.q, dot(w, w), i, qd);
+}
+
 // One candidate: the reference point (exact point or triangle distance) and, for disks, the
-// disk itself (skipped when its centre minus its radius is already too far).
-void evaluate(uint i, vec3 x, inout float refD2, inout uint refI, inout vec3 refQ, inout float diskD2,
-              inout uint diskI, inout vec3 diskQ) {
+// disk itself under each set of normals.
+void evaluate(uint i, vec3 x, inout float refD2, inout uint refI, inout vec3 refQ, inout DiskBest disk,
+              inout DiskBest second) {
   vec3 q = referencePoint(i, x);
   vec3 v = q - x;
   float v2 = dot(v, v);
@@ -62,10 +85,20 @@ void evaluate(uint i, vec3 x, inout float refD2, inout uint refI, inout vec3 ref
   if (kind != 0) return;
   float radius = prims[2 * i].w;
   float lower = sqrt(v2) - radius;
-  if (lower > 0.0 && lower * lower > diskD2) return;
-  vec3 qd = closestOnDisk(x, q, prims[2 * i + 1].xyz, radius);
-  vec3 w = qd - x;
-  keepCloser(diskD2, diskI, diskQ, dot(w, w), i, qd);
+  evaluateDisk(i, x, q, prims[2 * i + 1].xyz, radius, lower, disk);
+  if (paired) evaluateDisk(i, x, q, secondDisks[2 * i + 1].xyz, radius, lower, second);
+}
+
+// The blend of the disk distance into the reference distance (header, 3.); the disk's normal
+// is read only for a node on it.
+vec4 blended(vec3 x, float dRef, vec3 gRef, DiskBest disk, bool fromSecond) {
+  float dDisk = sqrt(disk.d2);
+  vec3 gDisk = dDisk > 0.0 ? (disk.q - x) / dDisk
+                           : -(fromSecond ? secondDisks[2 * disk.i + 1].xyz : surfaceNormal(disk.i));
+  float w = clamp((dRef - pc.band) / max(pc.blendEnd - pc.band, 1e-12), 0.0, 1.0);
+  vec3 g = mix(gDisk, gRef, w);
+  float len = length(g);
+  return vec4(mix(dDisk, dRef, w), len > 0.0 ? g / len : gRef);
 }
 
 void main() {
@@ -79,21 +112,20 @@ void main() {
   float refD2 = 1e30;
   uint refI = 0xffffffffu;
   vec3 refQ = x;
-  float diskD2 = 1e30;
-  uint diskI = 0xffffffffu;
-  vec3 diskQ = x;
+  DiskBest disk = DiskBest(1e30, 0xffffffffu, x);
+  DiskBest second = disk;
   bool exact = false;
   if (useLists) {
     uint homeCell = uint((home.x * pc.cells + home.y) * pc.cells + home.z);
     exact = nearCell[homeCell] != 0u;
     if (exact) {
       uint e1 = listOffsets[homeCell + 1];
-      for (uint e = listOffsets[homeCell]; e < e1; ++e) evaluate(lists[e], x, refD2, refI, refQ, diskD2, diskI, diskQ);
+      for (uint e = listOffsets[homeCell]; e < e1; ++e) evaluate(lists[e], x, refD2, refI, refQ, disk, second);
       // Lists only cover what nodes within exactLimit need; the seeds keep the others sane.
       if (refD2 > pc.exactLimit * pc.exactLimit) {
         uint far = 28u * homeCell;
         uint farCount = farSeeds[far];
-        for (uint m = 1; m <= farCount; ++m) evaluate(farSeeds[far + m], x, refD2, refI, refQ, diskD2, diskI, diskQ);
+        for (uint m = 1; m <= farCount; ++m) evaluate(farSeeds[far + m], x, refD2, refI, refQ, disk, second);
       }
     }
   }
@@ -108,13 +140,16 @@ void main() {
     }
     if (refI == 0xffffffffu) {  // no primitive at all: the host never dispatches this
       udf[n] = vec4(0.0);
+      if (paired) secondUdf[n] = vec4(0.0);
       return;
     }
     // The seed of a cell is the nearest primitive to its centre, so d0 <= d + cell diagonal:
     // only nodes that cannot be within exactLimit skip the exact scan.
     float d0 = sqrt(refD2);
     if (useLists || d0 - 1.7320508 * pc.cellSize > pc.exactLimit) {
-      udf[n] = vec4(d0, towards(refQ, x, d0, refI));
+      vec4 seedOnly = vec4(d0, towards(refQ, x, d0, refI));
+      udf[n] = seedOnly;
+      if (paired) secondUdf[n] = seedOnly;
       return;
     }
     float r = d0 * 1.00001 + 1e-6;
@@ -132,7 +167,7 @@ void main() {
           if (gx * gx + gy * gy + gz * gz > r * r) continue;
           uint cell = uint((cx * pc.cells + cy) * pc.cells + cz);
           uint e1 = offsets[cell + 1];
-          for (uint e = offsets[cell]; e < e1; ++e) evaluate(entries[e], x, refD2, refI, refQ, diskD2, diskI, diskQ);
+          for (uint e = offsets[cell]; e < e1; ++e) evaluate(entries[e], x, refD2, refI, refQ, disk, second);
         }
       }
     }
@@ -143,10 +178,6 @@ void main() {
     udf[n] = vec4(dRef, gRef);
     return;
   }
-  float dDisk = sqrt(diskD2);
-  vec3 gDisk = towards(diskQ, x, dDisk, diskI);
-  float w = clamp((dRef - pc.band) / max(pc.blendEnd - pc.band, 1e-12), 0.0, 1.0);
-  vec3 g = mix(gDisk, gRef, w);
-  float len = length(g);
-  udf[n] = vec4(mix(dDisk, dRef, w), len > 0.0 ? g / len : gRef);
+  udf[n] = blended(x, dRef, gRef, disk, false);
+  if (paired) secondUdf[n] = blended(x, dRef, gRef, second, true);
 }

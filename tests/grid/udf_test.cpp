@@ -148,3 +148,26 @@ TEST_F(GridUdf, LargeCloudsAreThinned) {
   EXPECT_LT(worst, 4 * gridSpacing(32));
   std::remove(path.c_str());
 }
+
+// The pair shares everything but the disks' normals, so each of its grids must be exactly the
+// grid of a single pass with those normals; the two must differ, or this could not tell.
+TEST_F(GridUdf, PairEqualsTheTwoSingleComputations) {
+  PointCloud cloud = AnalyticShape::make(ShapeKind::Cylinder).sample(1500, 7);
+  ASSERT_TRUE(cloud.hasNormals());
+  for (size_t i = 0; i < cloud.size(); ++i)  // tilt the given normals away from the PCA ones
+    cloud.normals[i] = (cloud.normals[i] + Vec3f(0.3f, 0.f, 0.f)).normalized();
+  const int R = 37;
+  const PointUdfPair pair = computePointUdfPair(context(), cloud, R);
+  UdfOptions pca;
+  pca.use_input_normals = false;
+  const UdfGrid with_normals = computePointUdf(context(), cloud, R);
+  const UdfGrid pca_normals = computePointUdf(context(), cloud, R, pca);
+  EXPECT_EQ(pair.with_normals.data, with_normals.data);
+  EXPECT_EQ(pair.pca_normals.data, pca_normals.data);
+  EXPECT_NE(pair.with_normals.data, pair.pca_normals.data);
+
+  PointCloud bare = cloud;
+  bare.normals.clear();
+  EXPECT_THROW(computePointUdfPair(context(), bare, R), Error);
+  EXPECT_THROW(computePointUdfPair(context(), PointCloud{}, R), Error);
+}
