@@ -379,6 +379,9 @@ nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionI
                  {"unified", solid->unified},
                  {"status", solid->status},
                  {"seconds", solid->seconds}};
+    // Where the solid's seconds went (a retry's stages follow the first try's).
+    auto& steps = j["brep"]["stage_seconds"] = nlohmann::json::array();
+    for (const auto& [name, seconds] : solid->stage_seconds) steps.push_back({{"stage", name}, {"seconds", seconds}});
     times.push_back({{"stage", "solid"}, {"seconds", solid->seconds}});
   }
   j["finished"] = true;
