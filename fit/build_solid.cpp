@@ -34,6 +34,8 @@
 #include <TopoDS_Shell.hxx>
 #include <TopoDS_Solid.hxx>
 #include <Eigen/Dense>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -41,6 +43,8 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <thread>
+#include <atomic>
 #include <queue>
 #include <unordered_map>
 #include <unordered_set>
@@ -336,40 +340,88 @@ struct Arrangement {
   // Point classification near B-spline edges can cost seconds per call (Extrema on the
   // edges); past the budget, ambiguous points are left unlocated.
   Clock::time_point deadline = Clock::time_point::max();
-  long classifications = 0, max_classifications = std::numeric_limits<long>::max();
-  std::unordered_map<std::string, int> last_cell;  // key -> cell + 1 (0: none yet)
+  long classifications = 0, max_classifications = std::numeric_limits<long>::max();  // points tested
   bool out_of_budget = false;
 
-  int locate(const std::vector<Surface>& s, const Vec3d& p) {
-    const std::string key = signKey(s, p);
-    const auto it = by_key.find(key);
-    if (it == by_key.end()) return -1;
-    if (it->second.size() == 1) return it->second[0];
-    const gp_Pnt P = pnt(p);
-    int found = -1, in_box = 0;
-    for (int c : it->second)
-      if (!cells[c].box.IsOut(P)) ++in_box, found = c;
-    if (in_box <= 1) return found;
-    // Point-in-solid tests are the cost here: nearby points usually share the cell, so the
-    // last cell found for this key is tried first; past the budget (a count, so the result
-    // does not depend on the machine's speed) the point is left unlocated.
-    int& last = last_cell[key];
-    auto inCell = [&](int c) {
-      if (!cells[c].classifier) cells[c].classifier = std::make_unique<BRepClass3d_SolidClassifier>(cells[c].solid);
-      ++classifications;
-      cells[c].classifier->Perform(P, 1e-9);
-      return cells[c].classifier->State() == TopAbs_IN;
+  // The cell of every point (-1: none, or past the budget), in parallel when `parallel`.
+  // A point's sign key names the cells it can be in; where several of them hold it in their
+  // boxes, point-in-solid tests decide, and they are the cost here. The cells do not overlap,
+  // so the first cell that holds the point is the answer in any order of trying; nearby
+  // points usually share it, so each run of points tries the last cell found first. Past the
+  // budget (a count of points needing tests, taken in order, so the result depends neither on
+  // the machine's speed nor on the threads) points are left unlocated.
+  std::vector<int> locateAll(const std::vector<Surface>& s, const std::vector<Vec3d>& points, bool parallel) {
+    std::vector<int> found(points.size(), -1);
+    std::vector<const std::vector<int>*> candidates(points.size(), nullptr);
+    auto keyPass = [&](size_t i) {
+      const auto it = by_key.find(signKey(s, points[i]));
+      if (it == by_key.end()) return;
+      if (it->second.size() == 1) {
+        found[i] = it->second[0];
+        return;
+      }
+      const gp_Pnt P = pnt(points[i]);
+      int in_box = 0;
+      for (int c : it->second)
+        if (!cells[c].box.IsOut(P)) ++in_box, found[i] = c;
+      if (in_box > 1) found[i] = -1, candidates[i] = &it->second;
     };
-    if (classifications >= max_classifications) {
-      out_of_budget = true;
-      return -1;
-    }
-    if (last > 0 && !cells[last - 1].box.IsOut(P) && inCell(last - 1)) return last - 1;
-    for (int c : it->second) {
-      if (c == last - 1 || cells[c].box.IsOut(P)) continue;
-      if (inCell(c)) return (last = c + 1) - 1;
-    }
-    return -1;
+    std::vector<size_t> tested;
+    if (parallel) tbb::parallel_for(size_t(0), points.size(), keyPass);
+    else for (size_t i = 0; i < points.size(); ++i) keyPass(i);
+    for (size_t i = 0; i < points.size(); ++i)
+      if (candidates[i]) {
+        if (classifications + long(tested.size()) >= max_classifications) {
+          out_of_budget = true;
+          break;
+        }
+        tested.push_back(i);
+      }
+    classifications += long(tested.size());
+    // The cells' own classifiers serve the calling thread; other threads make their own
+    // (a classifier keeps state between calls).
+    for (size_t i : tested)
+      for (int c : *candidates[i])
+        if (!cells[c].classifier) cells[c].classifier = std::make_unique<BRepClass3d_SolidClassifier>(cells[c].solid);
+    const std::thread::id caller = std::this_thread::get_id();
+    tbb::enumerable_thread_specific<std::vector<std::unique_ptr<BRepClass3d_SolidClassifier>>> own;
+    auto inCell = [&](int c, const gp_Pnt& P) {
+      BRepClass3d_SolidClassifier* classifier = cells[c].classifier.get();
+      if (std::this_thread::get_id() != caller) {
+        auto& mine = own.local();
+        if (mine.empty()) mine.resize(cells.size());
+        if (!mine[c]) mine[c] = std::make_unique<BRepClass3d_SolidClassifier>(cells[c].solid);
+        classifier = mine[c].get();
+      }
+      classifier->Perform(P, 1e-9);
+      return classifier->State() == TopAbs_IN;
+    };
+    constexpr size_t kRun = 1024;
+    auto testRun = [&](size_t run) {
+      std::unordered_map<const std::vector<int>*, int> last;  // per sign key: the cell found last
+      for (size_t t = run * kRun; t < std::min(tested.size(), (run + 1) * kRun); ++t) {
+        const size_t i = tested[t];
+        const gp_Pnt P = pnt(points[i]);
+        const std::vector<int>& cs = *candidates[i];
+        const auto hit = last.find(&cs);
+        const int tried = hit == last.end() ? -1 : hit->second;
+        if (tried >= 0 && !cells[tried].box.IsOut(P) && inCell(tried, P)) {
+          found[i] = tried;
+          continue;
+        }
+        for (int c : cs) {
+          if (c == tried || cells[c].box.IsOut(P)) continue;
+          if (inCell(c, P)) {
+            found[i] = last[&cs] = c;
+            break;
+          }
+        }
+      }
+    };
+    const size_t runs = (tested.size() + kRun - 1) / kRun;
+    if (parallel) tbb::parallel_for(size_t(0), runs, testRun);
+    else for (size_t r = 0; r < runs; ++r) testRun(r);
+    return found;
   }
 };
 
@@ -731,8 +783,10 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
   result.cells = nc;
   if (nc == 0) return finish("the arrangement has no cell");
   a.cells.resize(nc);
-  Handle(IntTools_Context) context = new IntTools_Context();
-  for (int c = 0; c < nc; ++c) {
+  // Each cell on its own (an IntTools_Context per thread: it caches), keyed in order after.
+  tbb::enumerable_thread_specific<Handle(IntTools_Context)> contexts([] { return new IntTools_Context(); });
+  std::atomic<bool> late{false};
+  auto prepareCell = [&](int c) {
     Cell& cell = a.cells[c];
     cell.solid = TopoDS::Solid(a.cell_map(c + 1));
     BRepBndLib::Add(cell.solid, cell.box);
@@ -740,15 +794,19 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
     cell.volume = volumeOf(cell.solid);
     Vec3d p;
     if (Clock::now() > deadline) {
-      a.out_of_budget = true;
-      continue;
+      late = true;
+      return;
     }
-    if (interiorPoint(cell, context, 0.3 * h, p)) {
+    if (interiorPoint(cell, contexts.local(), 0.3 * h, p)) {
       cell.has_point = true;
       cell.key = signKey(surfaces, p);
-      a.by_key[cell.key].push_back(c);
     }
-  }
+  };
+  if (o.parallel_votes) tbb::parallel_for(0, nc, prepareCell);
+  else for (int c = 0; c < nc; ++c) prepareCell(c);
+  if (late) a.out_of_budget = true;
+  for (int c = 0; c < nc; ++c)
+    if (a.cells[c].has_point) a.by_key[a.cells[c].key].push_back(c);
   stage("cells");
   // Adjacency and box faces.
   TopExp::MapShapesAndUniqueAncestors(arrangement, TopAbs_FACE, TopAbs_SOLID, a.face_cells);
@@ -774,17 +832,23 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
   int stride = 1;
   while (double(R / stride) * (R / stride) * (R / stride) > double(o.max_vote_nodes)) ++stride;
   const double node_weight = double(stride) * stride * stride;
-  for (int i = 0; i < R; i += stride)
-    for (int j = 0; j < R; j += stride)
-      for (int k = 0; k < R; k += stride) {
-        const int8_t v = occupancy.at(i, j, k);
-        if (v == 0) continue;
-        const Vec3d p = occupancy.position(i, j, k);
-        if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
-        const int c = a.locate(surfaces, p);
-        if (c < 0) continue;
-        (v > 0 ? a.cells[c].vote_in : a.cells[c].vote_out) += node_weight;
-      }
+  {
+    std::vector<Vec3d> nodes;
+    std::vector<bool> inside;
+    for (int i = 0; i < R; i += stride)
+      for (int j = 0; j < R; j += stride)
+        for (int k = 0; k < R; k += stride) {
+          const int8_t v = occupancy.at(i, j, k);
+          if (v == 0) continue;
+          const Vec3d p = occupancy.position(i, j, k);
+          if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
+          nodes.push_back(p);
+          inside.push_back(v > 0);
+        }
+    const std::vector<int> cell_of = a.locateAll(surfaces, nodes, o.parallel_votes);
+    for (size_t n = 0; n < nodes.size(); ++n)
+      if (cell_of[n] >= 0) (inside[n] ? a.cells[cell_of[n]].vote_in : a.cells[cell_of[n]].vote_out) += node_weight;
+  }
   // Oriented points vote inside just behind, outside just in front of their foot point; every
   // point marks the face it lies on as covered (the coverage grid's cells, of the points'
   // spacing, that its feet fall in), which lowers that face's area penalty.
@@ -801,6 +865,13 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
     }
     const bool oriented = points.hasNormals() && o.point_weight > 0;
     const double delta = o.point_offset_voxels * h;
+    struct Foot {
+      size_t query;  // its two points: query (just behind) and query + 1 (just in front)
+      Vec3d foot;
+      double agreement;
+    };
+    std::vector<Foot> feet;
+    std::vector<Vec3d> queries;
     for (size_t n = 0; n < points.size(); ++n) {
       const Vec3d p = points.points[n].cast<double>();
       int best = -1;
@@ -816,13 +887,19 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
       Vec3d ns = surfaceNormal(surfaces[best], p);
       const double agreement = points.hasNormals() ? ns.dot(points.normals[n].cast<double>().normalized()) : 0.0;
       if (agreement < 0) ns = -ns;
-      const int cin = a.locate(surfaces, foot - delta * ns), cout = a.locate(surfaces, foot + delta * ns);
-      if (oriented && std::abs(agreement) >= o.min_normal_agreement) {
+      feet.push_back({queries.size(), foot, agreement});
+      queries.push_back(foot - delta * ns);
+      queries.push_back(foot + delta * ns);
+    }
+    const std::vector<int> cell_of = a.locateAll(surfaces, queries, o.parallel_votes);
+    for (const Foot& f : feet) {
+      const int cin = cell_of[f.query], cout = cell_of[f.query + 1];
+      if (oriented && std::abs(f.agreement) >= o.min_normal_agreement) {
         if (cin >= 0) a.cells[cin].vote_in += o.point_weight;
         if (cout >= 0) a.cells[cout].vote_out += o.point_weight;
       }
       if (cin >= 0 && cout >= 0 && cin != cout) {
-        const Eigen::Vector3i q = (foot / cover_cell).array().floor().cast<int>();
+        const Eigen::Vector3i q = (f.foot / cover_cell).array().floor().cast<int>();
         const uint64_t key = (uint64_t(uint32_t(q.x() + (1 << 20))) << 42) ^ (uint64_t(uint32_t(q.y() + (1 << 20))) << 21) ^
                              uint64_t(uint32_t(q.z() + (1 << 20)));
         covered[{std::min(cin, cout), std::max(cin, cout)}].insert(key);
@@ -969,7 +1046,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
   if (!shell_problem.empty()) note += "; boundary shell: " + shell_problem + ", merged by BOPAlgo_CellsBuilder";
   if (!merged.IsNull() && !shell_repair.empty() && shell_problem.empty()) note += "; boundary shell repaired by " + shell_repair;
   if (a.out_of_budget)
-    note += "; point classification stopped after " + std::to_string(a.classifications) + " point-in-cell tests (some votes lost)";
+    note += "; point classification stopped after " + std::to_string(a.classifications) + " points tested (some votes lost)";
   if (solids.empty()) {
     result.shape = merged;
     return finish("merging " + std::to_string(result.inside_cells) + " inside cells gave no solid");
@@ -1089,6 +1166,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
   // Surface of every face: the nearest input surface at a point inside it (-1: the box).
   TopTools_IndexedMapOfShape faces;
   TopExp::MapShapes(solid, TopAbs_FACE, faces);
+  Handle(IntTools_Context) context = new IntTools_Context();
   for (int f = 1; f <= faces.Extent(); ++f) {
     gp_Pnt P;
     gp_Pnt2d uv;

@@ -46,7 +46,7 @@ struct SolidOptions {
   double edge_margin_voxels = 0.25;  // a point as near (within this) to a second surface is ignored   // a point farther than this from every surface is ignored
   double coverage_gain = 1.0;     // covered share of a face = gain * coverage cells * cell area / face area (<= 1)
   size_t max_vote_nodes = 400000; // occupancy nodes used (strided beyond)
-  long max_classifications = 40000; // point-in-cell tests for votes; past it, points are left out (reported)
+  long max_classifications = 40000; // vote points that need point-in-cell tests; past it, points are left out (reported)
   bool unify = true;              // ShapeUpgrade_UnifySameDomain after the merge (checked), time-limited below
   // Bounds on OCC's cost, which grows far faster than the face count: UnifySameDomain ran for
   // over 15 minutes on a 2-core machine for a merged shape from an analytic-boundary part, and
@@ -58,6 +58,7 @@ struct SolidOptions {
   double max_seconds = 30.0;      // budget for OCC's booleans (arrangement, cell merge): past it they stop (reported)
   int max_cells = 2500;           // larger arrangements are not labelled (reported)
   bool parallel = false;          // OCC's parallel mode in the booleans
+  bool parallel_votes = true;     // the votes' point-in-cell tests on all cores (same result)
   double fuzzy = 0.0;             // boolean fuzzy value; 0: OCC's default (Precision::Confusion)
   int max_repairs = 32;           // non-manifold edge repairs (cell flips)
   // Separate solids besides the largest are kept when they have this share of its volume and

@@ -352,6 +352,15 @@ TEST(BuildSolid, Flange) {
   const SolidResult r = run("flange, UDF occupancy + oriented points", c, {}, in.points);
   expectSolid(r, c);
   for (int s : r.face_surfaces) EXPECT_GE(s, 0);
+  // The cells and the votes' point-in-cell tests on one thread: the same solid.
+  SolidOptions one_thread;
+  one_thread.parallel_votes = false;
+  const SolidResult serial = run("flange, one thread", c, one_thread, in.points);
+  EXPECT_EQ(serial.status, r.status);
+  EXPECT_EQ(serial.faces, r.faces);
+  EXPECT_EQ(serial.inside_cells, r.inside_cells);
+  EXPECT_EQ(serial.volume, r.volume);
+  EXPECT_EQ(serial.face_surfaces, r.face_surfaces);
   for (size_t i = 0; i < c.surfaces.size(); ++i)
     if (std::find(r.face_surfaces.begin(), r.face_surfaces.end(), int(i)) == r.face_surfaces.end())
       std::printf("  surface %zu (%s r=%.4f R=%.4f) has no face\n", i, surfaceTypeName(c.surfaces[i].type),
