@@ -61,11 +61,12 @@ void checkUdfHostMemory(const gpu::Context& ctx, int resolution, int grids = 1) 
   const uint64_t avail = gpu::hostMemoryAvailable();
   if (avail && need > avail)
     throw Error("host memory: the " + std::to_string(resolution) + "^3 UDF needs " + gpu::formatBytes(need) +
+                (grids > 1 ? " for " + std::to_string(grids) + " grids" : "") +
                 (cpu ? " (" + gpu::formatBytes(grid) + " on the host + " + gpu::formatBytes(grid) + " on " +
                            ctx.info().name + ", a CPU device)"
                      : "") +
-                (grids > 1 ? " for " + std::to_string(grids) + " grids" : "") + ", over the " + gpu::formatBytes(avail) +
-                " available (" + gpu::hostMemoryLimitName() + "); use a lower --resolution");
+                ", over the " + gpu::formatBytes(avail) + " available (" + gpu::hostMemoryLimitName() +
+                "); use a lower --resolution");
 }
 
 // Primitives of one kind sorted into cells: offsets (cells^3 + 1) and entries.
