@@ -1,6 +1,7 @@
 #include "fit/model_solid.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "fit/fit_tolerances.h"
 #include "fit/solid_occupancy.h"
@@ -9,6 +10,7 @@
 namespace nvd::fit {
 
 SolidResult buildModelSolid(const Reconstruction& r, const UdfGrid& udf, const PointCloud& points) {
+  const auto t0 = std::chrono::steady_clock::now();
   const Grid3<int8_t> occupancy = solidOccupancy(udf);
   const PointCloud oriented = orientedSurfacePoints(udf, occupancy, points);
   std::vector<Surface> surfaces;
@@ -32,7 +34,12 @@ SolidResult buildModelSolid(const Reconstruction& r, const UdfGrid& udf, const P
   tol.noise = r.noise;
   SolidOptions options;
   options.points_within = 2.0 * tol.inlier();
-  return buildSolid(surfaces, occupancy, oriented, options, supports, points.points);
+  // The grid's inside and outside, the oriented points and the supports are the solid's first stage.
+  const double prepared = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  SolidResult solid = buildSolid(surfaces, occupancy, oriented, options, supports, points.points);
+  solid.stage_seconds.insert(solid.stage_seconds.begin(), {"occupancy", prepared});
+  solid.seconds += prepared;
+  return solid;
 }
 
 }  // namespace nvd::fit

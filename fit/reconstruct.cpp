@@ -436,9 +436,16 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
   t0 = Clock::now();
   const double joint = tol.joint();
   const auto boundaries = commonBoundaries(udf, owner, growth.max_step);
-  for (const auto& b : boundaries) {
-    if (b.contacts < min_contacts) continue;
-    auto curves = curvesBetween(r.surfaces[b.a].surface, r.surfaces[b.b].surface, b.points, tol);
+  // Each pair's curves on their own (in parallel), kept in the pairs' order.
+  std::vector<std::vector<ReconstructedCurve>> pair_curves(boundaries.size());
+  tbb::parallel_for(size_t(0), boundaries.size(), [&](size_t i) {
+    const CommonBoundary& b = boundaries[i];
+    if (b.contacts >= min_contacts)
+      pair_curves[i] = curvesBetween(r.surfaces[b.a].surface, r.surfaces[b.b].surface, b.points, tol);
+  });
+  for (size_t i = 0; i < boundaries.size(); ++i) {
+    const CommonBoundary& b = boundaries[i];
+    std::vector<ReconstructedCurve>& curves = pair_curves[i];
     if (curves.empty()) continue;
     r.ff.push_back({b.a, b.b});
     for (auto& c : curves) {

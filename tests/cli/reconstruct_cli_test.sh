@@ -51,7 +51,7 @@ for s in ["udf", "boundary", "cells", "fit cells", "grow and merge", "residue ra
 assert "brep" in m and m["layout"] == "cells"
 assert isinstance(m["brep"]["valid"], bool) and m["brep"]["status"]
 steps = m["brep"]["stage_seconds"]
-assert steps and steps[0]["stage"] == "faces" and all(t["seconds"] >= 0 for t in steps), steps
+assert [t["stage"] for t in steps[:2]] == ["occupancy", "faces"] and all(t["seconds"] >= 0 for t in steps), steps
 line = json.loads(open(sys.argv[2]).read().strip().splitlines()[-1])
 assert line["counts"]["surfaces"] == len(m["surfaces"])
 PY
