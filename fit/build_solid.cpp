@@ -339,7 +339,6 @@ struct Arrangement {
   TopTools_IndexedDataMapOfShapeListOfShape face_cells;
   // Point classification near B-spline edges can cost seconds per call (Extrema on the
   // edges); past the budget, ambiguous points are left unlocated.
-  Clock::time_point deadline = Clock::time_point::max();
   long classifications = 0, max_classifications = std::numeric_limits<long>::max();  // points tested
   bool out_of_budget = false;
 
@@ -773,7 +772,6 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
 
   stage("arrangement");
   Arrangement a;
-  a.deadline = deadline;
   a.max_classifications = o.max_classifications;
   TopExp::MapShapes(arrangement, TopAbs_SOLID, a.cell_map);
   const int nc = a.cell_map.Extent();
