@@ -6,6 +6,9 @@
 #   bench/stage_times.sh BOUNDARY OUT NVD[,NVD2...] POINTS.ply... > rows.md
 # BOUNDARY: nvd or analytic. NVD_WEIGHTS (optional) is passed as --weights to every build, so
 # builds that find different shipped files still run the same network.
+# NVD_FIRST_RUN=1: every run starts from an empty Mesa shader cache (MESA_SHADER_CACHE_DIR), so
+# it pays lavapipe's JIT of every shader as a machine's first run does; otherwise the cache in
+# the home folder serves the code compiled by earlier runs.
 set -uo pipefail
 boundary=$1; out=$2; IFS=, read -r -a builds <<< "$3"; shift 3
 [[ -x /usr/bin/time ]] || { echo "stage_times.sh: /usr/bin/time is needed (apt-get install time)" >&2; exit 1; }
@@ -18,7 +21,12 @@ for ply in "$@"; do
   part=$(basename "$(dirname "$ply")")
   for b in "${builds[@]}"; do
     run="$out/$part-$(basename "$b")"
-    /usr/bin/time -f "wall %e rss %M" "$b" reconstruct "$ply" -o "$run" --boundary "$boundary" "${weights[@]}" \
+    cache=()
+    if [[ "${NVD_FIRST_RUN:-0}" == 1 ]]; then
+      rm -rf "$run.shader-cache"
+      cache=(env "MESA_SHADER_CACHE_DIR=$run.shader-cache")
+    fi
+    /usr/bin/time -f "wall %e rss %M" "${cache[@]}" "$b" reconstruct "$ply" -o "$run" --boundary "$boundary" "${weights[@]}" \
       --json > "$run.json" 2> "$run.log"
     python3 - "$run" "$part" "$b" <<'PY'
 import json, re, sys

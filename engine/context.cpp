@@ -522,6 +522,11 @@ const Pipeline& Context::pipeline(const PipelineDesc& desc) {
   return ref;
 }
 
+size_t Context::pipelineCount() const {
+  std::lock_guard<std::mutex> lock(pipelines_mutex_);
+  return pipelines_.size();
+}
+
 void Context::submitAndWait(VkCommandBuffer cmd) {
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.commandBufferCount = 1;

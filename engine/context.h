@@ -102,6 +102,7 @@ class Context {
 
   // Pipelines are cached by (shader, specialization constants, bindings).
   const Pipeline& pipeline(const PipelineDesc& desc);
+  size_t pipelineCount() const;
 
   // Submits one command buffer and blocks until it has finished.
   void submitAndWait(VkCommandBuffer cmd);
@@ -172,7 +173,7 @@ class Context {
   std::vector<MemoryBlock> kept_blocks_;  // guarded by memory_mutex_
   DeviceInfo info_;
   VkPhysicalDeviceMemoryProperties memory_properties_{};
-  std::mutex pipelines_mutex_;
+  mutable std::mutex pipelines_mutex_;
   std::map<std::string, std::unique_ptr<Pipeline>> pipelines_;
 };
 

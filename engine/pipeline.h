@@ -1,7 +1,11 @@
 #pragma once
-// A compute pipeline built from an embedded SPIR-V module. Every static size of an op is a
-// specialization constant (constant_id i gets spec[i]), so the shader compiler sees the
-// shapes as constants and can unroll; dynamic values go in push constants.
+// A compute pipeline built from an embedded SPIR-V module. Static sizes are specialization
+// constants (constant_id i gets spec[i]), so the shader compiler sees them as constants and
+// can unroll; dynamic values go in push constants. Each distinct pipeline costs a compile,
+// on lavapipe an LLVM JIT at its first dispatch (up to about 2 s for the Winograd input
+// transform) that only the Mesa shader cache remembers between runs: so the Winograd conv's
+// shapes, which only enter its index arithmetic, are push constants and its layers share
+// pipelines.
 #include <vulkan/vulkan.h>
 
 #include <cstdint>

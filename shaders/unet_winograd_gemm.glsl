@@ -10,13 +10,11 @@
 // not the workgroup, so small layers still fill whole subgroups.
 //
 // Included by unet_winograd_gemm.comp and unet_winograd_gemm_wide.comp (unet_vec4_store.glsl).
+// The channel counts come in push constants so layers share pipelines (see
+// unet_winograd_input.glsl); only the register tile is compiled in.
 layout(local_size_x_id = 0) in;
-layout(constant_id = 1) const int IN_PACKS = 1;
-layout(constant_id = 2) const int OUT_PACKS = 1;
-layout(constant_id = 3) const int MR = 1;  // tiles per lane
-layout(constant_id = 4) const int NR = 1;  // output packs per lane, divides OUT_PACKS
-
-const int GROUPS = OUT_PACKS / NR;
+layout(constant_id = 1) const int MR = 1;  // tiles per lane
+layout(constant_id = 2) const int NR = 1;  // output packs per lane, divides the output packs
 
 layout(binding = 0, rgba32f) uniform readonly imageBuffer transformed;  // see unet_winograd_input.glsl
 layout(binding = 1, rgba32f) uniform readonly imageBuffer weights;      // [q][in pack][group][p][j]
@@ -25,11 +23,13 @@ layout(push_constant) uniform Push {
   uint product_pitch;  // texels per (point, pack) row of products
   uint blocks;         // lane blocks of MR tiles
   uint tiles;          // real tiles; the padding lanes re-read the last one
+  int IN_PACKS, OUT_PACKS;
 } pc;
 
 vec4 acc[MR * NR];
 
 void main() {
+  const int IN_PACKS = pc.IN_PACKS, OUT_PACKS = pc.OUT_PACKS, GROUPS = OUT_PACKS / NR;
   const uint lane = gl_GlobalInvocationID.x;
   if (lane >= pc.blocks * 216u) return;
   const uint block = lane % pc.blocks, q = lane / pc.blocks, group = gl_WorkGroupID.y;

@@ -15,14 +15,16 @@
 // point 64 bytes apart. (With [q][c][tile] the 8 lanes of a store filled 2 lines and every
 // store began new ones: this stage ran 1.4x slower, store-bound; with [tile][c][q] the GEMM
 // ran over 2x slower.)
+//
+// Shapes come in push constants, not specialization constants, so the layers share one
+// pipeline per workgroup size: llvmpipe JIT-compiles each pipeline at its first dispatch
+// (about 2 s for this one, mostly LLVM's register allocation over the 216 live vec4) and
+// keeps the code only in the Mesa shader cache, so every per-layer variant was paid again
+// on each machine's first network run.
+//
+// The loads are branch-free (a clamped index and a select): as `inside ? imageLoad : 0`
+// each of the 216 was a masked branch, and the JIT took 1.6x as long for the same speed.
 layout(local_size_x_id = 0) in;
-layout(constant_id = 1) const int D = 1;
-layout(constant_id = 2) const int H = 1;
-layout(constant_id = 3) const int W = 1;
-layout(constant_id = 4) const int MR = 1;  // tiles per GEMM lane block
-
-const int TD = (D + 3) / 4, TH = (H + 3) / 4, TW = (W + 3) / 4;
-const int TILES = TD * TH * TW;
 
 layout(binding = 0, rgba32f) uniform readonly imageBuffer source;
 layout(std430, binding = 1) writeonly buffer Transformed { Vec4Store transformed[]; };
@@ -30,6 +32,8 @@ layout(push_constant) uniform Push {
   uint source_packs;
   uint first_pack;   // of this source within the concatenated input
   uint in_packs;     // of the concatenated input
+  int D, H, W;       // the input's (and the output's) edges
+  uint MR;           // tiles per GEMM lane block
 } pc;
 
 vec4 block[216];  // [a][b][c] over (d, h, w)
@@ -47,6 +51,9 @@ void transformLine(int base, int stride) {
 }
 
 void main() {
+  const int D = pc.D, H = pc.H, W = pc.W;
+  const int TD = (D + 3) / 4, TH = (H + 3) / 4, TW = (W + 3) / 4;
+  const int TILES = TD * TH * TW;
   const uint t = gl_GlobalInvocationID.x;
   if (t >= uint(TILES)) return;
   const uint pack = gl_WorkGroupID.y, n = gl_WorkGroupID.z;
@@ -61,7 +68,9 @@ void main() {
       const int line = ((plane + sd) * H + sh) * W;
       [[unroll]] for (int c = 0; c < 6; ++c) {
         const int sw = w0 + c;
-        block[(a * 6 + b) * 6 + c] = (dh_in && sw >= 0 && sw < W) ? imageLoad(source, line + sw) : vec4(0.0);
+        const bool inside = dh_in && sw >= 0 && sw < W;
+        const vec4 v = imageLoad(source, inside ? line + sw : 0);
+        block[(a * 6 + b) * 6 + c] = inside ? v : vec4(0.0);
       }
     }
   }
@@ -83,7 +92,7 @@ void main() {
     [[unroll]] for (int b = 0; b < 6; ++b) {
       [[unroll]] for (int c = 0; c < 6; ++c) {
         const int q = (a * 6 + b) * 6 + c;
-        transformed[(((tile / uint(MR) * pc.in_packs + row) * 54u + uint(q / 4)) * uint(MR) + tile % uint(MR)) * 4u + uint(q % 4)] =
+        transformed[(((tile / pc.MR * pc.in_packs + row) * 54u + uint(q / 4)) * pc.MR + tile % pc.MR) * 4u + uint(q % 4)] =
             toStored(block[q]);
       }
     }

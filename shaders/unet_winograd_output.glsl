@@ -6,22 +6,20 @@
 // Included by unet_winograd_output.comp and unet_winograd_output_wide.comp (unet_vec4_store.glsl).
 //
 // One lane: one tile of one output pack.
+// The shape comes in push constants so layers share pipelines (see unet_winograd_input.glsl).
 layout(local_size_x_id = 0) in;
-layout(constant_id = 1) const int D = 1;
-layout(constant_id = 2) const int H = 1;
-layout(constant_id = 3) const int W = 1;
-layout(constant_id = 4) const int OUT_PACKS = 1;
-layout(constant_id = 5) const int ACTIVATION = 0;  // 0 none, 1 ReLU, 2 sigmoid
-layout(constant_id = 6) const int RESIDUAL = 0;
-
-const int TD = (D + 3) / 4, TH = (H + 3) / 4, TW = (W + 3) / 4;
-const int TILES = TD * TH * TW;
+layout(constant_id = 1) const int ACTIVATION = 0;  // 0 none, 1 ReLU, 2 sigmoid
+layout(constant_id = 2) const int RESIDUAL = 0;
 
 layout(binding = 0, rgba32f) uniform readonly imageBuffer products;  // [q][out pack][tile]
 layout(std430, binding = 1) readonly buffer Bias { vec4 bias[]; };
 layout(binding = 2, rgba32f) uniform readonly imageBuffer residual;
 layout(std430, binding = 3) writeonly buffer Output { Vec4Store outputs[]; };
-layout(push_constant) uniform Push { uint pitch; } pc;  // texels per (point, pack) row
+layout(push_constant) uniform Push {
+  uint pitch;  // texels per (point, pack) row
+  int OUT_PACKS;
+  int D, H, W;  // the output's edges
+} pc;
 
 vec4 result[64];  // [x][y][z] over (d, h, w)
 
@@ -44,6 +42,9 @@ float inverseWeight(int x, int a) {
 }
 
 void main() {
+  const int D = pc.D, H = pc.H, W = pc.W, OUT_PACKS = pc.OUT_PACKS;
+  const int TD = (D + 3) / 4, TH = (H + 3) / 4, TW = (W + 3) / 4;
+  const int TILES = TD * TH * TW;
   const uint t = gl_GlobalInvocationID.x;
   if (t >= uint(TILES)) return;
   const uint pack = gl_WorkGroupID.y, n = gl_WorkGroupID.z;

@@ -131,30 +131,30 @@ WinogradConv3dOp::WinogradConv3dOp(Context& context, Arena& weight_arena, const 
   // The transforms' workgroups span the tiles of one sample: no wider than those (at 4^3 one).
   transform_local_size_ = std::min<uint32_t>(kLocalSize, (tiles_per_sample_ + 7) / 8 * 8);
   const std::string suffix = wide_stores_ ? "_wide" : "";
-  const uint32_t d = uint32_t(spec.depth), h = uint32_t(spec.height), w = uint32_t(spec.width);
+  // Shapes and channel counts go in push constants, the register tiles in specialization
+  // constants: layers with the same tiles share pipelines (unet_winograd_input.glsl says why).
   PipelineDesc input;
   input.shader = "unet_winograd_input" + suffix;
-  input.spec = {transform_local_size_, d, h, w, uint32_t(tiles_per_lane_)};
+  input.spec = {transform_local_size_};
   input.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
-  input.push_constant_bytes = 12;
+  input.push_constant_bytes = 28;
   input_ = &ctx_.pipeline(input);
 
   PipelineDesc gemm;
   gemm.shader = "unet_winograd_gemm" + suffix;
-  gemm.spec = {kLocalSize, uint32_t(in_packs), uint32_t(out_packs_), uint32_t(tiles_per_lane_),
-               uint32_t(packs_per_lane_)};
+  gemm.spec = {kLocalSize, uint32_t(tiles_per_lane_), uint32_t(packs_per_lane_)};
   gemm.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER,
                    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
-  gemm.push_constant_bytes = 12;
+  gemm.push_constant_bytes = 20;
   gemm_ = &ctx_.pipeline(gemm);
 
   const uint32_t activation = spec.activation == Epilogue::ReLU ? 1 : spec.activation == Epilogue::Sigmoid ? 2 : 0;
   PipelineDesc output;
   output.shader = "unet_winograd_output" + suffix;
-  output.spec = {transform_local_size_, d, h, w, uint32_t(out_packs_), activation, spec.residual ? 1u : 0u};
+  output.spec = {transform_local_size_, activation, spec.residual ? 1u : 0u};
   output.bindings = {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                      VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
-  output.push_constant_bytes = 4;
+  output.push_constant_bytes = 20;
   output_ = &ctx_.pipeline(output);
 }
 
@@ -203,23 +203,27 @@ void WinogradConv3dOp::record(Recorder& recorder, const Conv3dIo& io, const Wino
   // Stage labels "<label>/<stage>": profiles sum them per layer and can show the stages.
   const std::string input_label = label + "/input", gemm_label = label + "/gemm", output_label = label + "/output";
   const uint32_t m_pitch = productPitch(batch), in_packs = uint32_t(a_packs_ + b_packs_);
-  const uint32_t a_push[3] = {uint32_t(a_packs_), 0, in_packs};
-  recorder.dispatch(*input_, {{io.a, Access::Read}, {transformed, Access::Write}}, a_push, 12,
+  const uint32_t d = uint32_t(spec_.depth), h = uint32_t(spec_.height), w = uint32_t(spec_.width);
+  const uint32_t mr = uint32_t(tiles_per_lane_);
+  const uint32_t a_push[7] = {uint32_t(a_packs_), 0, in_packs, d, h, w, mr};
+  recorder.dispatch(*input_, {{io.a, Access::Read}, {transformed, Access::Write}}, a_push, sizeof a_push,
                     groupsFor(tiles_per_sample_, transform_local_size_), uint32_t(a_packs_), batch, input_label.c_str());
   if (b_packs_) {
-    const uint32_t b_push[3] = {uint32_t(b_packs_), uint32_t(a_packs_), in_packs};
-    recorder.dispatch(*input_, {{io.b, Access::Read}, {transformed, Access::Write}}, b_push, 12,
+    const uint32_t b_push[7] = {uint32_t(b_packs_), uint32_t(a_packs_), in_packs, d, h, w, mr};
+    recorder.dispatch(*input_, {{io.b, Access::Read}, {transformed, Access::Write}}, b_push, sizeof b_push,
                       groupsFor(tiles_per_sample_, transform_local_size_), uint32_t(b_packs_), batch, input_label.c_str());
   }
   const uint32_t blocks = paddedTiles(batch) / uint32_t(tiles_per_lane_);
-  const uint32_t gemm_push[3] = {m_pitch, blocks, tiles_per_sample_ * batch};
+  const uint32_t gemm_push[5] = {m_pitch, blocks, tiles_per_sample_ * batch, in_packs, uint32_t(out_packs_)};
   recorder.dispatch(*gemm_, {{transformed, Access::Read}, {*weights_, Access::Read}, {products, Access::Write}},
-                    gemm_push, 12, groupsFor(blocks * kPoints), uint32_t(out_packs_ / packs_per_lane_), 1,
+                    gemm_push, sizeof gemm_push, groupsFor(blocks * kPoints), uint32_t(out_packs_ / packs_per_lane_), 1,
                     gemm_label.c_str());
   const BufferRange residual = spec_.residual ? io.residual : BufferRange(*dummy_);
+  const uint32_t output_push[5] = {m_pitch, uint32_t(out_packs_), d, h, w};
   recorder.dispatch(*output_,
                     {{products, Access::Read}, {*bias_, Access::Read}, {residual, Access::Read}, {io.output, Access::Write}},
-                    &m_pitch, 4, groupsFor(tiles_per_sample_, transform_local_size_), uint32_t(out_packs_), batch, output_label.c_str());
+                    output_push, sizeof output_push, groupsFor(tiles_per_sample_, transform_local_size_), uint32_t(out_packs_),
+                    batch, output_label.c_str());
 }
 
 }  // namespace nvd::gpu::ops

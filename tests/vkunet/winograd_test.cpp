@@ -186,6 +186,26 @@ TEST_F(VkUNetWinograd, RejectsBadLayers) {
   EXPECT_THROW(ops::WinogradConv3dOp(context(), weights, nvd::testing::randomConv(4, 4, 3, 1), spec), nvd::Error);
 }
 
+// Layers that differ only in shape and channel counts share their three pipelines: llvmpipe
+// JIT-compiles a pipeline at its first dispatch, so per-layer variants cost every machine's
+// first network run (shaders/unet_winograd_input.glsl). The other cases here run one
+// pipeline over many shapes, so they check the shapes that come in push constants.
+TEST_F(VkUNetWinograd, LayersWithOneRegisterTileShareThePipelines) {
+  Arena weights(context(), MemoryClass::Weights);
+  ops::Conv3dSpec first;
+  first.depth = first.height = first.width = 16;  // 64 tiles: workgroups of 64
+  first.a_channels = 8;
+  first.packs_per_lane = 2;
+  const ops::WinogradConv3dOp a(context(), weights, nvd::testing::randomConv(8, 8, 3, 1), first, 8);
+  const size_t pipelines = context().pipelineCount();
+  ops::Conv3dSpec second = first;
+  second.depth = 12, second.height = 20, second.width = 16;  // 60 tiles: workgroups of 64 too
+  second.a_channels = 4;
+  second.b_channels = 12;
+  const ops::WinogradConv3dOp b(context(), weights, nvd::testing::randomConv(16, 16, 3, 2), second, 8);
+  EXPECT_EQ(context().pipelineCount(), pipelines);
+}
+
 // record() refuses buffers smaller than the batch needs, scratch included, with an error.
 TEST_F(VkUNetWinograd, RejectsShortBuffers) {
   Arena weights(context(), MemoryClass::Weights);
