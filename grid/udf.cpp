@@ -130,12 +130,16 @@ const gpu::Buffer& uploadPointCentres(gpu::Context& ctx, gpu::Arena& arena, cons
   return centres;
 }
 
-// Runs the kNN disk pass; returns the disk buffer (2 vec4 per point).
+// Runs the kNN disk pass; returns the disk buffer (2 vec4 per point). With pca_disks, also
+// the same disks with PCA normals from the same neighbours (*pca_disks is the disk buffer
+// itself when the disks' normals already are PCA normals).
 const gpu::Buffer& pointDisksOnDevice(gpu::Context& ctx, gpu::Arena& arena, const PointCloud& cloud,
-                                      const CellGrid& cg, const UdfOptions& o, const gpu::Buffer& centres) {
+                                      const CellGrid& cg, const UdfOptions& o, const gpu::Buffer& centres,
+                                      const gpu::Buffer** pca_disks = nullptr) {
   const uint32_t n = uint32_t(cloud.size());
   Binned centre_bins = binPrimitives(ctx, arena, centres, n, 0, cg);
   const bool with_normals = o.use_input_normals && cloud.hasNormals();
+  const bool paired = pca_disks && with_normals;
   const gpu::Buffer& normals = arena.allocate(with_normals ? uint64_t(n) * 16 : 16);
   if (with_normals) {
     std::vector<float> nv(size_t(n) * 4, 0.f);
@@ -144,6 +148,7 @@ const gpu::Buffer& pointDisksOnDevice(gpu::Context& ctx, gpu::Arena& arena, cons
     gpu::upload(ctx, normals, nv.data(), nv.size() * 4);
   }
   const gpu::Buffer& disks = arena.allocate(uint64_t(n) * 32);
+  const gpu::Buffer& second = arena.allocate(paired ? uint64_t(n) * 32 : 16);
   const int k = std::clamp(o.neighbours, 1, 32);
   struct Push {
     uint32_t count;
@@ -155,12 +160,13 @@ const gpu::Buffer& pointDisksOnDevice(gpu::Context& ctx, gpu::Arena& arena, cons
   gpu::Recorder rec(ctx);
   if (!with_normals) rec.fill(normals, 0);
   dispatchLinear(rec,
-                 storagePipeline(ctx, "udf_point_frames", {kWorkgroupSize, uint32_t(k), with_normals ? 1u : 0u}, 5,
-                                 sizeof push),
+                 storagePipeline(ctx, "udf_point_frames",
+                                 {kWorkgroupSize, uint32_t(k), with_normals ? 1u : 0u, paired ? 1u : 0u}, 6, sizeof push),
                  {{centres, Access::Read}, {*centre_bins.offsets, Access::Read}, {*centre_bins.entries, Access::Read},
-                  {normals, Access::Read}, {disks, Access::Write}},
+                  {normals, Access::Read}, {disks, Access::Write}, {second, Access::Write}},
                  &push, sizeof push, n, "udf_point_frames");
   submitAndReport(rec, ctx);
+  if (pca_disks) *pca_disks = paired ? &second : &disks;
   return disks;
 }
 
@@ -289,13 +295,8 @@ UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& p
 UdfGrid tangentDiskUdf(gpu::Context& ctx, gpu::Arena& arena, const PointCloud& cloud, const CellGrid& cg,
                        int resolution, const UdfOptions& o, const gpu::Buffer& centres, UdfGrid* pca_normals) {
   const uint32_t n = uint32_t(cloud.size());
-  const gpu::Buffer& disks = pointDisksOnDevice(ctx, arena, cloud, cg, o, centres);
   const gpu::Buffer* pca_disks = nullptr;
-  if (pca_normals) {
-    UdfOptions pca = o;
-    pca.use_input_normals = false;
-    pca_disks = &pointDisksOnDevice(ctx, arena, cloud, cg, pca, centres);
-  }
+  const gpu::Buffer& disks = pointDisksOnDevice(ctx, arena, cloud, cg, o, centres, pca_normals ? &pca_disks : nullptr);
   const float blend_end = std::max(o.blend_end, o.band);
   std::vector<float> raw(size_t(n) * 8);
   gpu::download(ctx, disks, raw.data(), raw.size() * 4);
