@@ -264,8 +264,19 @@ UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& p
     int32_t cell_nodes;
     float spacing, band, blend_end, exact_limit;
   } np{int32_t(R), 0, 0, cg.cells, cg.cell_size, cg.cell_nodes, cg.spacing, band, blend_end, exact_limit};
-  const auto& nodes = storagePipeline(ctx, "udf_nodes",
-                                      {kWorkgroupSize, uint32_t(kind), use_lists ? 1u : 0u, paired ? 1u : 0u}, 11, sizeof np);
+  // The primitives and the second disks are bound as vec4 texel buffers (udf_nodes.comp).
+  const uint64_t prim_texels = uint64_t(count) * (kind == 0 ? 2 : 3);
+  if (prim_texels > ctx.info().max_texel_buffer_elements)
+    throw Error("udf: " + std::to_string(count) + (kind == 0 ? " points" : " triangles") + " need " +
+                std::to_string(prim_texels) + " texels, over this device's maxTexelBufferElements (" +
+                std::to_string(ctx.info().max_texel_buffer_elements) + ")");
+  gpu::PipelineDesc nodes_desc;
+  nodes_desc.shader = "udf_nodes";
+  nodes_desc.spec = {kWorkgroupSize, uint32_t(kind), use_lists ? 1u : 0u, paired ? 1u : 0u};
+  nodes_desc.bindings.assign(11, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  nodes_desc.bindings[0] = nodes_desc.bindings[9] = VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
+  nodes_desc.push_constant_bytes = sizeof np;
+  const auto& nodes = ctx.pipeline(nodes_desc);
   for (uint64_t first = 0; first < R; first += slab) {
     const uint64_t n = std::min<uint64_t>(slab, R - first);
     np.first_x = int32_t(first);

@@ -23,7 +23,11 @@ layout(constant_id = 3) const bool paired = false;
 #include "cells_dispatch.glsl"
 #include "udf_geometry.glsl"
 
-layout(std430, binding = 0) readonly buffer Prims { vec4 prims[]; };
+// The primitives and the second disks are read as texel buffers: they are most of the
+// candidate walk's loads, and on llvmpipe a vec4 imageLoad costs a third of a storage-buffer
+// vec4 load (`nvd-bench loads`: 0.32 against 1.04 ns per lane).
+layout(binding = 0, rgba32f) uniform readonly imageBuffer primTexels;
+#define PRIM(k) imageLoad(primTexels, int(k))
 layout(std430, binding = 1) readonly buffer Offsets { uint offsets[]; };
 layout(std430, binding = 2) readonly buffer Entries { uint entries[]; };
 layout(std430, binding = 3) readonly buffer Seeds { uint seeds[]; };
@@ -32,7 +36,7 @@ layout(std430, binding = 5) readonly buffer ListOffsets { uint listOffsets[]; };
 layout(std430, binding = 6) readonly buffer Lists { uint lists[]; };
 layout(std430, binding = 7) readonly buffer FarSeeds { uint farSeeds[]; };  // udf_far_seeds.comp
 layout(std430, binding = 8) readonly buffer Near { uint nearCell[]; };        // udf_cell_lists.comp
-layout(std430, binding = 9) readonly buffer SecondDisks { vec4 secondDisks[]; };  // paired: 2 vec4 per disk
+layout(binding = 9, rgba32f) uniform readonly imageBuffer secondDisks;  // paired: 2 vec4 per disk
 layout(std430, binding = 10) writeonly buffer SecondOut { vec4 secondUdf[]; };   // paired: the slab's second grid
 layout(push_constant) uniform Push {
   int resolution;
@@ -49,8 +53,8 @@ layout(push_constant) uniform Push {
 #include "udf_primitive.glsl"
 
 vec3 surfaceNormal(uint i) {
-  if (kind == 0) return prims[2 * i + 1].xyz;
-  vec3 a = prims[3 * i].xyz, b = prims[3 * i + 1].xyz, c = prims[3 * i + 2].xyz;
+  if (kind == 0) return PRIM(2 * i + 1).xyz;
+  vec3 a = PRIM(3 * i).xyz, b = PRIM(3 * i + 1).xyz, c = PRIM(3 * i + 2).xyz;
   vec3 n = cross(b - a, c - a);
   float len = length(n);
   return len > 0.0 ? n / len : vec3(0.0, 0.0, 1.0);
@@ -83,10 +87,10 @@ void evaluate(uint i, vec3 x, inout float refD2, inout uint refI, inout vec3 ref
   float v2 = dot(v, v);
   keepCloser(refD2, refI, refQ, v2, i, q);
   if (kind != 0) return;
-  float radius = prims[2 * i].w;
+  float radius = PRIM(2 * i).w;
   float lower = sqrt(v2) - radius;
-  evaluateDisk(i, x, q, prims[2 * i + 1].xyz, radius, lower, disk);
-  if (paired) evaluateDisk(i, x, q, secondDisks[2 * i + 1].xyz, radius, lower, second);
+  evaluateDisk(i, x, q, PRIM(2 * i + 1).xyz, radius, lower, disk);
+  if (paired) evaluateDisk(i, x, q, imageLoad(secondDisks, int(2 * i + 1)).xyz, radius, lower, second);
 }
 
 // The blend of the disk distance into the reference distance (header, 3.); the disk's normal
@@ -94,7 +98,7 @@ void evaluate(uint i, vec3 x, inout float refD2, inout uint refI, inout vec3 ref
 vec4 blended(vec3 x, float dRef, vec3 gRef, DiskBest disk, bool fromSecond) {
   float dDisk = sqrt(disk.d2);
   vec3 gDisk = dDisk > 0.0 ? (disk.q - x) / dDisk
-                           : -(fromSecond ? secondDisks[2 * disk.i + 1].xyz : surfaceNormal(disk.i));
+                           : -(fromSecond ? imageLoad(secondDisks, int(2 * disk.i + 1)).xyz : surfaceNormal(disk.i));
   float w = clamp((dRef - pc.band) / max(pc.blendEnd - pc.band, 1e-12), 0.0, 1.0);
   vec3 g = mix(gDisk, gRef, w);
   float len = length(g);

@@ -1,10 +1,14 @@
-// What a primitive index means to the UDF shaders (needs `kind` and the Prims buffer).
+// What a primitive index means to the UDF shaders (needs `kind` and the Prims buffer, or a
+// PRIM(k) of its own that reads the k-th vec4, defined before this file is included).
 //   kind 0: disk i = prims[2i] (centre, radius), prims[2i+1] (normal, 0). Its reference
 //           point, used for seeds and the far field, is the centre (point distance).
 //   kind 1: triangle i = prims[3i..3i+2]; reference point = exact closest point.
+#ifndef PRIM
+#define PRIM(k) prims[k]
+#endif
 vec3 referencePoint(uint i, vec3 x) {
-  if (kind == 0) return prims[2 * i].xyz;
-  return closestOnTriangle(x, prims[3 * i].xyz, prims[3 * i + 1].xyz, prims[3 * i + 2].xyz);
+  if (kind == 0) return PRIM(2 * i).xyz;
+  return closestOnTriangle(x, PRIM(3 * i).xyz, PRIM(3 * i + 1).xyz, PRIM(3 * i + 2).xyz);
 }
 
 // Keeps the closer candidate; equal distances go to the lower index so atomics-ordered
