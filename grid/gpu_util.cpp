@@ -71,4 +71,10 @@ uint64_t checkedBindingBytes(const gpu::Context& context, uint64_t n, uint64_t e
   return bytes;
 }
 
+void checkTexelBinding(const gpu::Context& context, uint64_t texels, const std::string& what) {
+  if (texels > context.info().max_texel_buffer_elements)
+    throw Error(what + " needs " + std::to_string(texels) + " texels, over this device's maxTexelBufferElements (" +
+                std::to_string(context.info().max_texel_buffer_elements) + ")");
+}
+
 }  // namespace nvd::grid

@@ -265,11 +265,8 @@ UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& p
     float spacing, band, blend_end, exact_limit;
   } np{int32_t(R), 0, 0, cg.cells, cg.cell_size, cg.cell_nodes, cg.spacing, band, blend_end, exact_limit};
   // The primitives and the second disks are bound as vec4 texel buffers (udf_nodes.comp).
-  const uint64_t prim_texels = uint64_t(count) * (kind == 0 ? 2 : 3);
-  if (prim_texels > ctx.info().max_texel_buffer_elements)
-    throw Error("udf: " + std::to_string(count) + (kind == 0 ? " points" : " triangles") + " need " +
-                std::to_string(prim_texels) + " texels, over this device's maxTexelBufferElements (" +
-                std::to_string(ctx.info().max_texel_buffer_elements) + ")");
+  checkTexelBinding(ctx, uint64_t(count) * (kind == 0 ? 2 : 3),
+                    "udf: " + std::to_string(count) + (kind == 0 ? " points" : " triangles"));
   gpu::PipelineDesc nodes_desc;
   nodes_desc.shader = "udf_nodes";
   nodes_desc.spec = {kWorkgroupSize, uint32_t(kind), use_lists ? 1u : 0u, paired ? 1u : 0u};
