@@ -35,6 +35,8 @@ void recordExclusiveScan(gpu::Context& context, gpu::Recorder& recorder, gpu::Ar
 
 // Bytes of a binding holding n elements of `element_bytes`, refused with one line naming
 // `what` when it exceeds the device's maxStorageBufferRange.
+uint64_t checkedBindingBytes(const gpu::Context& context, uint64_t n, uint64_t element_bytes, const std::string& what);
+
 // Throws one line naming `what` when a texel-buffer binding of `texels` vec4 texels exceeds
 // the device's maxTexelBufferElements.
 void checkTexelBinding(const gpu::Context& context, uint64_t texels, const std::string& what);
@@ -42,7 +44,5 @@ void checkTexelBinding(const gpu::Context& context, uint64_t texels, const std::
 // Submits and, when the context profiles and NVD_GRID_PROFILE is set, prints per-op GPU
 // times to stderr (how the grid benchmarks are broken down).
 void submitAndReport(gpu::Recorder& recorder, const gpu::Context& context);
-
-uint64_t checkedBindingBytes(const gpu::Context& context, uint64_t n, uint64_t element_bytes, const std::string& what);
 
 }  // namespace nvd::grid
