@@ -37,15 +37,15 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <map>
 #include <memory>
-#include <thread>
-#include <atomic>
 #include <queue>
+#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 

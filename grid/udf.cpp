@@ -131,15 +131,14 @@ const gpu::Buffer& uploadPointCentres(gpu::Context& ctx, gpu::Arena& arena, cons
 }
 
 // Runs the kNN disk pass; returns the disk buffer (2 vec4 per point). With pca_disks, also
-// the same disks with PCA normals from the same neighbours (*pca_disks is the disk buffer
-// itself when the disks' normals already are PCA normals).
+// the same disks with PCA normals from the same neighbours, in *pca_disks.
 const gpu::Buffer& pointDisksOnDevice(gpu::Context& ctx, gpu::Arena& arena, const PointCloud& cloud,
                                       const CellGrid& cg, const UdfOptions& o, const gpu::Buffer& centres,
                                       const gpu::Buffer** pca_disks = nullptr) {
   const uint32_t n = uint32_t(cloud.size());
   Binned centre_bins = binPrimitives(ctx, arena, centres, n, 0, cg);
   const bool with_normals = o.use_input_normals && cloud.hasNormals();
-  const bool paired = pca_disks && with_normals;
+  const bool paired = pca_disks != nullptr;
   const gpu::Buffer& normals = arena.allocate(with_normals ? uint64_t(n) * 16 : 16);
   if (with_normals) {
     std::vector<float> nv(size_t(n) * 4, 0.f);
@@ -166,7 +165,7 @@ const gpu::Buffer& pointDisksOnDevice(gpu::Context& ctx, gpu::Arena& arena, cons
                   {normals, Access::Read}, {disks, Access::Write}, {second, Access::Write}},
                  &push, sizeof push, n, "udf_point_frames");
   submitAndReport(rec, ctx);
-  if (pca_disks) *pca_disks = paired ? &second : &disks;
+  if (paired) *pca_disks = &second;
   return disks;
 }
 

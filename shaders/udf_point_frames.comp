@@ -3,7 +3,7 @@
 // its neighbours (or the input normal), radius = radiusScale * distance to the k-th
 // neighbour. Neighbours come from the centre-binned cell grid, scanned ring by ring until
 // the k-th distance is closer than any unscanned cell (exact kNN unless maxRing is hit).
-// paired (with hasNormals): also the same disks with PCA normals (binding 5), from the same
+// paired: also the same disks with PCA normals (binding 5), from the same
 // neighbours, for the network's bare-cloud field (udf_nodes.comp `paired`): the kNN search
 // is the cost (6 s for 250k points on lavapipe), so it runs once for both.
 #extension GL_GOOGLE_include_directive : require
