@@ -23,8 +23,28 @@ std::string PipelineDesc::key() const {
   for (auto v : spec) k += std::to_string(v) + ",";
   k += "|";
   for (auto b : bindings) k += std::to_string(int(b)) + ",";
+  k += "|";
+  for (auto f : texel_formats) k += std::to_string(int(f)) + ",";
   k += "|" + std::to_string(push_constant_bytes);
   return k;
+}
+
+VkFormat PipelineDesc::texelFormat(size_t binding) const {
+  const VkFormat f = binding < texel_formats.size() ? texel_formats[binding] : VK_FORMAT_UNDEFINED;
+  return f == VK_FORMAT_UNDEFINED ? VK_FORMAT_R32G32B32A32_SFLOAT : f;
+}
+
+uint32_t texelBytes(VkFormat format) {
+  switch (format) {
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+      return 16;
+    case VK_FORMAT_R32_SFLOAT:
+    case VK_FORMAT_R32_UINT:
+    case VK_FORMAT_R32_SINT:
+      return 4;
+    default:
+      throw Error("engine: texel format " + std::to_string(int(format)) + " is not one nvd binds");
+  }
 }
 
 Pipeline::Pipeline(Context& context, const PipelineDesc& desc, VkPipelineCache cache) : ctx_(context), desc_(desc) {

@@ -21,10 +21,19 @@ struct PipelineDesc {
   std::string shader;                      // file name under shaders/ without .comp
   std::vector<uint32_t> spec;              // constant_id i <- spec[i]
   std::vector<VkDescriptorType> bindings;  // binding i's type (storage/uniform buffer, storage/uniform texel buffer)
+  // The view format of texel binding i; where this is shorter or holds VK_FORMAT_UNDEFINED, vec4
+  // texels (R32G32B32A32_SFLOAT). 32-bit formats bind grids of one value per voxel beyond
+  // maxStorageBufferRange, since maxTexelBufferElements counts texels, not bytes.
+  std::vector<VkFormat> texel_formats;
   uint32_t push_constant_bytes = 0;
 
   std::string key() const;
+  VkFormat texelFormat(size_t binding) const;
 };
+
+// Bytes per texel of the formats texel bindings may use (R32G32B32A32_SFLOAT, R32_SFLOAT,
+// R32_UINT, R32_SINT); throws nvd::Error for any other.
+uint32_t texelBytes(VkFormat format);
 
 inline uint32_t specFloat(float value) {
   uint32_t bits;

@@ -134,8 +134,10 @@ void Recorder::dispatch(const Pipeline& pipeline, const std::vector<Binding>& bi
     const VkDescriptorType type = desc.bindings[i];
     const bool uniform = type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     const bool texel = type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER || type == VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
-    if (texel) range -= range % 16;  // whole vec4 texels
-    const VkDeviceSize limit = texel     ? VkDeviceSize(info.max_texel_buffer_elements) * 16
+    const VkFormat format = texel ? desc.texelFormat(i) : VK_FORMAT_UNDEFINED;
+    const VkDeviceSize texel_bytes = texel ? texelBytes(format) : 1;
+    if (texel) range -= range % texel_bytes;  // whole texels
+    const VkDeviceSize limit = texel     ? VkDeviceSize(info.max_texel_buffer_elements) * texel_bytes
                                : uniform ? info.max_uniform_buffer_range
                                          : info.max_storage_buffer_range;
     const VkDeviceSize align = texel     ? info.min_texel_buffer_offset_alignment
@@ -157,7 +159,7 @@ void Recorder::dispatch(const Pipeline& pipeline, const std::vector<Binding>& bi
       if (range == 0) throw Error("engine: texel binding " + std::to_string(i) + " of '" + desc.shader + "' is empty");
       VkBufferViewCreateInfo vci{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
       vci.buffer = r.buffer->handle;
-      vci.format = VK_FORMAT_R32G32B32A32_SFLOAT;
+      vci.format = format;
       vci.offset = r.offset;
       vci.range = range;
       NVD_VK(vkCreateBufferView(ctx_.device(), &vci, nullptr, &views[i]));

@@ -46,9 +46,10 @@ class Recorder {
   Recorder& operator=(const Recorder&) = delete;
 
   // groups: workgroup counts; each must be within the device's maxComputeWorkGroupCount.
-  // A binding of texel-buffer type (uniform or storage) is viewed as vec4 texels
-  // (R32G32B32A32_SFLOAT): on llvmpipe a texelFetch of a vec4 is a vector load, where a
-  // storage-buffer load is a branchy per-lane scalar loop (bench/probe: nvd-bench loads).
+  // A binding of texel-buffer type (uniform or storage) is viewed in its pipeline's texel
+  // format (PipelineDesc::texel_formats, vec4 by default): on llvmpipe a texelFetch of a vec4
+  // is a vector load, where a storage-buffer load is a branchy per-lane scalar loop
+  // (bench/probe: nvd-bench loads).
   void dispatch(const Pipeline& pipeline, const std::vector<Binding>& bindings, const void* push_constants,
                 uint32_t push_bytes, uint32_t groups_x, uint32_t groups_y = 1, uint32_t groups_z = 1,
                 const char* label = nullptr);

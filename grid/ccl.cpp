@@ -12,8 +12,9 @@ Components labelComponents(gpu::Context& ctx, const Grid3<uint8_t>& voxels) {
   const uint64_t n = voxels.nodeCount();
   const uint64_t mask_bytes = (n + 3) / 4 * 4;
   gpu::Arena arena(ctx, gpu::MemoryClass::Activations);
-  const gpu::Buffer& mask = arena.allocate(mask_bytes);
-  const gpu::Buffer& labels = arena.allocate(checkedBindingBytes(ctx, n, 4, "ccl label grid"));
+  const gpu::Buffer& mask = arena.allocate(checkedBindingBytes(ctx, mask_bytes, 1, "ccl voxel mask"));
+  checkTexelBinding(ctx, n, "ccl label grid");
+  const gpu::Buffer& labels = arena.allocate(n * 4);
   const gpu::Buffer& ids = arena.allocate(n * 4);
   std::vector<uint8_t> padded(mask_bytes, 0);
   std::copy(voxels.data.begin(), voxels.data.end(), padded.begin());
@@ -31,21 +32,22 @@ Components labelComponents(gpu::Context& ctx, const Grid3<uint8_t>& voxels) {
 
   gpu::Recorder rec(ctx);
   using gpu::Access;
-  dispatchLinear(rec, storagePipeline(ctx, "ccl_init", {kWorkgroupSize}, 2, 4), {{mask, Access::Read}, {labels, Access::Write}},
-                 &push, 4, n, "ccl_init");
-  dispatchLinear(rec, storagePipeline(ctx, "ccl_merge", {kWorkgroupSize}, 2, sizeof push),
+  constexpr auto storage = GridBinding::Storage, uints = GridBinding::UintTexels, ints = GridBinding::IntTexels;
+  dispatchLinear(rec, gridPipeline(ctx, "ccl_init", {kWorkgroupSize}, {storage, uints}, 4),
+                 {{mask, Access::Read}, {labels, Access::Write}}, &push, 4, n, "ccl_init");
+  dispatchLinear(rec, gridPipeline(ctx, "ccl_merge", {kWorkgroupSize}, {storage, uints}, sizeof push),
                  {{mask, Access::Read}, {labels, Access::ReadWrite}}, &push, sizeof push, n, "ccl_merge");
-  dispatchLinear(rec, storagePipeline(ctx, "ccl_compress", {kWorkgroupSize}, 2, 4),
+  dispatchLinear(rec, gridPipeline(ctx, "ccl_compress", {kWorkgroupSize}, {storage, uints}, 4),
                  {{mask, Access::Read}, {labels, Access::ReadWrite}}, &push, 4, n, "ccl_compress");
-  dispatchLinear(rec, storagePipeline(ctx, "ccl_count_roots", {kWorkgroupSize}, 2, sizeof chunk_push),
+  dispatchLinear(rec, gridPipeline(ctx, "ccl_count_roots", {kWorkgroupSize}, {uints, storage}, sizeof chunk_push),
                  {{labels, Access::Read}, {sums, Access::Write}}, &chunk_push, sizeof chunk_push, chunk_push.chunks,
                  "ccl_count_roots");
   rec.dispatch(storagePipeline(ctx, "cells_scan_top", {}, 1, 4), {{sums, Access::ReadWrite}}, &chunk_push.chunks, 4, 1, 1,
                1, "scan_top");
-  dispatchLinear(rec, storagePipeline(ctx, "ccl_number_roots", {kWorkgroupSize}, 3, sizeof chunk_push),
+  dispatchLinear(rec, gridPipeline(ctx, "ccl_number_roots", {kWorkgroupSize}, {uints, storage, ints}, sizeof chunk_push),
                  {{labels, Access::Read}, {sums, Access::Read}, {ids, Access::Write}}, &chunk_push, sizeof chunk_push,
                  chunk_push.chunks, "ccl_number_roots");
-  dispatchLinear(rec, storagePipeline(ctx, "ccl_finalize", {kWorkgroupSize}, 2, 4),
+  dispatchLinear(rec, gridPipeline(ctx, "ccl_finalize", {kWorkgroupSize}, {uints, ints}, 4),
                  {{labels, Access::Read}, {ids, Access::ReadWrite}}, &push, 4, n, "ccl_finalize");
   submitAndReport(rec, ctx);
 

@@ -5,8 +5,9 @@
 //
 // GPU: per-voxel lock-free union-find (init, merge with the 13 preceding neighbours,
 // compress), then the roots are numbered by a chunked prefix sum; 6 dispatches in one
-// submission. Grids are limited by maxStorageBufferRange (4 bytes per voxel in one binding:
-// R <= 322 on lavapipe's 128 MiB).
+// submission. The labels are r32ui texel buffers, so grids are limited by
+// maxTexelBufferElements (voxels) and, for the byte mask, maxStorageBufferRange (bytes):
+// R <= 512 on lavapipe.
 #include "core/grid.h"
 
 namespace nvd::gpu {

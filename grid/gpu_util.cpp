@@ -9,14 +9,27 @@
 
 namespace nvd::grid {
 
-const gpu::Pipeline& storagePipeline(gpu::Context& context, const std::string& shader, std::vector<uint32_t> spec,
-                                     size_t bindings, uint32_t push_bytes) {
+const gpu::Pipeline& gridPipeline(gpu::Context& context, const std::string& shader, std::vector<uint32_t> spec,
+                                  const std::vector<GridBinding>& bindings, uint32_t push_bytes) {
   gpu::PipelineDesc desc;
   desc.shader = shader;
   desc.spec = std::move(spec);
-  desc.bindings.assign(bindings, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  for (const GridBinding b : bindings) {
+    const bool texels = b != GridBinding::Storage;
+    desc.bindings.push_back(texels ? VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+    desc.texel_formats.push_back(b == GridBinding::UintTexels    ? VK_FORMAT_R32_UINT
+                                 : b == GridBinding::IntTexels   ? VK_FORMAT_R32_SINT
+                                 : b == GridBinding::FloatTexels ? VK_FORMAT_R32_SFLOAT
+                                                                 : VK_FORMAT_UNDEFINED);
+  }
   desc.push_constant_bytes = push_bytes;
   return context.pipeline(desc);
+}
+
+const gpu::Pipeline& storagePipeline(gpu::Context& context, const std::string& shader, std::vector<uint32_t> spec,
+                                     size_t bindings, uint32_t push_bytes) {
+  return gridPipeline(context, shader, std::move(spec), std::vector<GridBinding>(bindings, GridBinding::Storage),
+                      push_bytes);
 }
 
 void dispatchLinear(gpu::Recorder& recorder, const gpu::Pipeline& pipeline, const std::vector<gpu::Binding>& bindings,

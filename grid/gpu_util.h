@@ -1,6 +1,5 @@
 #pragma once
-// Small helpers every grid op uses on the engine: pipeline lookup for storage-buffer-only
-// shaders, 1-D dispatches spread over 2-D workgroup grids (65535 per dimension), and an
+// Small helpers every grid op uses on the engine: pipeline lookup for grid shaders, 1-D dispatches spread over 2-D workgroup grids (65535 per dimension), and an
 // exclusive prefix sum on the device.
 #include <cstdint>
 #include <string>
@@ -15,6 +14,15 @@ namespace nvd::grid {
 
 constexpr uint32_t kWorkgroupSize = 64;
 
+// How a grid shader binds each buffer: a storage buffer, or a storage texel buffer of one
+// 32-bit value per texel. Grids of one 32-bit value per voxel use texels, so they still bind
+// beyond maxStorageBufferRange (lavapipe: 128 MiB, R <= 322): maxTexelBufferElements counts
+// texels (128 Mi there, R <= 512).
+enum class GridBinding { Storage, UintTexels, IntTexels, FloatTexels };
+
+const gpu::Pipeline& gridPipeline(gpu::Context& context, const std::string& shader, std::vector<uint32_t> spec,
+                                  const std::vector<GridBinding>& bindings, uint32_t push_bytes);
+// A shader with storage-buffer bindings only.
 const gpu::Pipeline& storagePipeline(gpu::Context& context, const std::string& shader, std::vector<uint32_t> spec,
                                      size_t bindings, uint32_t push_bytes);
 
@@ -37,8 +45,8 @@ void recordExclusiveScan(gpu::Context& context, gpu::Recorder& recorder, gpu::Ar
 // `what` when it exceeds the device's maxStorageBufferRange.
 uint64_t checkedBindingBytes(const gpu::Context& context, uint64_t n, uint64_t element_bytes, const std::string& what);
 
-// Throws one line naming `what` when a texel-buffer binding of `texels` vec4 texels exceeds
-// the device's maxTexelBufferElements.
+// Throws one line naming `what` when a texel-buffer binding of `texels` texels exceeds the
+// device's maxTexelBufferElements.
 void checkTexelBinding(const gpu::Context& context, uint64_t texels, const std::string& what);
 
 // Submits and, when the context profiles and NVD_GRID_PROFILE is set, prints per-op GPU

@@ -45,9 +45,10 @@ BoundaryMask fillHolesAlongRays(gpu::Context& ctx, const UdfGrid& udf, const Bou
   const uint64_t voxels = udf.nodeCount();
   gpu::Arena arena(ctx, gpu::MemoryClass::Activations);
   const uint64_t mask_bytes = (voxels + 3) / 4 * 4;
-  const gpu::Buffer& d_buf = arena.allocate(checkedBindingBytes(ctx, voxels, 4, "hole filling distance grid"));
+  checkTexelBinding(ctx, voxels, "hole filling distance grid");
+  const gpu::Buffer& d_buf = arena.allocate(voxels * 4);
   const gpu::Buffer& g_buf = arena.allocate(voxels * 4);
-  const gpu::Buffer& in_buf = arena.allocate(mask_bytes);
+  const gpu::Buffer& in_buf = arena.allocate(checkedBindingBytes(ctx, mask_bytes, 1, "hole filling mask"));
   const gpu::Buffer& out_buf = arena.allocate(mask_bytes);
   // Straight into mapped memory where the device allows it (lavapipe does); directions only
   // for band voxels, the only ones a ray visits.
@@ -75,7 +76,10 @@ BoundaryMask fillHolesAlongRays(gpu::Context& ctx, const UdfGrid& udf, const Bou
          o.max_change_voxels * float(gridSpacing(udf.resolution))};
   gpu::Recorder rec(ctx);
   rec.copy(in_buf, out_buf, mask_bytes);
-  dispatchLinear(rec, storagePipeline(ctx, "cells_fill_holes", {kWorkgroupSize, 32u}, 4, sizeof push),
+  const auto storage = GridBinding::Storage;
+  dispatchLinear(rec,
+                 gridPipeline(ctx, "cells_fill_holes", {kWorkgroupSize, 32u},
+                              {GridBinding::FloatTexels, GridBinding::UintTexels, storage, storage}, sizeof push),
                  {{d_buf, gpu::Access::Read}, {g_buf, gpu::Access::Read}, {in_buf, gpu::Access::Read},
                   {out_buf, gpu::Access::ReadWrite}},
                  &push, sizeof push, voxels, "cells_fill_holes");

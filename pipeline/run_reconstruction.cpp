@@ -1,5 +1,6 @@
 #include "pipeline/run_reconstruction.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -25,20 +26,19 @@ void report(const StageProgress& progress, const char* stage, double seconds, co
   if (progress) progress(stage, seconds, detail);
 }
 
-// Hole filling and the connected components bind the whole R^3 grid of 32-bit values at once
-// (the UDF works in slabs), so a resolution whose grid exceeds the device's binding range is
-// refused before any work, with the largest that fits.
+// A resolution past largestResolution is refused before any work, naming the limit.
 void checkGridBinding(const gpu::Context& context, int resolution) {
+  const uint64_t texels = context.info().max_texel_buffer_elements;
   const uint64_t range = context.info().max_storage_buffer_range;
-  const uint64_t bytes = uint64_t(resolution) * resolution * resolution * 4;
-  if (range == 0 || bytes <= range) return;
-  int largest = int(std::cbrt(double(range / 4)));
-  while (uint64_t(largest + 1) * (largest + 1) * (largest + 1) * 4 <= range) ++largest;
-  while (largest > 0 && uint64_t(largest) * largest * largest * 4 > range) --largest;
+  const uint64_t voxels = uint64_t(resolution) * resolution * resolution;
+  const int largest = largestResolution(context.info());
+  if (resolution <= largest) return;
+  const bool by_texels = texels <= range;
   throw Error("resolution " + std::to_string(resolution) + ": hole filling and the cells bind the whole " +
-              std::to_string(resolution) + "^3 grid (" + std::to_string(bytes >> 20) + " MiB), over this device's " +
-              std::to_string(range >> 20) + " MiB maxStorageBufferRange; use --resolution " + std::to_string(largest) +
-              " or lower");
+              std::to_string(resolution) + "^3 grid (" + std::to_string(voxels) + " voxels), over this device's " +
+              (by_texels ? "maxTexelBufferElements (" + std::to_string(texels) + ")"
+                         : std::to_string(range >> 20) + " MiB maxStorageBufferRange for the voxel mask") +
+              "; use --resolution " + std::to_string(largest) + " or lower");
 }
 
 void announce(const StageStarted& started, const char* stage) {
@@ -66,6 +66,14 @@ bool networkWantsPcaUdf(const grid::UdfInput& in, const grid::BoundaryOptions& o
 }
 
 }  // namespace
+
+int largestResolution(const gpu::DeviceInfo& device) {
+  const uint64_t limit = std::min<uint64_t>(device.max_texel_buffer_elements, device.max_storage_buffer_range);
+  int largest = int(std::cbrt(double(limit)));
+  while (uint64_t(largest + 1) * (largest + 1) * (largest + 1) <= limit) ++largest;
+  while (largest > 0 && uint64_t(largest) * largest * largest > limit) --largest;
+  return largest;
+}
 
 void checkResolution(int resolution) {
   if (resolution < kMinResolution || resolution > kMaxResolution)

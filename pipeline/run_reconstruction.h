@@ -25,6 +25,7 @@
 
 namespace nvd::gpu {
 class Context;
+struct DeviceInfo;
 }
 
 namespace nvd::pipeline {
@@ -36,6 +37,11 @@ constexpr int kMaxResolution = 1024;
 
 // Throws nvd::Error ("resolution: R is outside 16..1024") outside that range.
 void checkResolution(int resolution);
+
+// The largest R a device runs: hole filling and the components bind the whole R^3 grid at
+// once (the UDF works in slabs), its 32-bit values as texel buffers (maxTexelBufferElements)
+// and its byte masks as storage buffers (maxStorageBufferRange). 512 on lavapipe.
+int largestResolution(const gpu::DeviceInfo& device);
 
 // grid::boundaryOptionsFromFlag ("nvd", "analytic", or a .npy path), with the weight file of
 // "nvd": `weights`, else the shipped ones (pipeline/shipped_weights.h), else it throws

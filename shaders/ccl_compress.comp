@@ -6,12 +6,12 @@ layout(local_size_x_id = 0) in;
 #include "cells_dispatch.glsl"
 
 layout(std430, binding = 0) readonly buffer Mask { uint mask[]; };
-layout(std430, binding = 1) coherent buffer Labels { uint label[]; };
+layout(binding = 1, r32ui) coherent uniform uimageBuffer labels;
 layout(push_constant) uniform Push { uint voxels; } pc;
 #include "ccl_union_find.glsl"
 
 void main() {
   uint v = linearInvocationIndex();
-  if (v >= pc.voxels || label[v] == 0xffffffffu) return;
-  label[v] = findRoot(v);
+  if (v >= pc.voxels || labelOf(v) == 0xffffffffu) return;
+  imageStore(labels, int(v), uvec4(findRoot(v)));
 }

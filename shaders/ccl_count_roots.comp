@@ -4,7 +4,7 @@
 layout(local_size_x_id = 0) in;
 #include "cells_dispatch.glsl"
 
-layout(std430, binding = 0) readonly buffer Labels { uint label[]; };
+layout(binding = 0, r32ui) readonly uniform uimageBuffer labels;  // see ccl_union_find.glsl
 layout(std430, binding = 1) writeonly buffer Sums { uint sums[]; };
 layout(push_constant) uniform Push { uint voxels; uint chunk; uint chunks; } pc;
 
@@ -13,6 +13,6 @@ void main() {
   if (c >= pc.chunks) return;
   uint first = c * pc.chunk, last = min(first + pc.chunk, pc.voxels);
   uint n = 0;
-  for (uint v = first; v < last; ++v) n += (label[v] == v) ? 1u : 0u;
+  for (uint v = first; v < last; ++v) n += (imageLoad(labels, int(v)).x == v) ? 1u : 0u;
   sums[c] = n;
 }

@@ -5,14 +5,14 @@
 layout(local_size_x_id = 0) in;
 #include "cells_dispatch.glsl"
 
-layout(std430, binding = 0) readonly buffer Labels { uint label[]; };
-layout(std430, binding = 1) buffer Ids { int ids[]; };
+layout(binding = 0, r32ui) readonly uniform uimageBuffer labels;  // see ccl_union_find.glsl
+layout(binding = 1, r32i) uniform iimageBuffer ids;
 layout(push_constant) uniform Push { uint voxels; } pc;
 
 void main() {
   uint v = linearInvocationIndex();
   if (v >= pc.voxels) return;
-  uint root = label[v];
-  if (root == 0xffffffffu) ids[v] = -1;
-  else if (root != v) ids[v] = ids[root];
+  uint root = imageLoad(labels, int(v)).x;
+  if (root == 0xffffffffu) imageStore(ids, int(v), ivec4(-1));
+  else if (root != v) imageStore(ids, int(v), imageLoad(ids, int(root)));
 }

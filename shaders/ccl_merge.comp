@@ -6,7 +6,7 @@ layout(local_size_x_id = 0) in;
 #include "cells_dispatch.glsl"
 
 layout(std430, binding = 0) readonly buffer Mask { uint mask[]; };
-layout(std430, binding = 1) coherent buffer Labels { uint label[]; };
+layout(binding = 1, r32ui) coherent uniform uimageBuffer labels;
 layout(push_constant) uniform Push { uint voxels; int resolution; } pc;
 #include "ccl_union_find.glsl"
 

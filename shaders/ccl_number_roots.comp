@@ -5,9 +5,9 @@
 layout(local_size_x_id = 0) in;
 #include "cells_dispatch.glsl"
 
-layout(std430, binding = 0) readonly buffer Labels { uint label[]; };
+layout(binding = 0, r32ui) readonly uniform uimageBuffer labels;  // see ccl_union_find.glsl
 layout(std430, binding = 1) readonly buffer Sums { uint sums[]; };
-layout(std430, binding = 2) writeonly buffer Ids { int ids[]; };
+layout(binding = 2, r32i) writeonly uniform iimageBuffer ids;
 layout(push_constant) uniform Push { uint voxels; uint chunk; uint chunks; } pc;
 
 void main() {
@@ -16,5 +16,5 @@ void main() {
   uint first = c * pc.chunk, last = min(first + pc.chunk, pc.voxels);
   uint next = sums[c];
   for (uint v = first; v < last; ++v)
-    if (label[v] == v) ids[v] = int(next++);
+    if (imageLoad(labels, int(v)).x == v) imageStore(ids, int(v), ivec4(next++));
 }

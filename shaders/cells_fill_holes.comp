@@ -13,8 +13,9 @@ layout(constant_id = 1) const int maxSteps = 32;
 #include "cells_dispatch.glsl"
 #include "cells_octahedral.glsl"
 
-layout(std430, binding = 0) readonly buffer Dist { float dist[]; };
-layout(std430, binding = 1) readonly buffer Dir { uint dir[]; };
+// Texel buffers, so grids beyond maxStorageBufferRange bind (the limit counts texels).
+layout(binding = 0, r32f) readonly uniform imageBuffer dist;
+layout(binding = 1, r32ui) readonly uniform uimageBuffer dir;
 layout(std430, binding = 2) readonly buffer MaskIn { uint maskIn[]; };
 layout(std430, binding = 3) buffer MaskOut { uint maskOut[]; };
 layout(push_constant) uniform Push {
@@ -32,11 +33,11 @@ uint flagOf(uint v) { return (maskIn[v >> 2] >> ((v & 3u) * 8u)) & 0xffu; }
 void main() {
   uint v = linearInvocationIndex();
   if (v >= pc.voxels) return;
-  float dv = dist[v];
+  float dv = imageLoad(dist, int(v)).x;
   if (!(dv <= pc.band)) return;
   int R = pc.resolution;
   ivec3 p = gridCoordinates(v, uint(R));
-  vec3 n = decodeOctahedral(dir[v]);
+  vec3 n = decodeOctahedral(imageLoad(dir, int(v)).x);
   uint visited[2 * maxSteps];
   int count = 0;
   uint votes = flagOf(v) != 0u ? 1u : 0u;
@@ -52,9 +53,9 @@ void main() {
       if (u == last) continue;
       last = u;
       uint ui = uint((u.x * R + u.y) * R + u.z);
-      float du = dist[ui];
+      float du = imageLoad(dist, int(ui)).x;
       if (!(du <= pc.band) || abs(du - prev) > pc.maxChange) break;
-      float c = dot(n, decodeOctahedral(dir[ui]));
+      float c = dot(n, decodeOctahedral(imageLoad(dir, int(ui)).x));
       if (sign * c < pc.directionCos) {
         if (crossed || !(c < pc.crossingCos && du < pc.voxel)) break;
         crossed = true;

@@ -55,15 +55,16 @@ expect_error udf_host "host memory: the 512\^3 UDF needs [0-9.]+ GiB.*over the 1
 expect_error reconstruct_host "host memory: the 512\^3 UDF needs|bind the whole 512\^3 grid" \
   60 "$WORK/rec-host" NVD_HOST_MEMORY_LIMIT=1G -- reconstruct "$CLOUD" --resolution 512 -o "$WORK/rec-host" --quiet
 
-# 3. The whole-grid stages (hole filling, components) bind R^3 32-bit values at once: a
-# resolution past the device's maxStorageBufferRange is refused before the UDF, naming the
-# largest that fits (lavapipe's 128 MiB range: 322).
-range_mib=$("$NVD" devices 2>/dev/null | awk 'NR == 2 { for (i = 2; i <= NF; i++) if ($i == "MiB") print $(i - 1) }')
-if [[ -n "$range_mib" && "$range_mib" -lt 512 ]]; then
-  expect_error reconstruct_binding "resolution 512: hole filling and the cells bind the whole 512\^3 grid \(512 MiB\).*use --resolution [0-9]+ or lower" \
-    5 "$WORK/rec-binding" -- reconstruct "$CLOUD" --resolution 512 -o "$WORK/rec-binding" --quiet
+# 3. The whole-grid stages (hole filling, components) bind the R^3 grid at once, 32-bit values
+# as texels and byte masks as storage buffers: a resolution past the device's largest (the
+# max-R column of `nvd devices`; 512 on lavapipe) is refused before the UDF, naming it.
+max_r=$("$NVD" devices 2>/dev/null | awk 'NR == 2 { for (i = 2; i <= NF; i++) if ($i == "MiB") print $(i + 1) }')
+if [[ -n "$max_r" && "$max_r" -lt 1024 ]]; then
+  over=$((max_r + 1))
+  expect_error reconstruct_binding "resolution $over: hole filling and the cells bind the whole $over\^3 grid \([0-9]+ voxels\).*use --resolution $max_r or lower" \
+    5 "$WORK/rec-binding" -- reconstruct "$CLOUD" --resolution "$over" -o "$WORK/rec-binding" --quiet
 else
-  echo "skip: the device binds ${range_mib:-?} MiB, the 512^3 grid fits"
+  echo "skip: the device runs every resolution up to 1024"
 fi
 
 echo "$passed passed, $failed failed"

@@ -112,3 +112,16 @@ TEST_F(GridCcl, CombsAndDiagonals) {
 TEST_F(GridCcl, LargestSize257) {
   expectSamePartition(randomVolume(257, 0.12, 99));
 }
+
+// The label grid binds as r32ui texels, so a grid whose labels exceed maxStorageBufferRange
+// (R = 323 on lavapipe's 128 MiB) still gets the reference's labels, the last voxels included.
+TEST_F(GridCcl, LabelsBeyondTheStorageBufferRange) {
+  const int R = resolutionPastStorageRange();
+  if (R == 0) GTEST_SKIP() << "this device's limits leave no grid between the two ranges";
+  Grid3<uint8_t> volume = randomVolume(R, 0.12, 7);
+  // A component made only of the grid's last voxels, past the 32-bit binding's end.
+  for (int j = R - 3; j < R; ++j)
+    for (int k = 0; k < R; ++k) volume.at(R - 2, j, k) = 0;
+  for (int k = R / 2; k < R; ++k) volume.at(R - 1, R - 1, k) = 1;
+  expectSamePartition(volume);
+}

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "grid/analytic_shapes.h"
@@ -54,6 +55,38 @@ TEST_F(GridCells, HoleFillingMatchesReference) {
   }
   EXPECT_GT(added, 100u);
   EXPECT_EQ(differ, 0u);
+}
+
+// The distance and direction grids bind as 32-bit texels, so hole filling runs on a grid past
+// maxStorageBufferRange (R = 323 on lavapipe). The field is a plane's near the grid's far end,
+// so the rays reach the voxels past the 32-bit binding's end.
+TEST_F(GridCells, HoleFillingBeyondTheStorageBufferRange) {
+  const int R = resolutionPastStorageRange();
+  if (R == 0) GTEST_SKIP() << "this device's limits leave no grid between the two ranges";
+  const double plane = gridNodeCoordinate(R - 8, R) + 0.3 * gridSpacing(R);
+  UdfGrid udf(R, 4);
+  BoundaryMask noisy(R, 1, 0);
+  uint32_t state = 777;
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < R; ++j)
+      for (int k = 0; k < R; ++k) {
+        const double x = gridNodeCoordinate(i, R) - plane;
+        udf.at(i, j, k, 0) = float(std::abs(x));
+        udf.at(i, j, k, 1) = x < 0 ? -1.f : 1.f;
+        state = state * 1664525u + 1013904223u;
+        noisy.at(i, j, k) = (state >> 24) < 100 ? 1 : 0;
+      }
+  const BoundaryMask marked = markBandAndBorder(udf, noisy, 0.07f, 0);  // no border: the last planes vote
+  const BoundaryMask gpu_mask = fillHolesAlongRays(context(), udf, marked);
+  const BoundaryMask cpu_mask = fillHolesAlongRaysReference(udf, marked);
+  const size_t past_the_range = context().info().max_storage_buffer_range / 4;
+  size_t differ = 0, added_past = 0;
+  for (size_t v = 0; v < gpu_mask.data.size(); ++v) {
+    differ += (gpu_mask.data[v] != 0) != (cpu_mask.data[v] != 0);
+    if (v >= past_the_range) added_past += gpu_mask.data[v] && !marked.data[v];
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_GT(added_past, 0u) << "voxels past a 32-bit storage binding's end must take part";
 }
 
 // A clean box: the analytic boundary must give 6 face cells (plus, possibly, tiny wedge

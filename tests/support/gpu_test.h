@@ -11,6 +11,10 @@ namespace nvd::testing {
 class GpuTest : public ::testing::Test {
  protected:
   static gpu::Context& context();
+  // The smallest R whose grid of 32-bit values exceeds maxStorageBufferRange while the grid
+  // still binds as texels and byte masks (R = 323 on lavapipe), or 0 where no such R up to
+  // 400 exists: the whole-grid stages' test of binding past the storage range.
+  static int resolutionPastStorageRange();
   void SetUp() override;
   void TearDown() override;
 };

@@ -1,3 +1,4 @@
+#include <cstdint>
 #include <cstdlib>
 #include <memory>
 
@@ -12,6 +13,14 @@ gpu::Context& GpuTest::context() {
     return gpu::Context::create(options);
   }();
   return *ctx;
+}
+
+int GpuTest::resolutionPastStorageRange() {
+  const auto& info = context().info();
+  int R = 2;
+  while (uint64_t(R) * R * R * 4 <= info.max_storage_buffer_range && R <= 400) ++R;
+  const uint64_t voxels = uint64_t(R) * R * R;
+  return R <= 400 && voxels <= info.max_texel_buffer_elements && voxels <= info.max_storage_buffer_range ? R : 0;
 }
 
 void GpuTest::SetUp() {
