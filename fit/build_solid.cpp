@@ -54,7 +54,9 @@
 #include "fit/occ_geometry.h"
 #include "fit/points_on_faces.h"
 #include "fit/step_round_trip.h"
+#include "fit/shape_measures.h"
 #include "fit/unify_faces.h"
+#include "fit/unify_faces_per_surface.h"
 
 namespace nvd::fit {
 
@@ -86,17 +88,6 @@ using Clock = std::chrono::steady_clock;
 gp_Pnt pnt(const Vec3d& v) { return gp_Pnt(v.x(), v.y(), v.z()); }
 Vec3d vec(const gp_Pnt& p) { return Vec3d(p.X(), p.Y(), p.Z()); }
 
-double areaOf(const TopoDS_Shape& s) {
-  GProp_GProps g;
-  BRepGProp::SurfaceProperties(s, g);
-  return g.Mass();
-}
-
-double volumeOf(const TopoDS_Shape& s) {
-  GProp_GProps g;
-  BRepGProp::VolumeProperties(s, g);
-  return g.Mass();
-}
 
 // ---- snapping near-tangent pairs --------------------------------------------------------
 
@@ -1108,8 +1099,39 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
   SolidCheck check = checkRepaired(solid, h, &repaired);
   if (!repaired.empty()) note += "; repaired by " + repaired;
 
-  // 9. Unify faces of one surface; kept only when it still checks with the same volume.
-  if (o.unify && check.valid && check.faces > o.max_unify_faces) {
+  // 9. Unify faces of one surface; kept only when it still checks with the same volume. First
+  // surface by surface, which stalls only on the groups that stall alone; then over the whole
+  // solid, which also joins split edges, unless a group stalled (the whole solid stalls on it
+  // too: the shipped flange spent its 10 s there and merged nothing).
+  bool group_stalled = false;
+  if (o.unify && check.valid) {
+    std::string why;
+    const std::optional<SurfaceUnifyResult> grouped =
+        unifyFacesPerSurface(solid, o.max_unify_group_seconds, o.max_unify_seconds, why);
+    group_stalled = !grouped || grouped->left_out > 0;
+    if (!grouped) {
+      note += "; merging the faces of each surface failed (" + why + ")";
+    } else if (grouped->merged > 0) {
+      const SolidCheck gc = checkSolid(grouped->shape);
+      const double change = std::abs(gc.volume - check.volume) / std::max(1e-12, std::abs(check.volume));
+      if (gc.valid && change <= 1e-3) {
+        solid = grouped->shape;
+        check = gc;
+        result.merged_surfaces = grouped->merged;
+        note += "; merged the faces of " + std::to_string(grouped->merged) + " of " + std::to_string(grouped->groups) +
+                " split surfaces (" + std::to_string(grouped->faces_before) + " -> " +
+                std::to_string(grouped->faces_after) + " faces)";
+      } else {
+        note += "; the faces merged surface by surface failed the check (" +
+                (gc.valid ? "volume changed by " + numberText(100 * change) + " %" : gc.problem) + ")";
+      }
+    }
+    if (grouped && grouped->left_out > 0)
+      note += "; " + std::to_string(grouped->left_out) + " surfaces' faces not merged (OCC stalled on them)";
+  }
+  if (o.unify && check.valid && group_stalled) {
+    note += "; UnifySameDomain over the whole solid skipped";
+  } else if (o.unify && check.valid && check.faces > o.max_unify_faces) {
     note += "; UnifySameDomain skipped (" + std::to_string(check.faces) + " faces > " +
             std::to_string(o.max_unify_faces) + "), kept the split faces";
   } else if (o.unify && check.valid) {

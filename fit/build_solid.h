@@ -54,6 +54,7 @@ struct SolidOptions {
   // polls no progress indicator, so it runs in a child process killed after max_unify_seconds.
   int max_unify_faces = 300;      // larger merged shapes keep their split faces
   double max_unify_seconds = 10.0;
+  double max_unify_group_seconds = 2.0;  // one surface's faces (fit/unify_faces_per_surface.h); past it, left out
   int max_surfaces = 120;         // more surfaces: no arrangement is tried (reported)
   double max_seconds = 30.0;      // budget for OCC's booleans (arrangement, cell merge): past it they stop (reported)
   int max_cells = 2500;           // larger arrangements are not labelled (reported)
@@ -80,7 +81,8 @@ struct SolidResult {
   bool valid = false;             // solids (one per body), BRepCheck valid, closed, manifold, volume > 0
   bool closed = false;            // no free edges
   bool is_solid = false;          // shape is a TopoDS_Solid (an invalid merge is handed out as its shells)
-  bool unified = false;           // UnifySameDomain's result was kept
+  bool unified = false;           // UnifySameDomain's result over the whole solid was kept
+  int merged_surfaces = 0;        // surfaces whose split faces were merged on their own (kept)
   bool reaches_box = false;       // a face lies on the padded box: a surface is missing, the volume is wrong
   double volume = 0;              // canonical units^3 (0 unless a solid came out)
   double points_on_faces = -1;    // share of the input points on its faces (fit/points_on_faces.h); -1: not measured

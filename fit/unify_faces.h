@@ -1,9 +1,6 @@
 #pragma once
-// Faces of one surface merged into one (ShapeUpgrade_UnifySameDomain), with a time limit.
-// UnifySameDomain polls no progress indicator and, on some shapes, runs for many minutes; so
-// it runs in a child process (fork) that hands its result back as a BRep file in an anonymous
-// memory file (a killed run leaves nothing in /tmp; the child dies with its parent) and is
-// killed at the limit. via_step: the child first writes the shape as STEP and reads it back,
+// Faces of one surface merged into one (ShapeUpgrade_UnifySameDomain), with a time limit: it
+// runs in a child process (fit/shape_job_in_child.h) killed at the limit. via_step: the child first writes the shape as STEP and reads it back,
 // which rebuilds every edge's pcurves and tolerances as a CAD import does; on the
 // arrangement's split faces that often turns a unify whose result fails the check into one
 // that passes (measured on a synthetic part: 55 faces -> 25, the CAD part has 28).

@@ -377,6 +377,7 @@ nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionI
                  {"inside_cells", solid->inside_cells},
                  {"snapped_surfaces", solid->snapped},
                  {"unified", solid->unified},
+                 {"merged_surfaces", solid->merged_surfaces},
                  {"status", solid->status},
                  {"seconds", solid->seconds}};
     // Where the solid's seconds went (a retry's stages follow the first try's).

@@ -39,6 +39,7 @@
 #include "core/kd_tree.h"
 #include "cad/sample_surface.h"
 #include "fit/build_solid.h"
+#include "fit/shape_measures.h"
 #include "fit/solid_occupancy.h"
 #include "fit/write_brep_mesh.h"
 #include "fit/write_step.h"
@@ -48,18 +49,6 @@ namespace nvd::fit {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double volumeOf(const TopoDS_Shape& s) {
-  GProp_GProps g;
-  BRepGProp::VolumeProperties(s, g);
-  return g.Mass();
-}
-
-int faceCount(const TopoDS_Shape& s) {
-  TopTools_IndexedMapOfShape m;
-  TopExp::MapShapes(s, TopAbs_FACE, m);
-  return m.Extent();
-}
 
 std::optional<Surface> toSurface(const cad::GtSurface& g) {
   Surface s;
@@ -150,7 +139,7 @@ Case makeCase(const TopoDS_Shape& user_shape, int R = 40, int band = 2) {
   }
   c.occupancy = occupancyOfShape(c.gt.shape, R, band);
   c.volume = volumeOf(c.gt.shape);
-  c.faces = faceCount(c.gt.shape);
+  c.faces = countOf(c.gt.shape, TopAbs_FACE);
   return c;
 }
 

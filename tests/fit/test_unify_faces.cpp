@@ -3,29 +3,14 @@
 // both directly and through the STEP round trip, and the round trip prints nothing.
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepCheck_Analyzer.hxx>
-#include <BRepGProp.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
-#include <GProp_GProps.hxx>
-#include <TopExp.hxx>
-#include <TopTools_IndexedMapOfShape.hxx>
 #include <gtest/gtest.h>
 
+#include "fit/shape_measures.h"
 #include "fit/unify_faces.h"
 
 namespace nvd::fit {
 namespace {
-
-int faceCount(const TopoDS_Shape& s) {
-  TopTools_IndexedMapOfShape faces;
-  TopExp::MapShapes(s, TopAbs_FACE, faces);
-  return faces.Extent();
-}
-
-double volume(const TopoDS_Shape& s) {
-  GProp_GProps props;
-  BRepGProp::VolumeProperties(s, props);
-  return props.Mass();
-}
 
 TopoDS_Shape twoBoxes() {
   const TopoDS_Shape a = BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), gp_Pnt(0.5, 0.4, 0.3)).Shape();
@@ -35,16 +20,16 @@ TopoDS_Shape twoBoxes() {
 
 TEST(UnifyFaces, SplitFacesOfOneBoxBecomeSix) {
   const TopoDS_Shape split = twoBoxes();
-  ASSERT_EQ(faceCount(split), 10);
+  ASSERT_EQ(countOf(split, TopAbs_FACE), 10);
   for (const bool via_step : {false, true}) {
     std::string why;
     testing::internal::CaptureStdout();
     const auto unified = unifyFacesWithTimeLimit(split, 30.0, why, via_step);
     const std::string printed = testing::internal::GetCapturedStdout();
     ASSERT_TRUE(unified) << why;
-    EXPECT_EQ(faceCount(*unified), 6) << "via_step " << via_step;
+    EXPECT_EQ(countOf(*unified, TopAbs_FACE), 6) << "via_step " << via_step;
     EXPECT_TRUE(BRepCheck_Analyzer(*unified).IsValid());
-    EXPECT_NEAR(volume(*unified), 0.12, 1e-9);
+    EXPECT_NEAR(volumeOf(*unified), 0.12, 1e-9);
     EXPECT_EQ(printed, "");
   }
 }
