@@ -1,5 +1,7 @@
 #include "fit/ransac_surfaces.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <random>
 
@@ -61,15 +63,19 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
     for (size_t i = 0; i < points.size(); ++i)
       if (free_point[i]) free_idx.push_back(int(i));
     std::uniform_int_distribution<size_t> pick(0, free_idx.size() - 1);
-    Surface best_surface;
-    std::vector<int> best_members;
-    for (int it = 0; it < o.iterations; ++it) {
-      const int s = free_idx[pick(rng)];
+    // The round's seeds are drawn in order, its candidates fitted in parallel, and the best is
+    // the one with most members, the earliest on a tie: what one loop over them would keep, so
+    // the result does not depend on the thread count.
+    std::vector<int> seeds(size_t(std::max(0, o.iterations)));
+    for (int& s : seeds) s = free_idx[pick(rng)];
+    std::vector<std::pair<Surface, std::vector<int>>> candidates(seeds.size());
+    tbb::parallel_for(size_t(0), seeds.size(), [&](size_t it) {
+      const int s = seeds[it];
       std::vector<int> nb;
       tree.forEachWithin(pf[s], float(radii[it % 3]), [&](int j) {
         if (free_point[j]) nb.push_back(j);
       });
-      if (nb.size() < 12) continue;
+      if (nb.size() < 12) return;
       std::sort(nb.begin(), nb.end());
       if (nb.size() > 300) {  // an even subset keeps the fit cheap
         std::vector<int> thin;
@@ -77,13 +83,16 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
         nb.swap(thin);
       }
       const auto fit = bestSurface(gather(points, nb), tol.projectedSlack(), most_flexible);
-      if (!fit || fit->error > tol.surface()) continue;
-      auto members = connectedInliers(points, tree, free_point, fit->surface, inlier, step, s);
+      if (!fit || fit->error > tol.surface()) return;
+      candidates[it] = {fit->surface, connectedInliers(points, tree, free_point, fit->surface, inlier, step, s)};
+    });
+    Surface best_surface;
+    std::vector<int> best_members;
+    for (auto& [surface, members] : candidates)
       if (members.size() > best_members.size()) {
         best_members = std::move(members);
-        best_surface = fit->surface;
+        best_surface = surface;
       }
-    }
     if (best_members.size() < o.min_inliers) break;
     // Refit on the members, then take the members of the refit surface.
     if (auto refit = bestSurface(gather(points, best_members), tol.projectedSlack(), most_flexible); refit && refit->error <= tol.surface()) {

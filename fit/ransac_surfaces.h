@@ -6,6 +6,7 @@
 // still free, and keeps the candidate with most inliers; that candidate is refit on its
 // inliers that are connected to the seed (inlier steps of at most 2 voxels), and its members
 // leave the pool. Rounds stop when the best candidate has fewer than `min_inliers` members.
+// A round's candidates are fitted in parallel; the result does not depend on the threads.
 #include <cstdint>
 #include <vector>
 
