@@ -54,7 +54,7 @@ struct SolidOptions {
   // polls no progress indicator, so it runs in a child process killed after max_unify_seconds.
   int max_unify_faces = 300;      // larger merged shapes keep their split faces
   double max_unify_seconds = 10.0;
-  double max_unify_group_seconds = 2.0;  // one surface's faces (fit/unify_faces_per_surface.h); past it, left out
+  double max_unify_group_seconds = 1.0;  // one surface's faces (fit/unify_faces_per_surface.h); past it, left out
   int max_surfaces = 120;         // more surfaces: no arrangement is tried (reported)
   double max_seconds = 30.0;      // budget for OCC's booleans (arrangement, cell merge): past it they stop (reported)
   int max_cells = 2500;           // larger arrangements are not labelled (reported)
