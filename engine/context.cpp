@@ -374,6 +374,7 @@ void Context::reserveDeviceMemory(VkDeviceSize bytes, uint32_t heap_index, const
   }
   if (heap_index < memory_properties_.memoryHeapCount) heap_in_use_[heap_index] += bytes;
   memory_in_use_ += bytes;
+  memory_peak_ = std::max(memory_peak_, memory_in_use_);
 }
 
 void Context::releaseDeviceMemory(VkDeviceSize bytes, uint32_t heap_index) {
@@ -386,6 +387,16 @@ void Context::releaseDeviceMemory(VkDeviceSize bytes, uint32_t heap_index) {
 VkDeviceSize Context::deviceMemoryInUse() const {
   std::lock_guard<std::mutex> lock(memory_mutex_);
   return memory_in_use_ - keptBytesLocked(kAllHeaps);
+}
+
+VkDeviceSize Context::deviceMemoryPeak() const {
+  std::lock_guard<std::mutex> lock(memory_mutex_);
+  return memory_peak_;
+}
+
+void Context::resetDeviceMemoryPeak() {
+  std::lock_guard<std::mutex> lock(memory_mutex_);
+  memory_peak_ = memory_in_use_;
 }
 
 VkDeviceSize Context::deviceMemoryAvailable(uint32_t heap_index) const {

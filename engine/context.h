@@ -119,6 +119,10 @@ class Context {
   VkDeviceSize memoryBudget() const { return memory_budget_; }  // 0: none
   void setMemoryBudget(VkDeviceSize bytes) { memory_budget_ = bytes; }
   VkDeviceSize deviceMemoryInUse() const;  // held by arenas (not the kept blocks below)
+  // The most device memory allocated at once (kept blocks included) since the context was
+  // made or resetDeviceMemoryPeak() was called: what a GPU must hold for the work in between.
+  VkDeviceSize deviceMemoryPeak() const;
+  void resetDeviceMemoryPeak();
   // Bytes the budget and the heap still allow (the smaller of the two).
   VkDeviceSize deviceMemoryAvailable(uint32_t heap_index) const;
   // The one-line error for an allocation that failed or would exceed `limit`.
@@ -169,6 +173,7 @@ class Context {
   VkDeviceSize memory_budget_ = 0;
   mutable std::mutex memory_mutex_;
   VkDeviceSize memory_in_use_ = 0;
+  VkDeviceSize memory_peak_ = 0;
   VkDeviceSize heap_in_use_[VK_MAX_MEMORY_HEAPS] = {};
   std::vector<MemoryBlock> kept_blocks_;  // guarded by memory_mutex_
   DeviceInfo info_;

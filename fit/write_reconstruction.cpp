@@ -313,6 +313,7 @@ nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionI
   nlohmann::json j;
   j["input"] = info.input;
   j["input_kind"] = info.input_kind;
+  if (!info.device.empty()) j["device"] = {{"name", info.device}, {"memory_peak_bytes", info.device_memory_peak}};
   j["boundary"] = info.boundary;
   j["frame"] = {{"center", vec(f.center)}, {"scale", f.scale}, {"source", info.frame_source},
                 {"rule", "canonical = (user - center) * scale; every value here is in user units"}};

@@ -40,6 +40,8 @@ struct ReconstructionInfo {
   std::vector<StageTime> times;  // stages before fitting (udf, boundary, cells)
   uint64_t seed = 0;
   LayoutSource layout = LayoutSource::Cells;
+  std::string device;               // the Vulkan device of the grid stages ("" when none ran)
+  uint64_t device_memory_peak = 0;  // bytes: the most device memory those stages held at once
 };
 
 // The evaluation layout of the reconstruction in user units (what the writer puts in

@@ -136,6 +136,7 @@ ReconstructionRun computeCells(gpu::Context& context, const ReconstructionReques
   info.layout = request.layout;
   info.frame_source = request.frame_source;
   info.boundary = boundaryName(request.boundary);
+  context.resetDeviceMemoryPeak();
 
   // A .npy grid brings its own resolution, checked once it is read.
   const bool resolution_known = request.points || io::fileExtension(request.input) != ".npy";
@@ -176,6 +177,8 @@ ReconstructionRun computeCells(gpu::Context& context, const ReconstructionReques
   announce(started, "cells");
   t0 = Clock::now();
   run.cells = grid::extractCells(context, cellField(in, request.boundary), mask);
+  info.device = context.info().name;
+  info.device_memory_peak = context.deviceMemoryPeak();
   // The GPU half is done: the memory blocks its stages handed on to each other go back now,
   // not after the fitting (gpu::Context::keepMemoryBlock).
   context.releaseKeptMemory();

@@ -104,6 +104,24 @@ TEST_F(MemoryBudget, BudgetCountsEveryArena) {
   EXPECT_NO_THROW(second.allocate(8 << 20));
 }
 
+// The peak holds the most allocated at once until it is reset, then starts from what is held.
+TEST_F(MemoryBudget, PeakRemembersTheMostHeldAtOnce) {
+  context().releaseKeptMemory();
+  context().resetDeviceMemoryPeak();
+  const VkDeviceSize base = context().deviceMemoryPeak();
+  {
+    Arena arena(context(), MemoryClass::Activations);
+    arena.allocate(8 << 20);
+    EXPECT_GE(context().deviceMemoryPeak(), base + (8ull << 20));
+  }
+  context().releaseKeptMemory();
+  const VkDeviceSize after_release = context().deviceMemoryPeak();
+  EXPECT_GE(after_release, base + (8ull << 20)) << "the peak outlives the arena";
+  context().resetDeviceMemoryPeak();
+  EXPECT_LT(context().deviceMemoryPeak(), after_release);
+  EXPECT_EQ(context().deviceMemoryPeak(), base);
+}
+
 TEST_F(MemoryBudget, BufferOverTheLargestAllocationNamesTheLimit) {
   const VkDeviceSize max = context().info().max_buffer_size;
   if (max == 0 || max > (1ull << 62)) GTEST_SKIP() << "the device reports no maxMemoryAllocationSize";
