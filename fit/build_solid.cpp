@@ -53,8 +53,8 @@
 #include "core/number_text.h"
 #include "fit/occ_geometry.h"
 #include "fit/points_on_faces.h"
-#include "fit/step_round_trip.h"
 #include "fit/shape_measures.h"
+#include "fit/step_round_trip.h"
 #include "fit/unify_faces.h"
 #include "fit/unify_faces_per_surface.h"
 
@@ -87,7 +87,6 @@ using Clock = std::chrono::steady_clock;
 
 gp_Pnt pnt(const Vec3d& v) { return gp_Pnt(v.x(), v.y(), v.z()); }
 Vec3d vec(const gp_Pnt& p) { return Vec3d(p.X(), p.Y(), p.Z()); }
-
 
 // ---- snapping near-tangent pairs --------------------------------------------------------
 
@@ -1130,7 +1129,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
       note += "; " + std::to_string(grouped->left_out) + " surfaces' faces not merged (OCC stalled on them)";
   }
   if (o.unify && check.valid && group_stalled) {
-    note += "; UnifySameDomain over the whole solid skipped";
+    note += "; UnifySameDomain over the whole solid skipped (it stalls where a surface's faces did)";
   } else if (o.unify && check.valid && check.faces > o.max_unify_faces) {
     note += "; UnifySameDomain skipped (" + std::to_string(check.faces) + " faces > " +
             std::to_string(o.max_unify_faces) + "), kept the split faces";

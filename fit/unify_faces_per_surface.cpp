@@ -7,6 +7,7 @@
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
 #include <TopoDS_Shell.hxx>
 #include <TopoDS_Solid.hxx>
 
@@ -37,25 +38,34 @@ struct ShellGroups {
   std::vector<FaceGroup> groups;  // in order of first face
 };
 
-std::vector<ShellGroups> groupFaces(const TopoDS_Shape& solid) {
+struct SolidGroups {
+  TopoDS_Shape solid;
   std::vector<ShellGroups> shells;
-  for (TopExp_Explorer s(solid, TopAbs_SHELL); s.More(); s.Next()) {
-    ShellGroups& sg = shells.emplace_back();
-    sg.shell = s.Current();
-    for (TopExp_Explorer f(s.Current(), TopAbs_FACE); f.More(); f.Next()) {
-      const TopoDS_Face face = TopoDS::Face(f.Current());
-      TopLoc_Location location;
-      const Geom_Surface* surface = BRep_Tool::Surface(face, location).get();
-      auto it = std::find_if(sg.groups.begin(), sg.groups.end(), [&](const FaceGroup& g) {
-        return g.surface == surface && g.location.IsEqual(location);
-      });
-      if (it == sg.groups.end()) it = sg.groups.insert(sg.groups.end(), FaceGroup{surface, location, {}});
-      it->faces.push_back(face);
+};
+
+std::vector<SolidGroups> groupFaces(const TopoDS_Shape& shape) {
+  std::vector<SolidGroups> solids;
+  for (TopExp_Explorer b(shape, TopAbs_SOLID); b.More(); b.Next()) {
+    SolidGroups& body = solids.emplace_back();
+    body.solid = b.Current();
+    std::vector<ShellGroups>& shells = body.shells;
+    for (TopExp_Explorer s(b.Current(), TopAbs_SHELL); s.More(); s.Next()) {
+      ShellGroups& sg = shells.emplace_back();
+      sg.shell = s.Current();
+      for (TopExp_Explorer f(s.Current(), TopAbs_FACE); f.More(); f.Next()) {
+        const TopoDS_Face face = TopoDS::Face(f.Current());
+        TopLoc_Location location;
+        const Geom_Surface* surface = BRep_Tool::Surface(face, location).get();
+        auto it = std::find_if(sg.groups.begin(), sg.groups.end(), [&](const FaceGroup& g) {
+          return g.surface == surface && g.location.IsEqual(location);
+        });
+        if (it == sg.groups.end()) it = sg.groups.insert(sg.groups.end(), FaceGroup{surface, location, {}});
+        it->faces.push_back(face);
+      }
     }
   }
-  return shells;
+  return solids;
 }
-
 
 // The merged faces of one group, or nullopt (kept as they are) with the outcome byte.
 std::optional<TopoDS_Shape> mergeGroup(const FaceGroup& group, char& outcome) {
@@ -77,54 +87,63 @@ std::optional<TopoDS_Shape> mergeGroup(const FaceGroup& group, char& outcome) {
   }
 }
 
-// Every shell rebuilt with its groups merged, except the candidates (groups of two or more
-// faces, numbered in order over all shells) in `skip`; one unit_done byte per candidate.
-TopoDS_Shape mergeAll(const TopoDS_Shape& solid, const std::vector<ShellGroups>& shells, const std::set<int>& skip,
+// Every solid's shells rebuilt with their groups merged, except the candidates (groups of two
+// or more faces, numbered in order over all shells) in `skip`; one unit_done byte per
+// candidate. One solid comes back as a solid, several (a part of several bodies) as a compound.
+TopoDS_Shape mergeAll(const std::vector<SolidGroups>& solids, const std::set<int>& skip,
                       const std::function<void(char)>& unit_done) {
   BRep_Builder builder;
-  TopoDS_Solid out;
-  builder.MakeSolid(out);
+  TopoDS_Compound bodies;
+  builder.MakeCompound(bodies);
   int candidate = 0;
-  for (const ShellGroups& sg : shells) {
-    TopoDS_Shell shell;
-    builder.MakeShell(shell);
-    for (const FaceGroup& g : sg.groups) {
-      std::optional<TopoDS_Shape> merged;
-      if (g.faces.size() >= 2) {
-        char outcome = kSkipped;
-        if (!skip.count(candidate)) merged = mergeGroup(g, outcome);
-        unit_done(outcome);
-        ++candidate;
+  for (const SolidGroups& body : solids) {
+    TopoDS_Solid out;
+    builder.MakeSolid(out);
+    for (const ShellGroups& sg : body.shells) {
+      TopoDS_Shell shell;
+      builder.MakeShell(shell);
+      for (const FaceGroup& g : sg.groups) {
+        std::optional<TopoDS_Shape> merged;
+        if (g.faces.size() >= 2) {
+          char outcome = kSkipped;
+          if (!skip.count(candidate)) merged = mergeGroup(g, outcome);
+          unit_done(outcome);
+          ++candidate;
+        }
+        if (merged)
+          for (TopExp_Explorer f(*merged, TopAbs_FACE); f.More(); f.Next()) builder.Add(shell, f.Current());
+        else
+          for (const TopoDS_Face& f : g.faces) builder.Add(shell, f);
       }
-      if (merged)
-        for (TopExp_Explorer f(*merged, TopAbs_FACE); f.More(); f.Next()) builder.Add(shell, f.Current());
-      else
-        for (const TopoDS_Face& f : g.faces) builder.Add(shell, f);
+      shell.Closed(sg.shell.Closed());
+      shell.Orientation(sg.shell.Orientation());
+      builder.Add(out, shell);
     }
-    shell.Closed(sg.shell.Closed());
-    shell.Orientation(sg.shell.Orientation());
-    builder.Add(out, shell);
+    out.Orientation(body.solid.Orientation());
+    if (solids.size() == 1) return out;
+    builder.Add(bodies, out);
   }
-  out.Orientation(solid.Orientation());
-  return out;
+  return bodies;
 }
 
 }  // namespace
 
 std::optional<SurfaceUnifyResult> unifyFacesPerSurface(const TopoDS_Shape& solid, double group_seconds,
                                                        double total_seconds, std::string& why) {
-  const std::vector<ShellGroups> shells = groupFaces(solid);
+  const std::vector<SolidGroups> solids = groupFaces(solid);
   SurfaceUnifyResult result;
   result.faces_before = countOf(solid, TopAbs_FACE);
-  for (const ShellGroups& sg : shells)
-    for (const FaceGroup& g : sg.groups) result.groups += g.faces.size() >= 2 ? 1 : 0;
+  if (solids.empty()) return why = "no solid to merge", std::nullopt;
+  for (const SolidGroups& body : solids)
+    for (const ShellGroups& sg : body.shells)
+      for (const FaceGroup& g : sg.groups) result.groups += g.faces.size() >= 2 ? 1 : 0;
   std::set<int> stalled;
   double left = total_seconds;
   for (;;) {
     const auto start = std::chrono::steady_clock::now();
     const ShapeJobResult r = runShapeJobInChild(
         [&](const std::function<void(char)>& unit_done) -> std::optional<TopoDS_Shape> {
-          return mergeAll(solid, shells, stalled, unit_done);
+          return mergeAll(solids, stalled, unit_done);
         },
         group_seconds, left);
     left -= std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,5 +1,5 @@
 #pragma once
-// The faces of each surface merged on their own: per shell, the faces that share one
+// The faces of each surface merged on their own: per shell of each solid, the faces that share one
 // Geom_Surface (the arrangement splits a fitted surface into many faces, all on its surface)
 // go through ShapeUpgrade_UnifySameDomain as a shell of just those faces, faces only (the
 // edges they share with other surfaces stay as they are, so the shell stays connected). A

@@ -1,7 +1,10 @@
 // fit/unify_faces_per_surface.h: a box cut in two and fused back keeps its four side faces
 // split in two, each pair on the box's own surface; merging surface by surface gives the
-// box's 6 faces, valid, with the same volume. A solid with a void keeps both shells.
+// box's 6 faces, valid, with the same volume. A solid with a void keeps both shells; a part of
+// two bodies stays two solids.
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRep_Builder.hxx>
+#include <TopoDS_Compound.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepAlgoAPI_Splitter.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
@@ -68,6 +71,22 @@ TEST(UnifyFacesPerSurface, VoidKeepsItsShell) {
   EXPECT_EQ(countOf(r->shape, TopAbs_SHELL), 2);
   EXPECT_TRUE(BRepCheck_Analyzer(r->shape).IsValid());
   EXPECT_NEAR(volumeOf(r->shape), 0.12 - 0.2 * 0.2 * 0.1, 1e-9);
+}
+
+TEST(UnifyFacesPerSurface, TwoBodiesStayTwoSolids) {
+  BRep_Builder builder;
+  TopoDS_Compound bodies;
+  builder.MakeCompound(bodies);
+  builder.Add(bodies, splitBox(BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), gp_Pnt(1.0, 0.4, 0.3)).Shape()));
+  builder.Add(bodies, splitBox(BRepPrimAPI_MakeBox(gp_Pnt(0, 1, 0), gp_Pnt(1.0, 1.4, 0.3)).Shape()));
+  ASSERT_EQ(countOf(bodies, TopAbs_FACE), 20);
+  std::string why;
+  const auto r = unifyFacesPerSurface(bodies, 10.0, 30.0, why);
+  ASSERT_TRUE(r) << why;
+  EXPECT_EQ(r->faces_after, 12);
+  EXPECT_EQ(countOf(r->shape, TopAbs_SOLID), 2);
+  EXPECT_TRUE(BRepCheck_Analyzer(r->shape).IsValid());
+  EXPECT_NEAR(volumeOf(r->shape), 0.24, 1e-9);
 }
 
 }  // namespace
