@@ -35,7 +35,8 @@ void runLoadsBench(const LoadsOptions& o) {
   for (size_t i = 0; i < values.size(); ++i) values[i] = float(i % 97) * 0.01f;
   gpu::upload(*ctx, source, values.data(), bytes);
   const char* names[] = {"ssbo_vec4_load", "texel_fetch_vec4", "image_load_vec4", "ssbo_float_load",
-                         "ubo_vec4_dynamic_index", "ssbo_vec4_store", "image_store_vec4", "ubo_vec4_constant_index", "image_load_then_8_broadcasts"};
+                         "ubo_vec4_dynamic_index", "ssbo_vec4_store", "image_store_vec4", "ubo_vec4_constant_index", "image_load_then_8_broadcasts",
+                         "gemm_step_16_weights_ubo_constant", "gemm_step_16_weights_image_load", "gemm_step_16_no_loads"};
   auto timeOnce = [&](int mode, int accesses) {
     gpu::PipelineDesc desc;
     desc.shader = "bench_loads";
