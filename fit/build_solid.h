@@ -58,7 +58,9 @@ struct SolidOptions {
   int max_surfaces = 120;         // more surfaces: no arrangement is tried (reported)
   double max_seconds = 30.0;      // budget for OCC's booleans (arrangement, cell merge): past it they stop (reported)
   int max_cells = 2500;           // larger arrangements are not labelled (reported)
-  bool parallel = false;          // OCC's parallel mode in the booleans
+  // OCC's parallel mode in the booleans (its TBB threads, capped by NVD_THREADS like ours): the
+  // arrangement 4.2 -> 3.1 s on the flange, outputs byte-identical on 7 parts and with one thread.
+  bool parallel = true;
   bool parallel_votes = true;     // the votes' point-in-cell tests on all cores (same result)
   double fuzzy = 0.0;             // boolean fuzzy value; 0: OCC's default (Precision::Confusion)
   int max_repairs = 32;           // non-manifold edge repairs (cell flips)
