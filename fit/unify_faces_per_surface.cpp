@@ -137,19 +137,19 @@ std::optional<SurfaceUnifyResult> unifyFacesPerSurface(const TopoDS_Shape& solid
   for (const SolidGroups& body : solids)
     for (const ShellGroups& sg : body.shells)
       for (const FaceGroup& g : sg.groups) result.groups += g.faces.size() >= 2 ? 1 : 0;
-  std::set<int> stalled;
+  std::set<int> left_out;
   double left = total_seconds;
   for (;;) {
     const auto start = std::chrono::steady_clock::now();
     const ShapeJobResult r = runShapeJobInChild(
         [&](const std::function<void(char)>& unit_done) -> std::optional<TopoDS_Shape> {
-          return mergeAll(solids, stalled, unit_done);
+          return mergeAll(solids, left_out, unit_done);
         },
         group_seconds, left);
     left -= std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (r.shape) {
       result.shape = *r.shape;
-      result.left_out = int(stalled.size());
+      result.left_out = int(left_out.size());
       result.merged = int(std::count(r.units.begin(), r.units.end(), kMerged));
       result.refused = int(std::count(r.units.begin(), r.units.end(), kRefused));
       result.faces_after = countOf(result.shape, TopAbs_FACE);
@@ -157,11 +157,11 @@ std::optional<SurfaceUnifyResult> unifyFacesPerSurface(const TopoDS_Shape& solid
     }
     // The group the child was working on when it stopped is left out, and the child restarted.
     const int at = int(r.units.size());
-    if (at >= result.groups || left <= 0 || stalled.count(at)) {
+    if (at >= result.groups || left <= 0 || left_out.count(at)) {
       why = r.why;
       return std::nullopt;
     }
-    stalled.insert(at);
+    left_out.insert(at);
   }
 }
 

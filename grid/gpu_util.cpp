@@ -20,6 +20,7 @@ const gpu::Pipeline& gridPipeline(gpu::Context& context, const std::string& shad
     desc.texel_formats.push_back(b == GridBinding::UintTexels    ? VK_FORMAT_R32_UINT
                                  : b == GridBinding::IntTexels   ? VK_FORMAT_R32_SINT
                                  : b == GridBinding::FloatTexels ? VK_FORMAT_R32_SFLOAT
+                                 : b == GridBinding::Vec4Texels  ? VK_FORMAT_R32G32B32A32_SFLOAT
                                                                  : VK_FORMAT_UNDEFINED);
   }
   desc.push_constant_bytes = push_bytes;

@@ -1,6 +1,7 @@
 #pragma once
-// Small helpers every grid op uses on the engine: pipeline lookup for grid shaders, 1-D dispatches spread over 2-D workgroup grids (65535 per dimension), and an
-// exclusive prefix sum on the device.
+// Small helpers every grid op uses on the engine: pipeline lookup for grid shaders, 1-D
+// dispatches spread over 2-D workgroup grids (65535 per dimension), and an exclusive prefix
+// sum on the device.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,10 +16,11 @@ namespace nvd::grid {
 constexpr uint32_t kWorkgroupSize = 64;
 
 // How a grid shader binds each buffer: a storage buffer, or a storage texel buffer of one
-// 32-bit value per texel. Grids of one 32-bit value per voxel use texels, so they still bind
-// beyond maxStorageBufferRange (lavapipe: 128 MiB, R <= 322): maxTexelBufferElements counts
-// texels (128 Mi there, R <= 512).
-enum class GridBinding { Storage, UintTexels, IntTexels, FloatTexels };
+// 32-bit value or one vec4 per texel. Grids of one 32-bit value per voxel use texels, so they
+// still bind beyond maxStorageBufferRange (lavapipe: 128 MiB, R <= 322):
+// maxTexelBufferElements counts texels (128 Mi there, R <= 512). Vec4 texels are the cheap
+// per-lane loads of llvmpipe (the UDF's primitives).
+enum class GridBinding { Storage, UintTexels, IntTexels, FloatTexels, Vec4Texels };
 
 const gpu::Pipeline& gridPipeline(gpu::Context& context, const std::string& shader, std::vector<uint32_t> spec,
                                   const std::vector<GridBinding>& bindings, uint32_t push_bytes);

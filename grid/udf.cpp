@@ -266,13 +266,10 @@ UdfGrid evaluateNodes(gpu::Context& ctx, gpu::Arena& arena, const gpu::Buffer& p
   // The primitives and the second disks are bound as vec4 texel buffers (udf_nodes.comp).
   checkTexelBinding(ctx, uint64_t(count) * (kind == 0 ? 2 : 3),
                     "udf: " + std::to_string(count) + (kind == 0 ? " points" : " triangles"));
-  gpu::PipelineDesc nodes_desc;
-  nodes_desc.shader = "udf_nodes";
-  nodes_desc.spec = {kWorkgroupSize, uint32_t(kind), use_lists ? 1u : 0u, paired ? 1u : 0u};
-  nodes_desc.bindings.assign(11, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-  nodes_desc.bindings[0] = nodes_desc.bindings[9] = VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
-  nodes_desc.push_constant_bytes = sizeof np;
-  const auto& nodes = ctx.pipeline(nodes_desc);
+  std::vector<GridBinding> bindings(11, GridBinding::Storage);
+  bindings[0] = bindings[9] = GridBinding::Vec4Texels;
+  const auto& nodes = gridPipeline(
+      ctx, "udf_nodes", {kWorkgroupSize, uint32_t(kind), use_lists ? 1u : 0u, paired ? 1u : 0u}, bindings, sizeof np);
   for (uint64_t first = 0; first < R; first += slab) {
     const uint64_t n = std::min<uint64_t>(slab, R - first);
     np.first_x = int32_t(first);
