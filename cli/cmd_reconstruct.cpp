@@ -105,9 +105,14 @@ void run(const ReconstructArguments& a) {
   // Boundary source: pipeline::defaultBoundaryFlag unless --boundary names one; a .npy names a
   // ground-truth mask or labels.
   std::string boundary_flag = a.boundary;
-  if (boundary_flag.empty()) boundary_flag = nvd::pipeline::defaultBoundaryFlag(a.weights);
+  // A .npy UDF grid brings its own resolution, not known yet: the default is then the rule.
+  if (boundary_flag.empty())
+    boundary_flag = nvd::pipeline::defaultBoundaryFlag(
+        a.weights, nvd::io::fileExtension(a.input) == ".npy" ? 0 : a.resolution);
   request.boundary = nvd::pipeline::boundaryFromFlag(
-      boundary_flag, a.weights, "--boundary nvd: no shipped weights found; pass --weights FILE or use --boundary analytic");
+      boundary_flag, a.weights, "--boundary " + boundary_flag + ": no shipped weights found; pass --weights FILE or use --boundary analytic",
+      true);
+  request.pick_against_analytic = nvd::pipeline::picksBetweenBoundaries(boundary_flag);
   request.resolution = a.resolution;
   if (request.boundary.source == nvd::grid::BoundarySource::File && !a.resolution_given &&
       nvd::io::fileExtension(a.input) != ".npy") {
@@ -180,8 +185,11 @@ void run(const ReconstructArguments& a) {
     if (solid)
       brep = solid->valid ? "model.step: " + nvd::fit::solidSummary(*solid)
                           : "model.step: NOT a valid solid (" + solid->status + ")";
-    std::printf("%s: %s; boundary: %s; %s\n", a.output.c_str(), summary(r).c_str(), info.boundary.c_str(),
-                brep.c_str());
+    // With both boundaries fitted, say which model was kept and over which.
+    std::string boundary = info.boundary;
+    for (const auto& c : info.boundary_candidates)
+      if (c.boundary != info.boundary) boundary += " (its model fits closer than the " + c.boundary + "'s)";
+    std::printf("%s: %s; boundary: %s; %s\n", a.output.c_str(), summary(r).c_str(), boundary.c_str(), brep.c_str());
   }
 }
 
@@ -192,7 +200,7 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
       ->required();
   cmd->add_option("-o,--output", args->output, "output folder (replaced only once the new result is complete)")->required();
   cmd->add_option("--boundary", args->boundary,
-                  "nvd (the network: the shipped weights, or --weights FILE), analytic, or a ground-truth (R,R,R) .npy; default: analytic, or nvd when --weights is given");
+                  "nvd (the network: the shipped weights, or --weights FILE), analytic, both (each boundary's cells fitted, the model whose surfaces fit their points more closely kept), or a ground-truth (R,R,R) .npy; default: both when weights ship or are given and R is a multiple of 16, else analytic");
   cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd (default: the shipped weights/nvdnet.nvdw, or NVD_WEIGHTS)");
   auto* res = cmd->add_option("--resolution", args->resolution,
                               "grid nodes per axis (default 256, or the --boundary .npy's; ignored for a .npy INPUT)")

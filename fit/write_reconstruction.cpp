@@ -315,6 +315,15 @@ nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionI
   j["input_kind"] = info.input_kind;
   if (!info.device.empty()) j["device"] = {{"name", info.device}, {"memory_peak_bytes", info.device_memory_peak}};
   j["boundary"] = info.boundary;
+  if (!info.boundary_candidates.empty()) {
+    nlohmann::json candidates = nlohmann::json::array();
+    for (const auto& c : info.boundary_candidates)
+      candidates.push_back({{"boundary", c.boundary},
+                            {"fit_error", info.frame.lengthToUser(c.fit_error)},
+                            {"surfaces", c.surfaces},
+                            {"kept", c.boundary == info.boundary}});
+    j["boundary_candidates"] = candidates;
+  }
   j["frame"] = {{"center", vec(f.center)}, {"scale", f.scale}, {"source", info.frame_source},
                 {"rule", "canonical = (user - center) * scale; every value here is in user units"}};
   j["noise_estimate"] = f.lengthToUser(r.noise);

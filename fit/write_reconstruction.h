@@ -42,6 +42,14 @@ struct ReconstructionInfo {
   LayoutSource layout = LayoutSource::Cells;
   std::string device;               // the Vulkan device of the grid stages ("" when none ran)
   uint64_t device_memory_peak = 0;  // bytes: the most device memory those stages held at once
+  // `--boundary both`: each boundary's model and its supportWeightedFitError; `boundary` names
+  // the one kept.
+  struct BoundaryCandidate {
+    std::string boundary;
+    double fit_error = 0;  // canonical units
+    int surfaces = 0;
+  };
+  std::vector<BoundaryCandidate> boundary_candidates;
 };
 
 // The evaluation layout of the reconstruction in user units (what the writer puts in

@@ -5,10 +5,13 @@
 #include <cmath>
 #include <cstdint>
 
+#include <tbb/parallel_invoke.h>
+
 #include "core/error.h"
 #include "core/number_text.h"
 #include "engine/context.h"
 #include "fit/model_solid.h"
+#include "fit/support_fit_error.h"
 #include "grid/udf.h"
 #include "io/input_file.h"
 #include "net/weights.h"
@@ -81,8 +84,12 @@ void checkResolution(int resolution) {
                 std::to_string(kMaxResolution));
 }
 
-std::string defaultBoundaryFlag(const std::string& weights) {
-  return grid::networkBoundaryAvailable() && !weights.empty() ? "nvd" : "analytic";
+bool picksBetweenBoundaries(const std::string& flag) { return flag == kBothBoundariesFlag; }
+
+std::string defaultBoundaryFlag(const std::string& weights, int resolution) {
+  const bool tiles = resolution >= 32 && resolution % 16 == 0;
+  if (!grid::networkBoundaryAvailable() || !tiles) return "analytic";
+  return !weights.empty() || !findShippedWeights().empty() ? kBothBoundariesFlag : "analytic";
 }
 
 grid::UdfOptions maskOnlyUdfOptions(const grid::BoundaryOptions& boundary) {
@@ -107,8 +114,11 @@ const UdfGrid& cellField(const grid::UdfInput& in, const grid::BoundaryOptions& 
 }
 
 grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::string& weights,
-                                       const std::string& missing_weights_message) {
-  grid::BoundaryOptions options = grid::boundaryOptionsFromFlag(flag);
+                                       const std::string& missing_weights_message, bool reconstruction) {
+  if (picksBetweenBoundaries(flag) && !reconstruction)
+    throw Error("boundary both: only a reconstruction fits two boundaries' cells and keeps one; a mask comes from "
+                "nvd or analytic");
+  grid::BoundaryOptions options = grid::boundaryOptionsFromFlag(picksBetweenBoundaries(flag) ? "nvd" : flag);
   if (options.source == grid::BoundarySource::Network) {
     options.path = weights.empty() ? findShippedWeights() : weights;
     if (options.path.empty()) throw Error(missing_weights_message);
@@ -177,20 +187,59 @@ ReconstructionRun computeCells(gpu::Context& context, const ReconstructionReques
   announce(started, "cells");
   t0 = Clock::now();
   run.cells = grid::extractCells(context, cellField(in, request.boundary), mask);
+  if (request.pick_against_analytic) {
+    if (request.boundary.source != grid::BoundarySource::Network)
+      throw Error("boundary: picking against the analytic rule needs the network boundary");
+    // The rule reads the field the fitting uses, as an analytic-only run does.
+    grid::BoundaryOptions rule;
+    rule.source = grid::BoundarySource::Analytic;
+    run.analytic_cells = grid::extractCells(context, in.udf, grid::computeBoundary(context, in.udf, rule));
+  }
   info.device = context.info().name;
   info.device_memory_peak = context.deviceMemoryPeak();
   // The GPU half is done: the memory blocks its stages handed on to each other go back now,
   // not after the fitting (gpu::Context::keepMemoryBlock).
   context.releaseKeptMemory();
   info.times.push_back({"cells", since(t0)});
-  report(progress, "cells", since(t0), std::to_string(run.cells.graph.cell_voxels.size()) + " cells");
+  report(progress, "cells", since(t0),
+         std::to_string(run.cells.graph.cell_voxels.size()) + " cells" +
+             (run.analytic_cells ? ", the analytic rule's " + std::to_string(run.analytic_cells->graph.cell_voxels.size())
+                                 : std::string()));
   return run;
 }
 
 void fitAndSolid(ReconstructionRun& run, const ReconstructionRequest& request, const StageProgress& progress,
                  const StageStarted& started) {
   announce(started, "fit");
-  run.model = fit::reconstruct(run.input.udf, run.cells.labels, run.input.points, request.fit);
+  if (!run.analytic_cells) {
+    run.model = fit::reconstruct(run.input.udf, run.cells.labels, run.input.points, request.fit);
+  } else {
+    // The two fits run side by side: each has long serial stretches the other fills.
+    const auto t0 = Clock::now();
+    fit::Reconstruction rival;
+    tbb::parallel_invoke(
+        [&] { run.model = fit::reconstruct(run.input.udf, run.cells.labels, run.input.points, request.fit); },
+        [&] { rival = fit::reconstruct(run.input.udf, run.analytic_cells->labels, run.input.points, request.fit); });
+    const double fit_seconds = since(t0);
+    const double network_error = fit::supportWeightedFitError(run.model);
+    const double analytic_error = fit::supportWeightedFitError(rival);
+    fit::ReconstructionInfo& info = run.info;
+    info.boundary_candidates = {{"network", network_error, int(run.model.surfaces.size())},
+                                {"analytic", analytic_error, int(rival.surfaces.size())}};
+    // A tie keeps the rule's model: its fit is the cheaper to trust (fewer, larger cells).
+    if (analytic_error <= network_error) {
+      info.boundary = "analytic";
+      std::swap(run.model, rival);
+      std::swap(run.cells, *run.analytic_cells);
+    }
+    run.analytic_cells.reset();
+    // Both fits' wall time; the kept model's own stages below ran inside it.
+    info.times.push_back({"fit both", fit_seconds});
+    report(progress, "fit both", fit_seconds,
+           "kept " + info.boundary + " (support fit error: network " +
+               numberText(info.frame.lengthToUser(network_error)) + ", analytic " +
+               numberText(info.frame.lengthToUser(analytic_error)) + ")");
+  }
   for (const auto& t : run.model.times) report(progress, t.stage.c_str(), t.seconds, "");
   if (!request.solid) return;
   announce(started, "solid");

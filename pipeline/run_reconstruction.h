@@ -43,12 +43,20 @@ void checkResolution(int resolution);
 // and its byte masks as storage buffers (maxStorageBufferRange). 512 on lavapipe.
 int largestResolution(const gpu::DeviceInfo& device);
 
-// grid::boundaryOptionsFromFlag ("nvd", "analytic", or a .npy path), with the weight file of
+// `--boundary both`: the network's cells and the analytic rule's are both fitted, and the model
+// whose surfaces fit their support more closely (fit::supportWeightedFitError) is kept. On 36
+// parts neither boundary wins everywhere: the rule on real CAD, the network on the synthetic
+// parts, and the pick beats each alone (bench/results/network.md, "Both boundaries").
+constexpr const char* kBothBoundariesFlag = "both";
+bool picksBetweenBoundaries(const std::string& flag);
+
+// grid::boundaryOptionsFromFlag ("nvd", "analytic", or a .npy path; "both" as "nvd"), with the weight file of
 // "nvd": `weights`, else the shipped ones (pipeline/shipped_weights.h), else it throws
 // `missing_weights_message` (the caller names its own options); a weight file that cannot be
 // read fails here, before the UDF is computed.
+// "both" is a reconstruction's choice (`reconstruction`): a mask alone is refused it.
 grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::string& weights,
-                                       const std::string& missing_weights_message);
+                                       const std::string& missing_weights_message, bool reconstruction = false);
 
 // The UDF options when the boundary mask is all that is wanted (`nvd boundary`): the network's
 // own features (below), else the cloud's normals.
@@ -66,13 +74,14 @@ BoundaryMask boundaryOf(gpu::Context& context, grid::UdfInput& in, const grid::B
 // The field boundaryOf's mask came from: in.pca_udf for the network when there is one, else in.udf.
 const UdfGrid& cellField(const grid::UdfInput& in, const grid::BoundaryOptions& options);
 
-// The default boundary of `nvd reconstruct` and the Python module: "nvd" when this build has
-// the network and a weight file is given, else "analytic". The shipped network
-// (weights/README.md) is used by `--boundary nvd` but is not the default: on the synthetic test
-// parts it places surfaces better (Chamfer S 0.011 against 0.021) but over-segments curves and
-// topology (F1 C 0.27 against 0.36) and adds ~30 s per part on two cores
-// (bench/results/network.md).
-std::string defaultBoundaryFlag(const std::string& weights);
+// The default boundary of `nvd reconstruct` and the Python module: "both" (above) when this
+// build has the network, a weight file is given or ships (findShippedWeights), and the network
+// tiles the grid (`resolution` a multiple of 16 from 32; 0 = not known before the input is read,
+// as for a .npy UDF grid); else "analytic". Neither boundary alone is the better default: the
+// rule wins on real mechanical CAD, the network on the synthetic parts and the occt-misc
+// furniture, and the pick beats both on held-out parts (bench/results/network.md, "Both
+// boundaries"), for the network's ~14 s and a second fit at R = 256 on two cores.
+std::string defaultBoundaryFlag(const std::string& weights, int resolution);
 
 // What model.json calls the boundary source: "network", "analytic", or the .npy path.
 std::string boundaryName(const grid::BoundaryOptions& boundary);
@@ -89,6 +98,9 @@ struct ReconstructionRequest {
   std::string frame_source = "bounding box";  // model.json's name for where `frame` came from
   int resolution = 256;
   grid::BoundaryOptions boundary;  // boundaryFromFlag
+  // With the network boundary: also cut the analytic rule's cells on the fitting's field, fit
+  // both, keep the better model (picksBetweenBoundaries).
+  bool pick_against_analytic = false;
   fit::ReconstructOptions fit;     // its seed is model.json's seed too
   bool solid = true;               // build the B-Rep solid
   fit::LayoutSource layout = fit::LayoutSource::Cells;
@@ -96,7 +108,8 @@ struct ReconstructionRequest {
 
 struct ReconstructionRun {
   grid::UdfInput input;  // the UDF grid, the canonical points, their frame and kind
-  grid::CellsResult cells;
+  grid::CellsResult cells;  // of the kept boundary
+  std::optional<grid::CellsResult> analytic_cells;  // pick_against_analytic, until fitAndSolid picks
   fit::Reconstruction model;
   std::optional<fit::SolidResult> solid;  // when the request asked for one
   fit::ReconstructionInfo info;           // model.json's input, frame, boundary, times, seed

@@ -35,10 +35,10 @@ gpu::Context& lockedContext() {
 }
 
 // The pipeline's weight check, in the module's spelling of its arguments.
-grid::BoundaryOptions boundaryOptions(const std::string& source, const std::string& weights) {
+grid::BoundaryOptions boundaryOptions(const std::string& source, const std::string& weights, bool reconstruction) {
   return pipeline::boundaryFromFlag(
       source, weights,
-      "boundary \"nvd\": no shipped weights found; pass weights=FILE or use \"analytic\"");
+      "boundary \"" + source + "\": no shipped weights found; pass weights=FILE or use \"analytic\"", reconstruction);
 }
 
 // writeStep writes files only, so the bytes go through a private temporary folder.
@@ -79,7 +79,7 @@ UdfGrid pointUdf(const PointCloud& canonical, int resolution) {
 }
 
 BoundaryMask boundaryMask(const UdfGrid& udf, const std::string& source, const std::string& weights) {
-  const grid::BoundaryOptions options = boundaryOptions(source, weights);
+  const grid::BoundaryOptions options = boundaryOptions(source, weights, false);
   std::lock_guard<std::mutex> lock(context_mutex);
   return grid::computeBoundary(lockedContext(), udf, options);
 }
@@ -92,8 +92,10 @@ ReconstructResult reconstructPoints(const PointCloud& canonical, const Canonical
   run_request.points = &canonical;
   run_request.frame = &frame;
   run_request.resolution = request.resolution;
-  run_request.boundary = boundaryOptions(
-      request.boundary.empty() ? pipeline::defaultBoundaryFlag(request.weights) : request.boundary, request.weights);
+  const std::string boundary_flag =
+      request.boundary.empty() ? pipeline::defaultBoundaryFlag(request.weights, request.resolution) : request.boundary;
+  run_request.boundary = boundaryOptions(boundary_flag, request.weights, true);
+  run_request.pick_against_analytic = pipeline::picksBetweenBoundaries(boundary_flag);
   run_request.fit.seed = request.seed;
   run_request.solid = request.solid;
 

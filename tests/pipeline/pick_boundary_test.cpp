@@ -1,0 +1,84 @@
+// `--boundary both` (pipeline::ReconstructionRequest::pick_against_analytic): both boundaries'
+// cells are fitted, and the run keeps exactly what the single-boundary run of the better one
+// gives, with both candidates' errors in its info.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.h"
+#include "fit/support_fit_error.h"
+#include "grid/analytic_shapes.h"
+#include "grid/boundary.h"
+#include "pipeline/run_reconstruction.h"
+#include "tests/support/gpu_test.h"
+
+using namespace nvd;
+
+namespace {
+
+class PickBoundary : public nvd::testing::GpuTest {};
+
+const std::string kWeights = std::string(NVD_SOURCE_DIR) + "/weights/nvdnet.nvdw";
+
+pipeline::ReconstructionRun runOn(gpu::Context& context, const PointCloud& points, const std::string& flag) {
+  static const CanonicalFrame frame;
+  pipeline::ReconstructionRequest request;
+  request.input = "box";
+  request.points = &points;
+  request.frame = &frame;
+  request.resolution = 64;
+  request.boundary = pipeline::boundaryFromFlag(flag, kWeights, "no weights", true);
+  request.pick_against_analytic = pipeline::picksBetweenBoundaries(flag);
+  request.solid = false;
+  pipeline::ReconstructionRun run = pipeline::computeCells(context, request);
+  pipeline::fitAndSolid(run, request);
+  return run;
+}
+
+TEST_F(PickBoundary, KeepsTheSingleBoundaryRunThatFitsBetter) {
+  const PointCloud points = grid::AnalyticShape::make(grid::ShapeKind::Box).sample(4000, 5);
+  const pipeline::ReconstructionRun network = runOn(context(), points, "nvd");
+  const pipeline::ReconstructionRun analytic = runOn(context(), points, "analytic");
+  const pipeline::ReconstructionRun both = runOn(context(), points, "both");
+
+  const double network_error = fit::supportWeightedFitError(network.model);
+  const double analytic_error = fit::supportWeightedFitError(analytic.model);
+  ASSERT_EQ(both.info.boundary_candidates.size(), 2u);
+  EXPECT_EQ(both.info.boundary_candidates[0].boundary, "network");
+  EXPECT_EQ(both.info.boundary_candidates[0].fit_error, network_error);
+  EXPECT_EQ(both.info.boundary_candidates[0].surfaces, int(network.model.surfaces.size()));
+  EXPECT_EQ(both.info.boundary_candidates[1].boundary, "analytic");
+  EXPECT_EQ(both.info.boundary_candidates[1].fit_error, analytic_error);
+  EXPECT_EQ(both.info.boundary_candidates[1].surfaces, int(analytic.model.surfaces.size()));
+
+  const pipeline::ReconstructionRun& kept = analytic_error <= network_error ? analytic : network;
+  EXPECT_EQ(both.info.boundary, kept.info.boundary);
+  EXPECT_EQ(both.cells.labels.data, kept.cells.labels.data);
+  ASSERT_EQ(both.model.surfaces.size(), kept.model.surfaces.size());
+  for (size_t s = 0; s < kept.model.surfaces.size(); ++s) {
+    EXPECT_EQ(both.model.surfaces[s].nodes, kept.model.surfaces[s].nodes);
+    EXPECT_EQ(both.model.surfaces[s].error, kept.model.surfaces[s].error);
+  }
+  EXPECT_EQ(both.model.curves.size(), kept.model.curves.size());
+  EXPECT_FALSE(both.analytic_cells.has_value());
+}
+
+TEST_F(PickBoundary, NeedsTheNetwork) {
+  EXPECT_TRUE(pipeline::picksBetweenBoundaries("both"));
+  EXPECT_FALSE(pipeline::picksBetweenBoundaries("nvd"));
+  EXPECT_EQ(pipeline::boundaryFromFlag("both", kWeights, "no weights", true).source, grid::BoundarySource::Network);
+  EXPECT_THROW(pipeline::boundaryFromFlag("both", "/nonexistent/weights.nvdw", "no weights", true), Error);
+  // A mask alone has no second fit to pick with.
+  EXPECT_THROW(pipeline::boundaryFromFlag("both", kWeights, "no weights"), Error);
+}
+
+TEST_F(PickBoundary, IsTheDefaultWhereTheNetworkTilesTheGrid) {
+  if (!grid::networkBoundaryAvailable()) GTEST_SKIP() << "this build has no network boundary";
+  EXPECT_EQ(pipeline::defaultBoundaryFlag(kWeights, 256), "both");
+  EXPECT_EQ(pipeline::defaultBoundaryFlag(kWeights, 64), "both");
+  EXPECT_EQ(pipeline::defaultBoundaryFlag(kWeights, 100), "analytic");
+  EXPECT_EQ(pipeline::defaultBoundaryFlag(kWeights, 16), "analytic");
+  EXPECT_EQ(pipeline::defaultBoundaryFlag(kWeights, 0), "analytic");
+}
+
+}  // namespace
