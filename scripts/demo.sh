@@ -2,8 +2,9 @@
 # `make demo`: the main job on a shipped sample, for real. A user-style scan of the flange
 # (10k points) goes through `nvd reconstruct` (UDF, boundary, cells, fitting, topology,
 # B-Rep solid) and the result is scored against the part's ground truth with
-# `nvd eval`; once with the default boundary (the analytic rule until trained weights
-# ship), once with the ground-truth Voronoi boundary (the fitting stage's ceiling), and the
+# `nvd eval`; once with the default boundary (both: the shipped network's cells and the
+# analytic rule's, the closer-fitting model kept), once with the ground-truth Voronoi boundary
+# (the fitting stage's ceiling), and the
 # CGAL RANSAC baseline for comparison.
 set -euo pipefail
 build="${1:-build}"
@@ -40,7 +41,8 @@ fi
 cat <<MSG
 
 Results are under $out/:
-  reconstruct/                 the reconstruction of gt/points.ply (default boundary):
+  reconstruct/                 the reconstruction of gt/points.ply (default boundary: the
+                               network's or the rule's model, model.json's "boundary" says which):
       model.json               every surface, curve and vertex with type, parameters, trims and
                                fit error; FF/FE/EV/FV; stage times
       surfaces.ply curves.ply vertices.ply adj_matrix.txt
