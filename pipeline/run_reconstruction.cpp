@@ -226,7 +226,7 @@ void fitAndSolid(ReconstructionRun& run, const ReconstructionRequest& request, c
     fit::ReconstructionInfo& info = run.info;
     info.boundary_candidates = {{"network", network_error, int(run.model.surfaces.size())},
                                 {"analytic", analytic_error, int(rival.surfaces.size())}};
-    // A tie keeps the rule's model: its fit is the cheaper to trust (fewer, larger cells).
+    // A tie (two models without a supported surface, too) keeps the rule's, the old default.
     if (analytic_error <= network_error) {
       info.boundary = "analytic";
       std::swap(run.model, rival);
