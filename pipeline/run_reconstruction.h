@@ -44,14 +44,15 @@ void checkResolution(int resolution);
 int largestResolution(const gpu::DeviceInfo& device);
 
 // `--boundary both`: the network's cells and the analytic rule's are both fitted, and the model
-// whose surfaces fit their support more closely (fit::supportWeightedFitError) is kept. On 36
-// parts neither boundary wins everywhere: the rule on real CAD, the network on the synthetic
-// parts, and the pick beats each alone (bench/results/network.md, "Both boundaries").
+// whose surfaces fit their support more closely (fit::supportWeightedFitError) is kept. Neither
+// boundary wins everywhere (the rule on occt-misc's mechanical parts, the network on most
+// synthetic parts and the furniture models), and on 18 held-out parts the pick beats each
+// alone (bench/results/network.md, "Both boundaries").
 constexpr const char* kBothBoundariesFlag = "both";
 bool picksBetweenBoundaries(const std::string& flag);
 
-// grid::boundaryOptionsFromFlag ("nvd", "analytic", or a .npy path; "both" as "nvd"), with the weight file of
-// "nvd": `weights`, else the shipped ones (pipeline/shipped_weights.h), else it throws
+// grid::boundaryOptionsFromFlag ("nvd", "analytic", or a .npy path; "both" as "nvd"), with the
+// weight file of "nvd": `weights`, else the shipped ones (pipeline/shipped_weights.h), else it throws
 // `missing_weights_message` (the caller names its own options); a weight file that cannot be
 // read fails here, before the UDF is computed.
 // "both" is a reconstruction's choice (`reconstruction`): a mask alone is refused it.

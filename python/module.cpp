@@ -118,7 +118,8 @@ PYBIND11_MODULE(nvd, m) {
         py::arg("seed") = 0, py::arg("weights") = "",
         "The whole pipeline (as `nvd reconstruct`; boundary \"\" is its default: \"both\", the network's and "
         "the analytic rule's cells each fitted and the closer-fitting model kept, when weights= is given or "
-        "ship and the resolution is a multiple of 16, else \"analytic\"; \"nvd\" alone uses the shipped network): a dict with model.json's content in user units "
+        "ship and the resolution is a multiple of 16, else \"analytic\"; \"nvd\" alone uses the shipped network): "
+        "a dict with model.json's content in user units "
         "(\"surfaces\" with type and parameters, \"curves\", \"vertices\", \"ff\", FE as each curve's "
         "\"surfaces\", EV as its \"vertices\", \"brep\" with \"valid\" and \"volume\") and, with solid=True, "
         "\"step\": the STEP AP214 file's bytes.");
