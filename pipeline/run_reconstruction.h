@@ -46,8 +46,8 @@ int largestResolution(const gpu::DeviceInfo& device);
 // `--boundary both`: the network's cells and the analytic rule's are both fitted, and the model
 // whose surfaces fit their support more closely (fit::supportWeightedFitError) is kept. Neither
 // boundary wins everywhere (the rule on occt-misc's mechanical parts, the network on most
-// synthetic parts and the furniture models), and on 18 held-out parts the pick beats each
-// alone (bench/results/network.md, "Both boundaries").
+// synthetic parts and the furniture models), and on 38 held-out parts the pick beats each
+// alone on average, by a small margin (bench/results/network.md, "Both boundaries").
 constexpr const char* kBothBoundariesFlag = "both";
 bool picksBetweenBoundaries(const std::string& flag);
 
