@@ -137,8 +137,10 @@ std::string boundaryName(const grid::BoundaryOptions& boundary) {
   return boundary.path;
 }
 
-ReconstructionRun computeCells(gpu::Context& context, const ReconstructionRequest& request,
-                               const StageProgress& progress, const StageStarted& started) {
+namespace {
+
+ReconstructionRun cellsOfRequest(gpu::Context& context, const ReconstructionRequest& request,
+                                 const StageProgress& progress, const StageStarted& started) {
   ReconstructionRun run;
   fit::ReconstructionInfo& info = run.info;
   info.input = request.input;
@@ -206,6 +208,22 @@ ReconstructionRun computeCells(gpu::Context& context, const ReconstructionReques
              (run.analytic_cells ? ", the analytic rule's " + std::to_string(run.analytic_cells->graph.cell_voxels.size())
                                  : std::string()));
   return run;
+}
+
+}  // namespace
+
+ReconstructionRun computeCells(gpu::Context& context, const ReconstructionRequest& request,
+                               const StageProgress& progress, const StageStarted& started) {
+  try {
+    return cellsOfRequest(context, request, progress, started);
+  } catch (const Error& e) {
+    // The network needs the most device memory of the boundaries (the bare cloud's UDF beside
+    // the fitting's, and its activations): where it is the default, a user may not know it ran.
+    const std::string what = e.what();
+    if (request.boundary.source == grid::BoundarySource::Network && what.rfind("device memory:", 0) == 0)
+      throw Error(what + ", or --boundary analytic (no network: less device memory)");
+    throw;
+  }
 }
 
 void fitAndSolid(ReconstructionRun& run, const ReconstructionRequest& request, const StageProgress& progress,

@@ -72,6 +72,22 @@ TEST_F(PickBoundary, NeedsTheNetwork) {
   EXPECT_THROW(pipeline::boundaryFromFlag("both", kWeights, "no weights"), Error);
 }
 
+TEST_F(PickBoundary, OverTheMemoryBudgetSaysTheRuleNeedsLess) {
+  const PointCloud points = grid::AnalyticShape::make(grid::ShapeKind::Box).sample(2000, 5);
+  const VkDeviceSize budget = context().memoryBudget();
+  // 64^3 UDFs take 4 MiB each: the first fits, the bare-cloud one beside it does not.
+  context().setMemoryBudget(6ull << 20);
+  std::string message;
+  try {
+    runOn(context(), points, "both");
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  context().setMemoryBudget(budget);
+  EXPECT_EQ(message.rfind("device memory:", 0), 0u) << message;
+  EXPECT_NE(message.find("or --boundary analytic"), std::string::npos) << message;
+}
+
 TEST_F(PickBoundary, IsTheDefaultWhereTheNetworkTilesTheGrid) {
   if (!grid::networkBoundaryAvailable()) GTEST_SKIP() << "this build has no network boundary";
   EXPECT_EQ(pipeline::defaultBoundaryFlag(kWeights, 256), "both");
