@@ -51,7 +51,7 @@ bool centreTouchesBand(const UdfGrid& udf, const PatchOrigin& p, float band) {
 void validate(const UdfGrid& udf, const UNetBackend& backend, const InferenceOptions& options) {
   const UNetArchitecture& arch = backend.architecture();
   const int r = udf.resolution;
-  if (r < kPatchSize || r % kStride != 0)
+  if (!patchesTileResolution(r))
     throw Error("boundary inference: grid resolution " + std::to_string(r) + " must be a multiple of 16 and >= 32");
   if (udf.data.size() != udf.nodeCount() * size_t(udf.channels))
     throw Error("boundary inference: UDF grid holds " + std::to_string(udf.data.size()) + " values, expected " +
@@ -74,6 +74,8 @@ void validate(const UdfGrid& udf, const UNetBackend& backend, const InferenceOpt
 }  // namespace
 
 int patchesPerAxis(int resolution) { return (resolution - kPatchSize) / kStride + 1; }
+
+bool patchesTileResolution(int resolution) { return resolution >= kPatchSize && resolution % kStride == 0; }
 
 InferenceResult predictBoundary(const UdfGrid& udf, UNetBackend& backend, const InferenceOptions& options) {
   const auto start = Clock::now();

@@ -49,4 +49,7 @@ InferenceResult predictBoundary(const UdfGrid& udf, UNetBackend& backend,
 // Patch origins along one axis for resolution R (0, 16, ..., R-32).
 int patchesPerAxis(int resolution);
 
+// Whether the patches tile an R^3 grid: R a multiple of 16 and >= 32 (predictBoundary's rule).
+bool patchesTileResolution(int resolution);
+
 }  // namespace nvd::net

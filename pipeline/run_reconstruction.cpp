@@ -14,6 +14,7 @@
 #include "fit/support_fit_error.h"
 #include "grid/udf.h"
 #include "io/input_file.h"
+#include "net/inference.h"
 #include "net/weights.h"
 #include "pipeline/shipped_weights.h"
 
@@ -87,8 +88,7 @@ void checkResolution(int resolution) {
 bool picksBetweenBoundaries(const std::string& flag) { return flag == kBothBoundariesFlag; }
 
 std::string defaultBoundaryFlag(const std::string& weights, int resolution) {
-  const bool tiles = resolution >= 32 && resolution % 16 == 0;
-  if (!grid::networkBoundaryAvailable() || !tiles) return "analytic";
+  if (!grid::networkBoundaryAvailable() || !net::patchesTileResolution(resolution)) return "analytic";
   return !weights.empty() || !findShippedWeights().empty() ? kBothBoundariesFlag : "analytic";
 }
 
@@ -156,7 +156,7 @@ ReconstructionRun cellsOfRequest(gpu::Context& context, const ReconstructionRequ
   // The network's patches tile the grid at stride 16 (net/inference.h): refuse other sizes now,
   // not after the UDF.
   if (resolution_known && request.boundary.source == grid::BoundarySource::Network &&
-      (request.resolution < 32 || request.resolution % 16 != 0))
+      !net::patchesTileResolution(request.resolution))
     throw Error("resolution " + std::to_string(request.resolution) +
                 ": the network boundary needs a multiple of 16 from 32 (e.g. " +
                 std::to_string(std::max(32, request.resolution / 16 * 16)) + " or " +
