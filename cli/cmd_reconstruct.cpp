@@ -109,10 +109,9 @@ void run(const ReconstructArguments& a) {
   if (boundary_flag.empty())
     boundary_flag = nvd::pipeline::defaultBoundaryFlag(
         a.weights, nvd::io::fileExtension(a.input) == ".npy" ? 0 : a.resolution);
-  request.boundary = nvd::pipeline::boundaryFromFlag(
-      boundary_flag, a.weights,
-      "--boundary " + boundary_flag + ": no shipped weights found; pass --weights FILE or use --boundary analytic", true);
-  request.pick_against_analytic = nvd::pipeline::picksBetweenBoundaries(boundary_flag);
+  nvd::pipeline::setReconstructionBoundary(
+      request, boundary_flag, a.weights,
+      "--boundary " + boundary_flag + ": no shipped weights found; pass --weights FILE or use --boundary analytic");
   request.resolution = a.resolution;
   if (request.boundary.source == nvd::grid::BoundarySource::File && !a.resolution_given &&
       nvd::io::fileExtension(a.input) != ".npy") {

@@ -113,12 +113,10 @@ const UdfGrid& cellField(const grid::UdfInput& in, const grid::BoundaryOptions& 
   return networkWantsPcaUdf(in, options) && !in.pca_udf.data.empty() ? in.pca_udf : in.udf;
 }
 
-grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::string& weights,
-                                       const std::string& missing_weights_message, bool reconstruction) {
-  if (picksBetweenBoundaries(flag) && !reconstruction)
-    throw Error("boundary both: only a reconstruction fits two boundaries' cells and keeps one; a mask comes from "
-                "nvd or analytic");
-  grid::BoundaryOptions options = grid::boundaryOptionsFromFlag(picksBetweenBoundaries(flag) ? "nvd" : flag);
+namespace {
+grid::BoundaryOptions boundaryWithWeights(const std::string& flag, const std::string& weights,
+                                          const std::string& missing_weights_message) {
+  grid::BoundaryOptions options = grid::boundaryOptionsFromFlag(flag);
   if (options.source == grid::BoundarySource::Network) {
     options.path = weights.empty() ? findShippedWeights() : weights;
     if (options.path.empty()) throw Error(missing_weights_message);
@@ -126,6 +124,21 @@ grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::strin
     (void)net::readUNetWeights(options.path);
   }
   return options;
+}
+}  // namespace
+
+grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::string& weights,
+                                       const std::string& missing_weights_message) {
+  if (picksBetweenBoundaries(flag))
+    throw Error("boundary both: only a reconstruction fits two boundaries' cells and keeps one; a mask comes from "
+                "nvd or analytic");
+  return boundaryWithWeights(flag, weights, missing_weights_message);
+}
+
+void setReconstructionBoundary(ReconstructionRequest& request, const std::string& flag, const std::string& weights,
+                               const std::string& missing_weights_message) {
+  request.pick_against_analytic = picksBetweenBoundaries(flag);
+  request.boundary = boundaryWithWeights(request.pick_against_analytic ? "nvd" : flag, weights, missing_weights_message);
 }
 
 std::string boundaryName(const grid::BoundaryOptions& boundary) {

@@ -51,13 +51,13 @@ int largestResolution(const gpu::DeviceInfo& device);
 constexpr const char* kBothBoundariesFlag = "both";
 bool picksBetweenBoundaries(const std::string& flag);
 
-// grid::boundaryOptionsFromFlag ("nvd", "analytic", or a .npy path; "both" as "nvd"), with the
-// weight file of "nvd": `weights`, else the shipped ones (pipeline/shipped_weights.h), else it throws
-// `missing_weights_message` (the caller names its own options); a weight file that cannot be
-// read fails here, before the UDF is computed.
-// "both" is a reconstruction's choice (`reconstruction`): a mask alone is refused it.
+// A mask's boundary: grid::boundaryOptionsFromFlag ("nvd", "analytic", or a .npy path), with the
+// weight file of "nvd": `weights`, else the shipped ones (pipeline/shipped_weights.h), else it
+// throws `missing_weights_message` (the caller names its own options); a weight file that cannot
+// be read fails here, before the UDF is computed. "both" is refused: a mask alone has no fit to
+// pick with (a reconstruction's flag goes through setReconstructionBoundary).
 grid::BoundaryOptions boundaryFromFlag(const std::string& flag, const std::string& weights,
-                                       const std::string& missing_weights_message, bool reconstruction = false);
+                                       const std::string& missing_weights_message);
 
 // The UDF options when the boundary mask is all that is wanted (`nvd boundary`): the network's
 // own features (below), else the cloud's normals.
@@ -98,7 +98,7 @@ struct ReconstructionRequest {
   const CanonicalFrame* frame = nullptr;
   std::string frame_source = "bounding box";  // model.json's name for where `frame` came from
   int resolution = 256;
-  grid::BoundaryOptions boundary;  // boundaryFromFlag
+  grid::BoundaryOptions boundary;  // setReconstructionBoundary
   // With the network boundary: also cut the analytic rule's cells on the fitting's field, fit
   // both, keep the better model (picksBetweenBoundaries).
   bool pick_against_analytic = false;
@@ -106,6 +106,11 @@ struct ReconstructionRequest {
   bool solid = true;               // build the B-Rep solid
   fit::LayoutSource layout = fit::LayoutSource::Cells;
 };
+
+// A reconstruction's --boundary flag, "both" included, into request.boundary and
+// request.pick_against_analytic; the weights as boundaryFromFlag takes them.
+void setReconstructionBoundary(ReconstructionRequest& request, const std::string& flag, const std::string& weights,
+                               const std::string& missing_weights_message);
 
 struct ReconstructionRun {
   grid::UdfInput input;  // the UDF grid, the canonical points, their frame and kind

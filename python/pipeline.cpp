@@ -34,11 +34,9 @@ gpu::Context& lockedContext() {
   return *context;
 }
 
-// The pipeline's weight check, in the module's spelling of its arguments.
-grid::BoundaryOptions boundaryOptions(const std::string& source, const std::string& weights, bool reconstruction) {
-  return pipeline::boundaryFromFlag(
-      source, weights,
-      "boundary \"" + source + "\": no shipped weights found; pass weights=FILE or use \"analytic\"", reconstruction);
+// The pipeline's weight check's message, in the module's spelling of its arguments.
+std::string missingWeightsMessage(const std::string& source) {
+  return "boundary \"" + source + "\": no shipped weights found; pass weights=FILE or use \"analytic\"";
 }
 
 // writeStep writes files only, so the bytes go through a private temporary folder.
@@ -79,7 +77,7 @@ UdfGrid pointUdf(const PointCloud& canonical, int resolution) {
 }
 
 BoundaryMask boundaryMask(const UdfGrid& udf, const std::string& source, const std::string& weights) {
-  const grid::BoundaryOptions options = boundaryOptions(source, weights, false);
+  const grid::BoundaryOptions options = pipeline::boundaryFromFlag(source, weights, missingWeightsMessage(source));
   std::lock_guard<std::mutex> lock(context_mutex);
   return grid::computeBoundary(lockedContext(), udf, options);
 }
@@ -94,8 +92,7 @@ ReconstructResult reconstructPoints(const PointCloud& canonical, const Canonical
   run_request.resolution = request.resolution;
   const std::string boundary_flag =
       request.boundary.empty() ? pipeline::defaultBoundaryFlag(request.weights, request.resolution) : request.boundary;
-  run_request.boundary = boundaryOptions(boundary_flag, request.weights, true);
-  run_request.pick_against_analytic = pipeline::picksBetweenBoundaries(boundary_flag);
+  pipeline::setReconstructionBoundary(run_request, boundary_flag, request.weights, missingWeightsMessage(boundary_flag));
   run_request.fit.seed = request.seed;
   run_request.solid = request.solid;
 

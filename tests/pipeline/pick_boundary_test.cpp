@@ -27,8 +27,7 @@ pipeline::ReconstructionRun runOn(gpu::Context& context, const PointCloud& point
   request.points = &points;
   request.frame = &frame;
   request.resolution = 64;
-  request.boundary = pipeline::boundaryFromFlag(flag, kWeights, "no weights", true);
-  request.pick_against_analytic = pipeline::picksBetweenBoundaries(flag);
+  pipeline::setReconstructionBoundary(request, flag, kWeights, "no weights");
   request.solid = false;
   pipeline::ReconstructionRun run = pipeline::computeCells(context, request);
   pipeline::fitAndSolid(run, request);
@@ -66,8 +65,14 @@ TEST_F(PickBoundary, KeepsTheSingleBoundaryRunThatFitsBetter) {
 TEST_F(PickBoundary, NeedsTheNetwork) {
   EXPECT_TRUE(pipeline::picksBetweenBoundaries("both"));
   EXPECT_FALSE(pipeline::picksBetweenBoundaries("nvd"));
-  EXPECT_EQ(pipeline::boundaryFromFlag("both", kWeights, "no weights", true).source, grid::BoundarySource::Network);
-  EXPECT_THROW(pipeline::boundaryFromFlag("both", "/nonexistent/weights.nvdw", "no weights", true), Error);
+  pipeline::ReconstructionRequest request;
+  pipeline::setReconstructionBoundary(request, "both", kWeights, "no weights");
+  EXPECT_EQ(request.boundary.source, grid::BoundarySource::Network);
+  EXPECT_TRUE(request.pick_against_analytic);
+  pipeline::setReconstructionBoundary(request, "analytic", kWeights, "no weights");
+  EXPECT_EQ(request.boundary.source, grid::BoundarySource::Analytic);
+  EXPECT_FALSE(request.pick_against_analytic);
+  EXPECT_THROW(pipeline::setReconstructionBoundary(request, "both", "/nonexistent/weights.nvdw", "no weights"), Error);
   // A mask alone has no second fit to pick with.
   EXPECT_THROW(pipeline::boundaryFromFlag("both", kWeights, "no weights"), Error);
 }
