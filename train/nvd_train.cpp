@@ -96,6 +96,7 @@ void addExport(CLI::App& app, ExportOptions& options) {
 struct EvaluateFlags {
   std::string weights, folder;
   int batch = 8, threads = 2;
+  float distance_scale = 1.f;
 };
 
 void addEvaluate(CLI::App& app, EvaluateFlags& f) {
@@ -105,8 +106,12 @@ void addEvaluate(CLI::App& app, EvaluateFlags& f) {
   cmd->add_option("--data", f.folder, "folder of .nvdp files, e.g. DIR/val")->required();
   cmd->add_option("--batch", f.batch, "patches per forward pass")->capture_default_str();
   cmd->add_option("--threads", f.threads, "libtorch CPU threads")->capture_default_str();
+  cmd->add_option("--distance-scale", f.distance_scale,
+                  "multiply the d the network is given (not the band): 256/R tries voxel units on R-grid patches")
+      ->capture_default_str();
   cmd->callback([&f] {
-    std::cout << nvd::train::describeValidation(nvd::train::runEvaluate(f.weights, f.folder, f.batch, f.threads))
+    std::cout << nvd::train::describeValidation(
+                     nvd::train::runEvaluate(f.weights, f.folder, f.batch, f.threads, f.distance_scale))
               << '\n';
   });
 }

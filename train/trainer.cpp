@@ -349,7 +349,8 @@ void runExport(const ExportOptions& options, std::ostream& log) {
       << " and libtorch's eval-mode probabilities\n";
 }
 
-ValidationReport runEvaluate(const std::string& weights_path, const std::string& patch_folder, int batch, int threads) {
+ValidationReport runEvaluate(const std::string& weights_path, const std::string& patch_folder, int batch, int threads,
+                             float distance_scale) {
   checkPositive(batch, "--batch");
   checkPositive(threads, "--threads");
   PatchFolder folder(patch_folder);
@@ -359,7 +360,7 @@ ValidationReport runEvaluate(const std::string& weights_path, const std::string&
   torch::set_num_threads(threads);
   UNet3D model(weights.architecture);
   loadUNetWeights(model, weights);
-  return validate(model, folder, batch);
+  return validate(model, folder, batch, distance_scale);
 }
 
 }  // namespace nvd::train

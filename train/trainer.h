@@ -62,6 +62,7 @@ struct ExportOptions {
 void runExport(const ExportOptions& options, std::ostream& log);
 
 // The validation figures of a weight file over every patch of `patch_folder`.
-ValidationReport runEvaluate(const std::string& weights_path, const std::string& patch_folder, int batch, int threads);
+ValidationReport runEvaluate(const std::string& weights_path, const std::string& patch_folder, int batch, int threads,
+                             float distance_scale = 1.f);
 
 }  // namespace nvd::train

@@ -1,6 +1,7 @@
 #include "train/validation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "core/error.h"
@@ -40,8 +41,10 @@ void count(BoundaryCounts& counts, bool flagged, bool boundary) {
 
 }  // namespace
 
-ValidationReport validate(UNet3D& model, const PatchFolder& folder, int batch) {
+ValidationReport validate(UNet3D& model, const PatchFolder& folder, int batch, float distance_scale) {
   if (batch < 1) throw Error("validation batch must be at least 1");
+  if (!(distance_scale > 0.f) || !std::isfinite(distance_scale))
+    throw Error("validation distance scale must be a positive number");
   const bool was_training = model->is_training();
   model->eval();
   torch::NoGradGuard no_grad;
@@ -62,6 +65,7 @@ ValidationReport validate(UNet3D& model, const PatchFolder& folder, int batch) {
       folder.decodeFeatures(ref, f);
       std::copy(patch.boundary.begin(), patch.boundary.end(), targets.data_ptr<float>() + n * kPatchVoxelCount);
       bandMask(f, patch.band, band.data_ptr<float>() + n * kPatchVoxelCount);
+      for (int v = 0; v < kPatchVoxelCount; ++v) f[v] *= distance_scale;  // channel 0 is d
     }
     const torch::Tensor logits = model->forward(features).contiguous();
     loss_sum += (focalLossPerVoxel(logits, targets) * band).sum().item<double>();

@@ -31,8 +31,11 @@ struct ValidationReport {
 };
 
 // Runs `model` in eval mode (and restores its mode) over every patch read so far by `folder`,
-// `batch` patches at a time, without gradients.
-ValidationReport validate(UNet3D& model, const PatchFolder& folder, int batch);
+// `batch` patches at a time, without gradients. `distance_scale` multiplies the d channel the
+// network is given (the band and the figures keep the stored d): at resolution R with a
+// network trained at R0, R0/R makes it see distances in voxel units of its training grid,
+// the alternative to the canonical frame that weights/FORMAT.md's "Distances" measures.
+ValidationReport validate(UNet3D& model, const PatchFolder& folder, int batch, float distance_scale = 1.f);
 
 // One line for the terminal, e.g. "val loss 0.0121 | net P 0.81 R 0.74 F1 0.77 | ...".
 std::string describeValidation(const ValidationReport& report);

@@ -277,5 +277,29 @@ TEST_F(TrainerTest, ExportMatchesCpuReferenceAndEvaluateMatchesValidation) {
   EXPECT_EQ(net::readUNetWeights(e.out).architecture, weights.architecture);
 }
 
+// --distance-scale s feeds the network s*d and nothing else: a stem whose d weights are
+// multiplied by 2 and given d/2 is the same network (both scalings are exact in binary), so
+// every figure matches; the band and the rule's figures never see the scale.
+TEST_F(TrainerTest, EvaluateDistanceScaleReachesOnlyTheNetworksInput) {
+  const net::UNetArchitecture arch{4, 2, 4, 1};
+  net::UNetWeights weights = net::randomUNetWeights(arch, 9);
+  const std::string plain = (dir_ / "plain.nvdw").string(), doubled = (dir_ / "doubled.nvdw").string();
+  net::writeUNetWeights(plain, weights);
+  net::Tensor& stem = weights.get("conv1.0.weight");  // [B, 4, 1, 1, 1]: input channel fastest
+  for (size_t v = 0; v < stem.values.size(); v += 4) stem.values[v] *= 2.f;
+  net::writeUNetWeights(doubled, weights);
+  const std::string val = (data() / "val").string();
+  const ValidationReport reference = runEvaluate(plain, val, 2, 1);
+  const ValidationReport halved = runEvaluate(doubled, val, 2, 1, 0.5f);
+  EXPECT_EQ(validationCsvRow(0, halved), validationCsvRow(0, reference));
+  const ValidationReport scaled = runEvaluate(plain, val, 2, 1, 0.5f);
+  EXPECT_EQ(scaled.band_voxels, reference.band_voxels);
+  EXPECT_EQ(scaled.band_boundary, reference.band_boundary);
+  EXPECT_EQ(scaled.analytic.true_positives, reference.analytic.true_positives);
+  EXPECT_NE(scaled.loss, reference.loss);  // the plain network does see the halved d
+  EXPECT_THROW(runEvaluate(plain, val, 2, 1, 0.f), Error);
+  EXPECT_THROW(runEvaluate(plain, val, 2, 1, std::nanf("")), Error);
+}
+
 }  // namespace
 }  // namespace nvd::train
