@@ -45,9 +45,9 @@ int largestResolution(const gpu::DeviceInfo& device);
 
 // `--boundary both`: the network's cells and the analytic rule's are both fitted, and the model
 // whose surfaces fit their support more closely (fit::supportWeightedFitError) is kept. Neither
-// boundary wins everywhere (the rule on occt-misc's mechanical parts, the network on most
-// synthetic parts and the furniture models), and on 38 held-out parts the pick beats each
-// alone on average, by a small margin (bench/results/network.md, "Both boundaries").
+// boundary wins everywhere (the rule on occt-misc's mechanical parts, the network on many
+// synthetic parts and the furniture models); on the 100 synthetic test parts and 16 occt-misc
+// parts the pick beats each alone on average (bench/results/network.md).
 constexpr const char* kBothBoundariesFlag = "both";
 bool picksBetweenBoundaries(const std::string& flag);
 
