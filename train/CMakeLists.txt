@@ -34,6 +34,7 @@ if(NVD_WITH_TORCH)
     message(STATUS "nvd-train: libtorch ${Torch_VERSION} found, the trainer is built")
     add_library(nvd_train_torch STATIC
       torch_unet.cpp
+      torch_device.cpp
       cube_symmetry.cpp
       patch_store.cpp
       epoch_sampler.cpp

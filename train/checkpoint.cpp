@@ -55,12 +55,12 @@ void writeRunFile(const std::string& path, const UNet3D& model, const torch::opt
   if (error) throw Error("cannot rename " + temporary + " to " + path + " (" + error.message() + ")");
 }
 
-LoadedRun readRunFile(const std::string& path, bool with_optimizer) {
+LoadedRun readRunFile(const std::string& path, bool with_optimizer, const torch::Device& device) {
   if (!std::filesystem::exists(path)) throw Error(path + " does not exist");
   LoadedRun run;
   try {
     torch::serialize::InputArchive archive;
-    archive.load_from(path);
+    archive.load_from(path, device);  // a run saved on a GPU reads on the CPU and back
     c10::IValue value;
     auto integer = [&](const char* key) {
       archive.read(key, value);
@@ -96,6 +96,7 @@ LoadedRun readRunFile(const std::string& path, bool with_optimizer) {
     s.sampler = text("sampler");
     s.data_dir = text("data_dir");
     run.model = UNet3D(s.architecture);
+    run.model->to(device);  // before the optimizer takes its parameters
     torch::serialize::InputArchive model_archive;
     archive.read("model", model_archive);
     run.model->load(model_archive);

@@ -41,6 +41,6 @@ void writeRunFile(const std::string& path, const UNet3D& model, const torch::opt
                   const RunState& state);
 // Builds the model with the file's architecture; with `with_optimizer`, also an Adam over its
 // parameters with the stored state. Throws nvd::Error naming the file when it does not read.
-LoadedRun readRunFile(const std::string& path, bool with_optimizer);
+LoadedRun readRunFile(const std::string& path, bool with_optimizer, const torch::Device& device = torch::kCPU);
 
 }  // namespace nvd::train

@@ -49,6 +49,8 @@ void addFit(CLI::App& app, FitFlags& f, int& exit_code) {
   f.steps_flag = cmd->add_option("--steps", f.steps, "stop when the run has taken this many steps in total");
   f.hours_flag = cmd->add_option("--hours", f.hours, "stop after this many hours of this invocation");
   cmd->add_option("--threads", f.options.threads, "libtorch CPU threads")->capture_default_str();
+  cmd->add_option("--device", f.options.device, "auto (CUDA when this libtorch sees a GPU, else the CPU), cpu or cuda")
+      ->capture_default_str();
   f.val_flag = cmd->add_option("--val-every", f.val_every,
                                "validate every N steps (default 200, or the checkpoint's; 0: never)");
   f.checkpoint_flag =
@@ -97,6 +99,7 @@ struct EvaluateFlags {
   std::string weights, folder;
   int batch = 8, threads = 2;
   float distance_scale = 1.f;
+  std::string device = "auto";
 };
 
 void addEvaluate(CLI::App& app, EvaluateFlags& f) {
@@ -109,9 +112,11 @@ void addEvaluate(CLI::App& app, EvaluateFlags& f) {
   cmd->add_option("--distance-scale", f.distance_scale,
                   "multiply the d the network is given (not the band): 256/R tries voxel units on R-grid patches")
       ->capture_default_str();
+  cmd->add_option("--device", f.device, "auto (CUDA when this libtorch sees a GPU, else the CPU), cpu or cuda")
+      ->capture_default_str();
   cmd->callback([&f] {
     std::cout << nvd::train::describeValidation(
-                     nvd::train::runEvaluate(f.weights, f.folder, f.batch, f.threads, f.distance_scale))
+                     nvd::train::runEvaluate(f.weights, f.folder, f.batch, f.threads, f.distance_scale, f.device))
               << '\n';
   });
 }

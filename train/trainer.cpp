@@ -17,6 +17,7 @@
 #include "train/cube_symmetry.h"
 #include "train/epoch_sampler.h"
 #include "train/focal_loss.h"
+#include "train/torch_device.h"
 
 namespace nvd::train {
 
@@ -153,6 +154,7 @@ FitResult runFit(const FitOptions& options, std::ostream& log) {
   if (options.hours && !(*options.hours >= 0.0)) throw Error("--hours must not be negative");
   if (options.val_every.value_or(0) < 0 || options.checkpoint_every.value_or(0) < 0)
     throw Error("--val-every and --checkpoint-every must not be negative");
+  const torch::Device device = trainingDevice(options.device);
 
   std::error_code error;
   fs::create_directories(options.run_dir, error);
@@ -169,7 +171,7 @@ FitResult runFit(const FitOptions& options, std::ostream& log) {
   if (fs::exists(checkpoint_path)) {
     if (!options.init_weights.empty())
       throw Error("--init starts a new run, but " + options.run_dir + " already holds checkpoint.pt (resume without --init)");
-    LoadedRun run = readRunFile(checkpoint_path.string(), true);
+    LoadedRun run = readRunFile(checkpoint_path.string(), true, device);
     state = run.state;
     if (options.width) requireSame(*options.width, state.architecture.base_width, "--width", options.run_dir);
     if (options.depth) requireSame(*options.depth, state.architecture.depth, "--depth", options.run_dir);
@@ -205,6 +207,7 @@ FitResult runFit(const FitOptions& options, std::ostream& log) {
     torch::manual_seed(options.seed);  // the initial weights
     model = UNet3D(state.architecture);
     if (init) loadUNetWeights(model, *init);
+    model->to(device);
     optimizer =
         std::make_unique<torch::optim::Adam>(model->parameters(), torch::optim::AdamOptions(state.learning_rate));
     sampler.emplace(options.seed);
@@ -226,7 +229,8 @@ FitResult runFit(const FitOptions& options, std::ostream& log) {
   log << "train: " << train_folder.totalPatches() << " patches in " << train_folder.fileCount()
       << " files; val: " << val_folder.totalPatches() << " patches in " << val_folder.fileCount() << " files; batch "
       << state.batch << ", lr " << state.learning_rate << ", validation every " << state.val_every
-      << ", checkpoint every " << state.checkpoint_every << " steps, " << options.threads << " threads\n";
+      << ", checkpoint every " << state.checkpoint_every << " steps, " << options.threads << " threads, device "
+      << describeDevice(device) << "\n";
 
   const StopSignals stop_signals;
   const auto run_start = std::chrono::steady_clock::now();
@@ -257,7 +261,8 @@ FitResult runFit(const FitOptions& options, std::ostream& log) {
     const auto step_start = std::chrono::steady_clock::now();
     Batch batch = nextBatch(*sampler, train_folder, state.batch);
     optimizer->zero_grad();
-    torch::Tensor loss = bandFocalLoss(model->forward(batch.features), batch.targets, batch.band);
+    torch::Tensor loss = bandFocalLoss(model->forward(batch.features.to(device)), batch.targets.to(device),
+                                       batch.band.to(device));
     loss.backward();
     optimizer->step();
     ++state.step;
@@ -350,7 +355,7 @@ void runExport(const ExportOptions& options, std::ostream& log) {
 }
 
 ValidationReport runEvaluate(const std::string& weights_path, const std::string& patch_folder, int batch, int threads,
-                             float distance_scale) {
+                             float distance_scale, const std::string& device) {
   checkPositive(batch, "--batch");
   checkPositive(threads, "--threads");
   PatchFolder folder(patch_folder);
@@ -360,6 +365,7 @@ ValidationReport runEvaluate(const std::string& weights_path, const std::string&
   torch::set_num_threads(threads);
   UNet3D model(weights.architecture);
   loadUNetWeights(model, weights);
+  model->to(trainingDevice(device));
   return validate(model, folder, batch, distance_scale);
 }
 

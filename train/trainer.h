@@ -27,6 +27,7 @@ struct FitOptions {
   std::optional<int64_t> steps;         // stop when the run reaches this many steps in total
   std::optional<double> hours;          // stop after this much wall time in this invocation
   int threads = 2;  // libtorch threads; a resumed run repeats an uninterrupted one bit for bit at the same count
+  std::string device = "auto";  // train/torch_device.h; bit-for-bit resumption is checked on the CPU
   std::optional<int64_t> val_every;         // 200; 0: never validate
   std::optional<int64_t> checkpoint_every;  // 100; 0: only when the fit stops
   uint64_t seed = 1;                        // new runs only: initial weights, data order, augmentation
@@ -63,6 +64,6 @@ void runExport(const ExportOptions& options, std::ostream& log);
 
 // The validation figures of a weight file over every patch of `patch_folder`.
 ValidationReport runEvaluate(const std::string& weights_path, const std::string& patch_folder, int batch, int threads,
-                             float distance_scale = 1.f);
+                             float distance_scale = 1.f, const std::string& device = "auto");
 
 }  // namespace nvd::train

@@ -45,6 +45,8 @@ ValidationReport validate(UNet3D& model, const PatchFolder& folder, int batch, f
   if (batch < 1) throw Error("validation batch must be at least 1");
   if (!(distance_scale > 0.f) || !std::isfinite(distance_scale))
     throw Error("validation distance scale must be a positive number");
+  // The model's device: the batch goes there, the probabilities come back to be counted.
+  const torch::Device device = model->parameters().front().device();
   const bool was_training = model->is_training();
   model->eval();
   torch::NoGradGuard no_grad;
@@ -67,9 +69,9 @@ ValidationReport validate(UNet3D& model, const PatchFolder& folder, int batch, f
       bandMask(f, patch.band, band.data_ptr<float>() + n * kPatchVoxelCount);
       for (int v = 0; v < kPatchVoxelCount; ++v) f[v] *= distance_scale;  // channel 0 is d
     }
-    const torch::Tensor logits = model->forward(features).contiguous();
-    loss_sum += (focalLossPerVoxel(logits, targets) * band).sum().item<double>();
-    const torch::Tensor probabilities = torch::sigmoid(logits).contiguous();
+    const torch::Tensor logits = model->forward(features.to(device));
+    loss_sum += (focalLossPerVoxel(logits, targets.to(device)) * band.to(device)).sum().item<double>();
+    const torch::Tensor probabilities = torch::sigmoid(logits).to(torch::kCPU).contiguous();
     const float* p = probabilities.data_ptr<float>();
     const float* in_band = band.data_ptr<float>();
     for (int64_t n = 0; n < count_in_batch; ++n) {

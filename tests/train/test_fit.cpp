@@ -15,6 +15,7 @@
 #include "net/folded.h"
 #include "net/weights.h"
 #include "train/checkpoint.h"
+#include "train/torch_device.h"
 #include "train/torch_unet.h"
 #include "train/toy_patches.h"
 #include "train/trainer.h"
@@ -299,6 +300,19 @@ TEST_F(TrainerTest, EvaluateDistanceScaleReachesOnlyTheNetworksInput) {
   EXPECT_NE(scaled.loss, reference.loss);  // the plain network does see the halved d
   EXPECT_THROW(runEvaluate(plain, val, 2, 1, 0.f), Error);
   EXPECT_THROW(runEvaluate(plain, val, 2, 1, std::nanf("")), Error);
+}
+
+// The device is chosen at run time, so one trainer serves Debian's CPU libtorch and a CUDA one.
+TEST(TrainingDevice, AutoIsCudaOnlyWhereLibtorchSeesOne) {
+  const bool cuda = torch::cuda::is_available();
+  EXPECT_TRUE(trainingDevice("cpu").is_cpu());
+  EXPECT_EQ(trainingDevice("auto").is_cuda(), cuda);
+  if (cuda)
+    EXPECT_TRUE(trainingDevice("cuda").is_cuda());
+  else
+    EXPECT_THROW(trainingDevice("cuda"), Error);
+  EXPECT_THROW(trainingDevice("gpu"), Error);
+  EXPECT_EQ(describeDevice(torch::kCPU), "cpu");
 }
 
 }  // namespace

@@ -35,6 +35,8 @@ expect_error "evaluate missing weights" 1 "nvd-train: error: " \
   "$TRAIN" evaluate --weights "$WORK/none.nvdw" --data "$WORK/empty/train"
 
 "$TRAIN" toy-data --out "$WORK/d" --train-files 2 --val-files 1 --patches 2 >/dev/null && ok "toy-data" || bad "toy-data"
+expect_error "unknown --device" 1 "nvd-train: error: --device must be auto, cpu or cuda, got tpu" \
+  "$TRAIN" fit --data "$WORK/d" --run "$WORK/r1" --device tpu
 
 # A fit that would run long, stopped by SIGINT once it has taken a few steps.
 "$TRAIN" fit --data "$WORK/d" --run "$WORK/run" --width 2 --batch 1 --threads 1 --steps 100000 --val-every 3 \

@@ -1,0 +1,24 @@
+#include "train/torch_device.h"
+
+#include "core/error.h"
+
+namespace nvd::train {
+
+torch::Device trainingDevice(const std::string& name) {
+  const bool cuda = torch::cuda::is_available();
+  if (name == "cpu" || (name == "auto" && !cuda)) return torch::kCPU;
+  if (name == "cuda" || name == "auto") {
+    if (!cuda)
+      throw Error("--device cuda: this libtorch sees no CUDA device (a CPU-only build, or no GPU visible); use "
+                  "--device cpu");
+    return torch::Device(torch::kCUDA, 0);
+  }
+  throw Error("--device must be auto, cpu or cuda, got " + name);
+}
+
+std::string describeDevice(const torch::Device& device) {
+  if (!device.is_cuda()) return "cpu";
+  return "cuda (" + std::to_string(torch::cuda::device_count()) + " visible)";
+}
+
+}  // namespace nvd::train
