@@ -14,6 +14,8 @@
 #                   boundary: skipped with a note until a weight file exists (NVD_COMPARE_WEIGHTS,
 #                   default the first weights/*.nvdw of the repository)
 #   nvd-tta         the same with --tta (the authors' 4-pass flip test-time augmentation)
+#   nvd-both        `nvd reconstruct --boundary both --weights W --resolution R`: both boundaries'
+#                   cells fitted, the closer-fitting model kept (the default of nvd reconstruct)
 #   ransac-default  CGAL Efficient RANSAC with CGAL's defaults (BUILD_DIR/nvd-ransac)
 #   ransac-tuned    the same with the paper's tuned parameter set
 # nvd-* methods are skipped with a note when `nvd --help` lists no `reconstruct`.
@@ -50,7 +52,7 @@ REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 [[ "$BUILD_DIR" = /* ]] || BUILD_DIR="$PWD/$BUILD_DIR"
 NVD="$BUILD_DIR/nvd"
 RANSAC="$BUILD_DIR/nvd-ransac"
-ALL_METHODS="gt-resampled nvd-gt nvd-analytic nvd nvd-tta ransac-default ransac-tuned"
+ALL_METHODS="gt-resampled nvd-gt nvd-analytic nvd nvd-tta nvd-both ransac-default ransac-tuned"
 WANTED_METHODS=${NVD_COMPARE_METHODS:-$ALL_METHODS}
 RESOLUTION=${NVD_COMPARE_RESOLUTION:-256}
 JOBS=${NVD_COMPARE_JOBS:-1}
@@ -118,7 +120,7 @@ for method in $WANTED_METHODS; do
         echo "$method: skipped, \`nvd --help\` lists no \`reconstruct\` sub-command" >> "$METHOD_NOTES"
         continue
       fi
-      if [[ ($method == nvd || $method == nvd-tta) && ! -s "$WEIGHTS" ]]; then
+      if [[ ($method == nvd || $method == nvd-tta || $method == nvd-both) && ! -s "$WEIGHTS" ]]; then
         echo "$method (network boundary): skipped, no weight file yet (NVD_COMPARE_WEIGHTS, or a weights/*.nvdw in the repository)" >> "$METHOD_NOTES"
         continue
       fi ;;
@@ -296,6 +298,7 @@ method_command() {  # method gt_dir output cad -> the command line, one word per
     nvd-analytic) printf '%s\n' "$NVD" reconstruct "$2/points.ply" -o "$3" --boundary analytic --resolution "$RESOLUTION" ;;
     nvd) printf '%s\n' "$NVD" reconstruct "$2/points.ply" -o "$3" --boundary nvd --weights "$WEIGHTS" --resolution "$RESOLUTION" ;;
     nvd-tta) printf '%s\n' "$NVD" reconstruct "$2/points.ply" -o "$3" --boundary nvd --weights "$WEIGHTS" --tta --resolution "$RESOLUTION" ;;
+    nvd-both) printf '%s\n' "$NVD" reconstruct "$2/points.ply" -o "$3" --boundary both --weights "$WEIGHTS" --resolution "$RESOLUTION" ;;
     ransac-default) printf '%s\n' "$RANSAC" "$2/points.ply" -o "$3" --params default --seed "$RANSAC_SEED" -q ;;
     ransac-tuned) printf '%s\n' "$RANSAC" "$2/points.ply" -o "$3" --params tuned --seed "$RANSAC_SEED" -q ;;
   esac
