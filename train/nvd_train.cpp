@@ -25,6 +25,8 @@ void keepIfGiven(const CLI::Option* option, const T& value, std::optional<T>& ta
   if (option->count()) target = value;
 }
 
+constexpr const char* kDeviceHelp = "auto (CUDA when this libtorch sees a GPU, else the CPU), cpu or cuda";  // train/torch_device.h
+
 struct FitFlags {
   FitOptions options;
   int width = 8, depth = 4, batch = 8;
@@ -49,7 +51,7 @@ void addFit(CLI::App& app, FitFlags& f, int& exit_code) {
   f.steps_flag = cmd->add_option("--steps", f.steps, "stop when the run has taken this many steps in total");
   f.hours_flag = cmd->add_option("--hours", f.hours, "stop after this many hours of this invocation");
   cmd->add_option("--threads", f.options.threads, "libtorch CPU threads")->capture_default_str();
-  cmd->add_option("--device", f.options.device, "auto (CUDA when this libtorch sees a GPU, else the CPU), cpu or cuda")
+  cmd->add_option("--device", f.options.device, kDeviceHelp)
       ->capture_default_str();
   f.val_flag = cmd->add_option("--val-every", f.val_every,
                                "validate every N steps (default 200, or the checkpoint's; 0: never)");
@@ -112,7 +114,7 @@ void addEvaluate(CLI::App& app, EvaluateFlags& f) {
   cmd->add_option("--distance-scale", f.distance_scale,
                   "multiply the d the network is given (not the band): 256/R tries voxel units on R-grid patches")
       ->capture_default_str();
-  cmd->add_option("--device", f.device, "auto (CUDA when this libtorch sees a GPU, else the CPU), cpu or cuda")
+  cmd->add_option("--device", f.device, kDeviceHelp)
       ->capture_default_str();
   cmd->callback([&f] {
     std::cout << nvd::train::describeValidation(
