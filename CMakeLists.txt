@@ -40,7 +40,7 @@ target_link_libraries(nvd_options INTERFACE Eigen3::Eigen Threads::Threads)
 
 # Stage libraries, in data-flow order. Each folder owns its CMakeLists.txt.
 # NVD_MODULES lets a developer configure a subset while other folders are mid-change.
-set(NVD_MODULES "core;shaders;engine;io;net;grid;cad;synth;eval;fit;pipeline;render;train" CACHE STRING "stage folders to build")
+set(NVD_MODULES "core;shaders;engine;io;normals;net;grid;cad;synth;eval;fit;pipeline;render;train" CACHE STRING "stage folders to build")
 option(NVD_BUILD_CLI "Build the nvd CLI" ON)
 foreach(dir ${NVD_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -13,7 +13,6 @@
 #include "core/kd_tree.h"
 #include "fit/common_boundaries.h"
 #include "fit/curves_between.h"
-#include "fit/estimate_noise.h"
 #include "fit/find_vertices.h"
 #include "fit/fit_cell.h"
 #include "fit/fit_tolerances.h"
@@ -22,6 +21,7 @@
 #include "fit/ransac_surfaces.h"
 #include "fit/regularize.h"
 #include "fit/two_sided_share.h"
+#include "normals/estimate_noise.h"
 
 namespace nvd::fit {
 
@@ -70,7 +70,7 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
   const size_t N = udf.nodeCount();
   FitTolerances tol;
   tol.voxel = gridSpacing(R);
-  tol.noise = o.noise >= 0 ? o.noise : estimateNoise(points);
+  tol.noise = o.noise >= 0 ? o.noise : normals::estimateNoise(points);
   r.noise = tol.noise;
   const double thin = 0.25 * tol.voxel;
   const size_t min_cell_points = 10;

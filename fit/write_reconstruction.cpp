@@ -326,6 +326,17 @@ nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionI
   }
   j["frame"] = {{"center", vec(f.center)}, {"scale", f.scale}, {"source", info.frame_source},
                 {"rule", "canonical = (user - center) * scale; every value here is in user units"}};
+  j["normals"] = {{"source", info.normals}};
+  if (info.normals == "estimated") {
+    const normals::NormalEstimate& e = info.normal_estimate;
+    j["normals"].update({{"neighbours", e.neighbours},
+                         {"spacing", f.lengthToUser(e.spacing)},
+                         {"oriented_by_outside", e.oriented_by_outside},
+                         {"oriented_by_wall", e.oriented_by_wall},
+                         {"oriented_by_neighbours", e.oriented_by_neighbours},
+                         {"encloses_volume", e.encloses_volume},
+                         {"seconds", e.seconds}});
+  }
   j["noise_estimate"] = f.lengthToUser(r.noise);
   j["seed"] = info.seed;
   j["cells"] = {{"total", r.cells},          {"surface", r.surface_cells}, {"curve", r.curve_cells},

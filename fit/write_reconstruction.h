@@ -21,6 +21,7 @@
 #include "eval/evaluation_layout.h"
 #include "fit/build_solid.h"
 #include "fit/reconstruction.h"
+#include "normals/estimate_normals.h"
 #include <nlohmann/json_fwd.hpp>
 
 namespace nvd::fit {
@@ -36,6 +37,8 @@ struct ReconstructionInfo {
   std::string input_kind;
   std::string boundary;          // "network", "analytic", or the .npy path
   std::string frame_source;      // "bounding box", or the file it came from
+  std::string normals = "none";  // the points' normals: "given", "estimated" or "none"
+  normals::NormalEstimate normal_estimate;  // when estimated
   CanonicalFrame frame;
   std::vector<StageTime> times;  // stages before fitting (udf, boundary, cells)
   uint64_t seed = 0;

@@ -18,7 +18,7 @@ add_library(nvd_grid STATIC
   cell_graph_json.cpp
   udf_input.cpp
 )
-target_link_libraries(nvd_grid PUBLIC nvd_engine nvd_io nvd_core nvd_options TBB::tbb PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(nvd_grid PUBLIC nvd_engine nvd_io nvd_normals nvd_core nvd_options TBB::tbb PRIVATE nlohmann_json::nlohmann_json)
 # The NVD-Net boundary source needs the network and its Vulkan backend.
 if(TARGET nvd_net AND TARGET nvd_engine_unet)
   target_link_libraries(nvd_grid PUBLIC nvd_engine_unet nvd_net)

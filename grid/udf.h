@@ -30,6 +30,10 @@ struct UdfOptions {
   float blend_end = 0.105f;        // pure nearest-point distance from here on
   bool surface_aware = true;       // false: raw nearest-point distance (the baseline)
   bool use_input_normals = true;   // when the cloud has normals; else PCA normals
+  // A cloud without normals gets estimated ones (normals/estimate_normals.h: sharp at edges,
+  // where PCA disks blend two faces) before its UDF, when it is loaded through
+  // grid/udf_input.h with use_input_normals; false: PCA disks, as the network was trained on.
+  bool estimate_missing_normals = true;
   int neighbours = 10;             // k of the kNN PCA and of the disk radius
   float disk_radius_scale = 0.45f;  // disk radius = scale x distance to the k-th neighbour
   int cell_nodes = 0;              // cell edge of the acceleration grid in nodes; 0: defaultUdfCellNodes

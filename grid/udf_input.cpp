@@ -47,6 +47,14 @@ UdfInput loadOrComputeUdf(gpu::Context& context, const std::string& path, int re
 
 void computeCloudUdf(gpu::Context& context, UdfInput& in, int resolution, const UdfOptions& options,
                      bool with_pca_udf) {
+  if (in.points.hasNormals()) {
+    in.normals = "given";
+  } else if (options.estimate_missing_normals && options.use_input_normals && options.surface_aware) {
+    normals::CloudNormals estimated = normals::estimateNormals(in.points);
+    in.points.normals = std::move(estimated.normals);
+    in.normal_estimate = estimated.estimate;
+    in.normals = "estimated";
+  }
   in.input_normals = options.use_input_normals && in.points.hasNormals();
   if (with_pca_udf && in.input_normals && options.surface_aware) {
     PointUdfPair pair = computePointUdfPair(context, in.points, resolution, options);

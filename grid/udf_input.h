@@ -7,6 +7,7 @@
 #include "core/frame.h"
 #include "core/grid.h"
 #include "grid/udf.h"
+#include "normals/estimate_normals.h"
 
 namespace nvd::gpu {
 class Context;
@@ -24,7 +25,10 @@ struct UdfInput {
   // The same points' UDF with PCA normals, where it was asked for and `udf` used the cloud's
   // normals (the network's features, pipeline::boundaryOf); else empty.
   UdfGrid pca_udf;
-  double seconds = 0;   // UDF computation time (both grids)
+  double seconds = 0;   // UDF computation time (both grids), the normals' estimate included
+  // Where points.normals came from: "given" (the file's), "estimated" (below), or "none".
+  std::string normals = "none";
+  normals::NormalEstimate normal_estimate;  // when estimated
 };
 
 // `given_frame` replaces the input's bounding-box frame (ignored for a grid, which is already
@@ -35,6 +39,8 @@ UdfInput loadOrComputeUdf(gpu::Context& context, const std::string& path, int re
                           bool with_pca_udf = false);
 
 // The UDF of in.points (canonical) into in.udf, and in.pca_udf as above; sets input_normals.
+// A cloud without normals first gets estimated ones where options.estimate_missing_normals
+// and use_input_normals say so (in.normals, in.normal_estimate).
 void computeCloudUdf(gpu::Context& context, UdfInput& in, int resolution, const UdfOptions& options,
                      bool with_pca_udf);
 

@@ -184,10 +184,15 @@ ReconstructionRun cellsOfRequest(gpu::Context& context, const ReconstructionRequ
   checkGridBinding(context, in.udf.resolution);
   info.frame = in.frame;
   info.input_kind = in.kind;
+  info.normals = in.normals;
+  info.normal_estimate = in.normal_estimate;
   info.times.push_back({"udf", in.seconds});
   report(progress, "udf", in.seconds,
          in.kind + (in.elements ? ", " + std::to_string(in.elements) + " elements" : std::string()) + ", " +
              std::to_string(in.udf.resolution) + "^3" +
+             (in.normals == "estimated" ? ", normals estimated (k = " + std::to_string(in.normal_estimate.neighbours) +
+                                              (in.normal_estimate.encloses_volume ? "" : ", an open sheet: signs only consistent") + ")"
+                                        : std::string()) +
              (in.pca_udf.data.empty() ? "" : ", with the bare-cloud UDF for the network") +
              ", frame: " + info.frame_source);
 

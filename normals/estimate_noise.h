@@ -7,8 +7,8 @@
 // follow both faces; clean CAD samples give nearly 0 and Gaussian noise its sigma.
 #include "core/geometry.h"
 
-namespace nvd::fit {
+namespace nvd::normals {
 
 double estimateNoise(const PointCloud& canonical, int neighbours = 20);
 
-}  // namespace nvd::fit
+}  // namespace nvd::normals

@@ -1,4 +1,4 @@
-#include "fit/estimate_noise.h"
+#include "normals/estimate_noise.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -6,7 +6,7 @@
 
 #include "core/kd_tree.h"
 
-namespace nvd::fit {
+namespace nvd::normals {
 
 double estimateNoise(const PointCloud& cloud, int k) {
   if (cloud.size() < size_t(k) + 1) return 0.0;
@@ -47,4 +47,4 @@ double estimateNoise(const PointCloud& cloud, int k) {
   return 1.4826 * residuals[residuals.size() / 2] / std::sqrt(1.0 + 6.0 / double(k));
 }
 
-}  // namespace nvd::fit
+}  // namespace nvd::normals

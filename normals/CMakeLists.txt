@@ -1,0 +1,10 @@
+# Normals of a bare cloud (stage between reading the points and their UDF): one-sided local
+# plane fits that keep sharp edges, oriented toward the outside of the cloud's own occupancy.
+add_library(nvd_normals STATIC
+  estimate_noise.cpp
+  local_planes.cpp
+  estimate_normals.cpp
+  orient_normals.cpp
+  normal_accuracy.cpp
+)
+target_link_libraries(nvd_normals PUBLIC nvd_core nvd_options PRIVATE TBB::tbb)

@@ -1,0 +1,1 @@
+nvd_add_test(test_normals_estimate SOURCES test_estimate_normals.cpp LIBS nvd_normals nvd_cad)
