@@ -56,7 +56,9 @@ TEST(LevenbergMarquardt, FitsACircleGeometrically) {
 }
 
 TEST(LevenbergMarquardt, StopsEarlyOnAnExactFit) {
-  // Linear residuals with an exact solution: one or two steps, not max_iterations.
+  // Linear residuals with an exact solution. Each step, damped by lambda = 1e-3 and then a
+  // quarter of that, shrinks the error about a thousandfold, so a few steps reach it (5
+  // measured), not max_iterations; each step costs one trial and two Jacobian columns.
   int evaluations = 0;
   const auto residuals = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
     ++evaluations;
@@ -72,13 +74,16 @@ TEST(LevenbergMarquardt, StopsEarlyOnAnExactFit) {
   EXPECT_NEAR(x[0], 1.0, 1e-6);
   EXPECT_NEAR(x[1], -2.0, 1e-6);
   EXPECT_LT(result.cost, 1e-12);
-  EXPECT_LT(result.iterations, 40);
-  EXPECT_LT(evaluations, 120);
+  EXPECT_LE(result.iterations, 6);
+  EXPECT_LE(evaluations, 1 + 3 * 6);
 }
 
 TEST(LevenbergMarquardt, RejectsNonFiniteResidualsAndNeverWorsens) {
   // sqrt(x) is NaN for x < 0: minimise (sqrt(x) - 0)^2 + (x - (-1))^2 / 10 from x = 2; the
-  // unconstrained quadratic would pull x negative. Every accepted step lowers the cost.
+  // unconstrained quadratic would pull x negative. Every accepted step lowers the cost. The
+  // cost x + (x + 1)^2 / 10 rises for every x >= 0, so the answer is the edge x = 0, cost 0.1,
+  // approached from above by steps whose overshoots into x < 0 are rejected (measured: x
+  // 4e-12, cost 0.1 + 5e-12).
   const auto residuals = [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
     r[0] = std::sqrt(x[0]);
     r[1] = (x[0] + 1.0) / std::sqrt(10.0);
@@ -89,7 +94,10 @@ TEST(LevenbergMarquardt, RejectsNonFiniteResidualsAndNeverWorsens) {
   EXPECT_TRUE(std::isfinite(result.cost));
   EXPECT_TRUE(x.allFinite());
   EXPECT_GE(x[0], 0.0);
-  EXPECT_LE(result.cost, result.initial_cost);
+  EXPECT_LT(x[0], 1e-9);
+  EXPECT_NEAR(result.initial_cost, 2.9, 1e-12);
+  EXPECT_NEAR(result.cost, 0.1, 1e-9);
+  EXPECT_TRUE(result.improved);
 }
 
 TEST(LevenbergMarquardt, LeavesANonFiniteStartAlone) {
