@@ -20,6 +20,10 @@ PointCloud readXyz(const std::string& path) {
   bool header_skipped = false;
   uint64_t first_line = 0;
   while (file.readLine(line)) {
+    // A NUL is no text: without this check a line starting with one reads as blank and its
+    // point is dropped without a word.
+    if (line.find('\0') != std::string_view::npos)
+      file.fail("line " + std::to_string(file.lineNumber()) + " holds a NUL byte (binary data in a text file)");
     const char lead = firstNonBlank(line);
     if (lead == '\0' || lead == '#' || (lead == '/' && line.find("//") != std::string_view::npos)) continue;
     splitTokens(line, tokens, true);

@@ -1,3 +1,4 @@
+#include <chrono>
 #include <gtest/gtest.h>
 
 #include <numeric>
@@ -234,11 +235,23 @@ TEST_F(EngineCore, ProfilingReportsPerOpTimes) {
   rec.fill(by, 0);
   rec.dispatch(profiled->pipeline(d), {{bx, Access::Read}, {by, Access::ReadWrite}}, &count, 4, n / 64, 1, 1, "axpy-1");
   rec.dispatch(profiled->pipeline(d), {{bx, Access::Read}, {by, Access::ReadWrite}}, &count, 4, n / 64, 1, 1, "axpy-2");
+  const auto submitted = std::chrono::steady_clock::now();
   rec.submitAndWait();
+  const double wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - submitted).count();
   ASSERT_EQ(rec.timings().size(), 4u);
   EXPECT_EQ(rec.timings()[2].label, "axpy-1");
   EXPECT_EQ(rec.timings()[3].label, "axpy-2");
-  for (const auto& t : rec.timings()) EXPECT_GE(t.milliseconds, 0.0);
+  // Every op does work, so each takes time (measured on lavapipe: 0.17 to 10 ms); the device
+  // ran them all inside the host's wait, so together they fit in its wall time (a wrong
+  // timestamp period or unit would not).
+  double sum_ms = 0;
+  for (const auto& t : rec.timings()) {
+    std::printf("%s: %.4f ms\n", t.label.c_str(), t.milliseconds);
+    EXPECT_GT(t.milliseconds, 0.0) << t.label;
+    sum_ms += t.milliseconds;
+  }
+  EXPECT_LE(sum_ms, wall_ms) << "the ops' timings add up to more than the submission's wall time";
 }
 
 TEST(EngineLabels, StageLabelSplitsAtTheFirstSlash) {
