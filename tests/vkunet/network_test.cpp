@@ -1,5 +1,7 @@
 // The whole U-Net on the Vulkan backend against the CPU reference (net::unetForward) with
-// random folded weights from net's initialiser: NMSE <= 1e-7 over the logits.
+// random folded weights from net's initialiser: NMSE <= 3e-11 over the logits (measured on
+// lavapipe: 6.9e-12 at most, float rounding in a different summation order; an off-by-one tap
+// or a wrong bias reads orders of magnitude above).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,7 +18,7 @@ using namespace nvd;
 
 namespace {
 
-constexpr double kMaxNmse = 1e-7;
+constexpr double kMaxNmse = 3e-11;
 
 class VkUNetNetwork : public nvd::testing::GpuTest {
  protected:
@@ -99,7 +101,8 @@ TEST_F(VkUNetNetwork, SplitsBatchesIntoChunks) {
 
 // Whole-grid inference (net::predictBoundary: 8 patches at R = 48, flip TTA, batches larger
 // than a chunk) with the Vulkan backend against the CPU reference backend: the same
-// probabilities, and the same mask wherever a probability is not within 1e-4 of the threshold.
+// probabilities (within 4e-6; measured 1.1e-6 on lavapipe), and the same mask wherever a
+// probability is not within 1e-4 of the threshold.
 TEST_F(VkUNetNetwork, WholeGridMatchesCpuBackend) {
   net::UNetArchitecture arch;  // the paper's inputs (d, g) and output, narrow
   arch.base_width = 2;
@@ -132,7 +135,7 @@ TEST_F(VkUNetNetwork, WholeGridMatchesCpuBackend) {
   std::printf("  R=48, %lld patch evaluations: max probability difference %.3g\n",
               (long long)a.stats.network_patch_evaluations, worst);
   EXPECT_EQ(a.stats.network_patch_evaluations, 8 * 4);
-  EXPECT_LE(worst, 1e-5);
+  EXPECT_LE(worst, 4e-6);
   EXPECT_EQ(mask_differs, 0u);
 }
 

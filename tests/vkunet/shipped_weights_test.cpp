@@ -1,7 +1,8 @@
 // The weights that ship in weights/ (pipeline/shipped_weights.h) on the engine's Vulkan U-Net,
 // with the production tiles `--boundary nvd` uses, and on the CPU reference, against the
 // probabilities libtorch computed for the same patches at export (weights/nvdnet-parity/,
-// weights/FORMAT.md "Parity files"): max abs error <= 1e-4.
+// weights/FORMAT.md "Parity files"): max abs error <= 5e-6 (measured on lavapipe: Vulkan
+// 9.8e-7, CPU reference 1.2e-6, float rounding against libtorch's summation order).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +20,7 @@ using namespace nvd;
 
 namespace {
 
-constexpr double kMaxAbsError = 1e-4;
+constexpr double kMaxAbsError = 5e-6;
 
 class ShippedWeights : public nvd::testing::GpuTest {};
 
