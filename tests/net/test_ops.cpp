@@ -1,10 +1,13 @@
-// Each CPU reference op against small hand-computed cases, and BN folding against an
-// unfolded conv followed by an explicit eval-mode batch norm.
+// Each CPU reference op against small hand-computed cases, BN folding against an unfolded
+// conv followed by an explicit eval-mode batch norm, and the CPU backend against libtorch.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "core/error.h"
+#include "io/npy.h"
 #include "net/backend.h"
 #include "net/cpu_ops.h"
 #include "net/folded.h"
@@ -177,7 +180,7 @@ TEST(NetOps, BatchNormFoldingEqualsConvThenBatchNorm) {
   EXPECT_EQ(folded.head.bias, weights.get("Conv_1x1.bias").values);
 }
 
-TEST(NetOps, TinyNetworkForwardShapesAndBackendAgree) {
+TEST(NetOps, TinyNetworkForwardShapes) {
   UNetArchitecture arch;
   arch.base_width = 2;
   const FoldedUNet net = foldBatchNorm(randomUNetWeights(arch, 3));
@@ -188,15 +191,32 @@ TEST(NetOps, TinyNetworkForwardShapesAndBackendAgree) {
   ASSERT_EQ(logits.depth, kPatchSize);
   for (float v : logits.data) ASSERT_TRUE(std::isfinite(v));
 
-  // The backend runs the same forward patch by patch.
-  std::vector<float> two(in.data);
-  two.insert(two.end(), in.data.begin(), in.data.end());
-  std::vector<float> out(2 * size_t(kPatchVoxels));
-  CpuReferenceBackend backend(net);
-  backend.forward(two.data(), 2, out.data());
-  for (size_t v = 0; v < size_t(kPatchVoxels); ++v) {
-    ASSERT_EQ(out[v], logits.data[v]);
-    ASSERT_EQ(out[kPatchVoxels + v], logits.data[v]);
-  }
   EXPECT_THROW(unetForward(net, Volume(4, 24, 24, 24)), nvd::Error);  // not a multiple of 16
+}
+
+// The CPU backend, a batch at once, against an implementation it shares nothing with: the
+// probabilities libtorch computed at export for the shipped weights' parity patches
+// (weights/FORMAT.md "Parity files"). Measured: max |p - p_torch| 1.2e-6, float rounding in
+// another summation order; an off-by-one tap, a lost bias or a patch mixed up in the batch
+// reads far above 5e-6.
+TEST(NetOps, CpuBackendMatchesLibtorchOnTheParityPatches) {
+  const std::string dir = std::string(NVD_SOURCE_DIR) + "/weights/";
+  const UNetWeights weights = readUNetWeights(dir + "nvdnet.nvdw");
+  const nvd::io::NpyArray inputs = nvd::io::readNpy(dir + "nvdnet-parity/inputs.npy");
+  const nvd::io::NpyArray probabilities = nvd::io::readNpy(dir + "nvdnet-parity/probabilities.npy");
+  const int count = int(inputs.shape.at(0));
+  ASSERT_GE(count, 2);  // a batch, so that mixing patches up shows
+  ASSERT_EQ(probabilities.elementCount(), size_t(count) * weights.architecture.output_channels * kPatchVoxels);
+  const std::vector<float> in = inputs.asFloat(), expected = probabilities.asFloat();
+  CpuReferenceBackend backend(foldBatchNorm(weights));
+  std::vector<float> logits(expected.size(), std::nanf(""));
+  backend.forward(in.data(), count, logits.data());
+  double worst = 0.0;
+  for (size_t v = 0; v < logits.size(); ++v) {
+    const double p = 1.0 / (1.0 + std::exp(-double(logits[v])));
+    const double e = std::abs(p - double(expected[v]));
+    if (!(e <= worst)) worst = e;  // NaN counts as the worst
+  }
+  std::printf("  %d parity patches: max |p - p_torch| %.3g\n", count, worst);
+  EXPECT_LE(worst, 5e-6);
 }
