@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs exactly the Debian 12 packages nvd needs, skipping what is already installed.
-# Usage: scripts/setup.sh [base|bench|fuzz]   (bench adds libtorch for the benchmark executable,
-# fuzz adds clang and libFuzzer for `make fuzz`)
+# Usage: scripts/setup.sh [base|bench|fuzz]   (base includes libtorch, so that `make test` builds
+# and runs the trainer nvd-train and its tests; bench is base under its old name; fuzz adds
+# clang and libFuzzer for `make fuzz`)
 set -euo pipefail
 profile="${1:-base}"
 
@@ -15,12 +16,13 @@ base_packages=(
   libcgal-dev
   python3
   pybind11-dev python3-dev python3-numpy
+  libtorch-dev  # nvd-train and tests/train's trainer tests, which CI must run
 )
-bench_packages=(libtorch-dev)
+bench_packages=()  # libtorch, which nvd-bench's torch comparison needs, is in base
 fuzz_packages=(clang libclang-rt-14-dev)  # make fuzz: clang 14 with libFuzzer
 
 wanted=("${base_packages[@]}")
-if [ "$profile" = "bench" ]; then wanted+=("${bench_packages[@]}"); fi
+if [ "$profile" = "bench" ]; then wanted+=(${bench_packages[@]+"${bench_packages[@]}"}); fi
 if [ "$profile" = "fuzz" ]; then wanted+=("${fuzz_packages[@]}"); fi
 
 missing=()

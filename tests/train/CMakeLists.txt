@@ -19,4 +19,9 @@ if(TARGET nvd_train_torch)
   add_test(NAME cli_train COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_cli_test.sh $<TARGET_FILE:nvd-train>
                                   ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli_train PROPERTIES TIMEOUT 300)
+elseif(NVD_WITH_TORCH)
+  # The trainer was asked for and libtorch is missing: its 18 tests and cli_train would vanish
+  # from the count without a word, so one failing test says why instead.
+  add_test(NAME train_tests_not_built
+           COMMAND sh -c "echo 'FAILED: libtorch not found, the trainer tests were not built (scripts/setup.sh base installs libtorch-dev; -DNVD_WITH_TORCH=OFF leaves them out on purpose)'; exit 1")
 endif()
