@@ -265,11 +265,11 @@ TEST(CadReadShape, RoundTripsBrepAndRejectsBadFiles) {
   }
 }
 
-// Debian's occt-misc samples, when installed; their surface census is in
-// shared/notes/peers-and-data.md §3.2.
-TEST(CadRealFiles, OcctMiscSamplesWhenInstalled) {
+// Debian's occt-misc samples; their surface census is in shared/notes/peers-and-data.md §3.2.
+// occt-misc is one of scripts/setup.sh's base packages: without it this fails, not skips.
+TEST(CadRealFiles, OcctMiscSamples) {
   const std::string data = "/usr/share/opencascade/data";
-  if (!std::filesystem::exists(data + "/step/screw.step")) GTEST_SKIP() << "occt-misc not installed";
+  ASSERT_TRUE(std::filesystem::exists(data + "/step/screw.step")) << "occt-misc not installed (scripts/setup.sh base)";
   const GroundTruth screw = extractGroundTruth(readShape(data + "/step/screw.step"));
   auto types = surfaceTypes(screw);
   EXPECT_EQ(types["plane"], 4);

@@ -323,7 +323,8 @@ PipelineInput pipelineInput(const Case& c, int R, size_t scan_points) {
 
 TEST(BuildSolid, Flange) {
   const std::string path = "samples/flange-110004.step";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (run from the repository root)";
+  // The fixture is part of the repository: a missing one is a failure, not a skip.
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << " not found (ctest runs from the repository root)";
   Case c = makeCase(cad::readShape(path), 80);
   const OccupancyCounts n = countOccupancy(c.occupancy);
   std::printf("flange occupancy (exact, band 2): %zu inside, %zu outside, %zu unknown\n", n.inside, n.outside, n.unknown);

@@ -27,7 +27,8 @@ TEST(StepRoundTrip, BoxComesBackTheSame) {
 
 TEST(StepRoundTrip, MergedCellsTheCheckerRejectsAreValidAfterIt) {
   const std::string path = "tests/fit/data/merged-cells-110020.brep";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (run from the repository root)";
+  // The fixture is part of the repository: a missing one is a failure, not a skip.
+  ASSERT_TRUE(std::filesystem::exists(path)) << path << " not found (ctest runs from the repository root)";
   TopoDS_Shape merged;
   BRep_Builder builder;
   ASSERT_TRUE(BRepTools::Read(merged, path.c_str(), builder));
