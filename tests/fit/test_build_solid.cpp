@@ -284,8 +284,19 @@ TEST(BuildSolid, PlateWithHoles) {
   const Case c = makeCase(plateWithHoles(1.0), 48);
   ASSERT_EQ(c.faces, 8);
   // The holes are 6 voxels across: the band leaves (almost) no outside node in them, so
-  // the grid alone has nothing to say there and the area term fills them (reported, wrong).
-  run("plate with holes, grid only", c);
+  // the grid alone has nothing to say there and the area term fills them. Known gap: the
+  // goal is a status that reports this solid as wrong (the holes' two cylinders get no face),
+  // but it says "ok": a valid solid of 6 faces for 8, 9.1 % over the volume (measured). This
+  // pins that, so a change in either direction shows; with a status that reports it, assert
+  // the report here instead.
+  const SolidResult grid_only = run("plate with holes, grid only", c);
+  std::printf("KNOWN GAP (goal: the status reports the filled holes): status '%s', %d faces for %d, volume %+.1f %%\n",
+              grid_only.status.c_str(), grid_only.faces, c.faces, 100 * (grid_only.volume / c.volume - 1));
+  RecordProperty("known_gap", "grid-only plate with holes: status says ok for a solid without its holes");
+  EXPECT_TRUE(grid_only.valid);
+  EXPECT_EQ(grid_only.status.rfind("ok", 0), 0u) << grid_only.status;
+  EXPECT_EQ(grid_only.faces, 6);
+  EXPECT_NEAR(grid_only.volume / c.volume - 1, 0.0914, 0.003);
   // Points without normals mark the hole walls as covered: their area costs nothing.
   expectSolid(run("plate with holes, unoriented points", c, {}, scanPoints(c, 5000, false)), c);
   expectSolid(run("plate with holes, oriented points", c, {}, scanPoints(c, 5000, true)), c);
@@ -429,10 +440,20 @@ TEST(BuildSolid, EdgeContactIsRepaired) {
   std::printf("[edge contact] %s: valid=%d faces=%d cells=%d inside=%d repairs=%d volume=%.4f %.3fs\n",
               r.status.c_str(), int(r.valid), r.faces, r.cells, r.inside_cells, r.repairs, r.volume, r.seconds);
   expectHonest(r);
+  // The repair flips one of the two cubes' cells to outside: one cube remains (0.125 of the
+  // 0.25 the two hold), a manifold solid of 6 faces holding exactly one cube's centre.
   EXPECT_TRUE(r.valid) << r.status;
-  EXPECT_GE(r.repairs, 1);
-  const double cube = 0.125;
-  EXPECT_TRUE(std::abs(r.volume - cube) < 1e-6 || std::abs(r.volume - 3 * cube) < 1e-6) << r.volume;
+  EXPECT_EQ(r.repairs, 1);
+  EXPECT_EQ(r.status, "ok; flipped 1 cells at non-manifold edges");
+  EXPECT_EQ(r.faces, 6);
+  EXPECT_NEAR(r.volume, 0.125, 1e-6);
+  int centres_inside = 0;
+  for (const Vec3d& lo : {lo_a, lo_b}) {
+    const Vec3d centre = lo + Vec3d::Constant(0.25);
+    BRepClass3d_SolidClassifier classifier(r.shape, gp_Pnt(centre.x(), centre.y(), centre.z()), 1e-7);
+    centres_inside += classifier.State() == TopAbs_IN;
+  }
+  EXPECT_EQ(centres_inside, 1);
 }
 
 TEST(BuildSolid, HollowBoxHasTwoShells) {
@@ -550,8 +571,8 @@ TEST(BuildSolid, MissingOrPerturbedSurfacesAreReported) {
   EXPECT_TRUE(a.valid);
   EXPECT_EQ(a.faces, 7);
   EXPECT_GT(relError(a.volume, c.volume), 0.02);
-  // The top plane missing: the padded box closes the part, the solid is too tall, and the
-  // status says the solid touches the box.
+  // The top plane missing: the plate's cells run up into the padded box's, no cell's votes
+  // make it inside, and the status says so (no solid; measured: no cell of 22 is inside).
   std::vector<Surface> no_top;
   double top = -1e9;
   for (const Surface& s : c.surfaces)
@@ -561,10 +582,10 @@ TEST(BuildSolid, MissingOrPerturbedSurfacesAreReported) {
       no_top.push_back(s);
   ASSERT_EQ(no_top.size() + 1, c.surfaces.size());
   const SolidResult b = run("plate, top plane missing", c, {}, points, &no_top);
-  if (b.valid) {
-    EXPECT_GT(relError(b.volume, c.volume), 0.01);
-    EXPECT_NE(b.status.find("padded box"), std::string::npos) << b.status;
-  }
+  EXPECT_FALSE(b.valid);
+  EXPECT_EQ(b.faces, 0);
+  EXPECT_EQ(b.status.rfind("no cell of ", 0), 0u) << b.status;
+  EXPECT_NE(b.status.find(" is inside"), std::string::npos) << b.status;
   // A side plane tilted by 3 degrees: still a solid, a wrong volume.
   std::vector<Surface> tilted = c.surfaces;
   for (Surface& s : tilted)
