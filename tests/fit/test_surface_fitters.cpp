@@ -345,7 +345,7 @@ void checkFitter(const std::string& name, const Fitter& fitter, const TruthMaker
         worst.keepWorst(compare(truth, *fit, sampled.input.points));
       }
       const std::string label = name + (is_noisy ? " noisy" : " clean") + (with_normals ? " +normals" : " -normals");
-      std::printf("  %-40s axis %.4f deg  pos %.2e  radius %.2e  angle %.4f deg  mean dist %.2e\n", label.c_str(),
+      std::printf("  %-40s axis %.2e deg  pos %.2e  radius %.2e  angle %.2e deg  mean dist %.2e\n", label.c_str(),
                   worst.axis_degrees, worst.position, worst.radius_relative, worst.angle_degrees, worst.mean_distance);
       SCOPED_TRACE(label);
       EXPECT_EQ(failures, 0);
@@ -365,8 +365,11 @@ void checkFitter(const std::string& name, const Fitter& fitter, const TruthMaker
     }
 }
 
-// Clean: exact up to float-free rounding and the LM's tolerance. Noisy: sigma = 0.008.
-const Tolerance kClean{0.5, 0.002, 0.01, 0.5, 1e-5};
+// Clean: exact up to double rounding and the LM's tolerance, so about ten times the worst
+// measured over every fitter and case (axis 8.5e-7 deg, which is acos's resolution near 1;
+// position 3.2e-13; radius 4.0e-13 relative; cone angle 1.2e-11 deg; mean distance 2.6e-14).
+// Noisy: sigma = 0.008.
+const Tolerance kClean{1e-5, 3e-12, 4e-12, 1e-10, 3e-13};
 // The mean |distance| of N(0, sigma) noise is 0.80 sigma; a fit that hugs the noise a
 // little reads slightly below it; the wrong local minima seen in development read
 // 1.1 sigma and more.
