@@ -44,19 +44,42 @@ m = json.load(open(sys.argv[1]))
 assert m["finished"] is True
 assert m["frame"]["source"].endswith("gt.json"), m["frame"]["source"]
 assert m["frame"]["scale"] == 1.0 and m["frame"]["center"] == [0.0, 0.0, 0.0]
-assert len(m["surfaces"]) >= 5, len(m["surfaces"])
+# Known gap at this small size (R = 48, 3000 points; goal: the part's 19 surfaces and a solid
+# inside the data, not one reaching the padded box): measured 16 surfaces and a valid closed
+# solid of 35 faces whose status says it touches the padded box. Pinned, so that a change
+# either way shows; when it reaches the goal, assert the goal.
+print(f"KNOWN GAP flange R=48: {len(m['surfaces'])} surfaces (goal 19), brep {m['brep']['faces']} faces, status: {m['brep']['status']}")
+assert len(m["surfaces"]) == 16, len(m["surfaces"])
+assert m["brep"]["valid"] is True and m["brep"]["closed"] is True and m["brep"]["solids"] == 1, m["brep"]
+assert m["brep"]["faces"] == 35, m["brep"]["faces"]
+assert "the solid touches the padded box" in m["brep"]["status"], m["brep"]["status"]
 stages = [t["stage"] for t in m["times"]]
 for s in ["udf", "boundary", "cells", "fit cells", "grow and merge", "residue ransac", "retype and merge", "curves", "vertices"]:
     assert s in stages, s
 assert "brep" in m and m["layout"] == "cells"
-assert isinstance(m["brep"]["valid"], bool) and m["brep"]["status"]
 steps = m["brep"]["stage_seconds"]
 assert [t["stage"] for t in steps[:2]] == ["occupancy", "faces"] and all(t["seconds"] >= 0 for t in steps), steps
 line = json.loads(open(sys.argv[2]).read().strip().splitlines()[-1])
 assert line["counts"]["surfaces"] == len(m["surfaces"])
 PY
   if grep -q "vulkan validation" "$WORK/rec.stderr"; then bad "validation messages: $(grep -m3 'vulkan validation' "$WORK/rec.stderr")"; else ok "no validation message"; fi
-  if "$NVD" eval "$WORK/rec" "$WORK/gt" > "$WORK/eval.txt" 2>&1; then ok "nvd eval scores the output"; else bad "nvd eval: $(cat "$WORK/eval.txt")"; fi
+  # The scores, not the exit code. Known gap (goal: surface F1 >= 0.6, what R = 128 reaches in
+  # docs/guide.md): measured at this size surface F1 0.309, curve F1 0.164, FE F1 0.372, each
+  # asserted within 0.02.
+  if "$NVD" eval "$WORK/rec" "$WORK/gt" --json > "$WORK/eval.json" 2> "$WORK/eval.stderr" &&
+    python3 - "$WORK/eval.json" > "$WORK/eval.txt" 2>&1 <<'PY'
+import json, sys
+e = json.load(open(sys.argv[1]))
+print(f"KNOWN GAP flange R=48: surface F1 {e['f1_s']:.3f} (goal >= 0.6), curve F1 {e['f1_c']:.3f}, FE F1 {e['fe_f1']:.3f}")
+assert (e["n_gt_s"], e["n_pred_s"]) == (19, 16), (e["n_gt_s"], e["n_pred_s"])
+for key, measured in (("f1_s", 0.309), ("f1_c", 0.164), ("fe_f1", 0.372)):
+    assert abs(e[key] - measured) <= 0.02, f"{key} {e[key]:.3f}, measured before {measured}"
+PY
+  then
+    ok "nvd eval: $(cat "$WORK/eval.txt")"
+  else
+    bad "nvd eval: $(cat "$WORK/eval.stderr" "$WORK/eval.txt")"
+  fi
 else
   bad "run: $(cat "$WORK/rec.stderr")"
 fi
@@ -66,8 +89,8 @@ if "$NVD" gt "$WORK/rec/model.step" -o "$WORK/readback" > "$WORK/readback.txt" 2
   python3 - "$WORK/rec/model.json" "$WORK/readback/gt.json" <<'PY' && ok "model.step reads back with the solid's faces" || bad "model.step read back differs"
 import json, sys
 m, g = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
-if m["brep"]["valid"]:
-    assert len(g["surfaces"]) == m["brep"]["faces"], (len(g["surfaces"]), m["brep"]["faces"])
+assert m["brep"]["valid"] is True, m["brep"]["status"]
+assert len(g["surfaces"]) == m["brep"]["faces"], (len(g["surfaces"]), m["brep"]["faces"])
 PY
 else
   bad "model.step does not read back: $(tail -1 "$WORK/readback.txt")"
@@ -85,7 +108,7 @@ ascii_cloud "$WORK/nan.ply" 200 'import math
 for i in range(200): print("nan 0 0" if i == 57 else f"{math.cos(i)} {math.sin(i)} {i / 200}")'
 expect_error nan "not finite|NaN|nan" "$WORK/nan.ply" --resolution 32
 head -c 400 "$WORK/gt/points.ply" > "$WORK/truncated.ply"
-expect_error truncated "" "$WORK/truncated.ply" --resolution 32
+expect_error truncated "truncated.ply: truncated: the header declares 3000 vertex records but the data ends" "$WORK/truncated.ply" --resolution 32
 ascii_cloud "$WORK/degenerate.ply" 200 'for i in range(200): print("0.5 0.5 0.5")'
 expect_error degenerate "coincident|degenerate" "$WORK/degenerate.ply" --resolution 32
 expect_error wrong_labels "resolution" "$WORK/gt/points.ply" --boundary "$WORK/gt/labels.npy" --resolution 32
