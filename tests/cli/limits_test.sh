@@ -59,7 +59,11 @@ expect_error reconstruct_host "host memory: the 512\^3 UDF needs|bind the whole 
 # as texels and byte masks as storage buffers: a resolution past the device's largest (the
 # max-R column of `nvd devices`; 512 on lavapipe) is refused before the UDF, naming it.
 max_r=$("$NVD" devices 2>/dev/null | awk 'NR == 2 { for (i = 2; i <= NF; i++) if ($i == "MiB") print $(i + 1) }')
-if [[ -n "$max_r" && "$max_r" -lt 1024 ]]; then
+if ! [[ $max_r =~ ^[0-9]+$ ]]; then
+  # A table this test cannot read is a failure: skipping would hide the check whenever
+  # `nvd devices` changes its layout.
+  bad "reconstruct_binding: no max-R number in \`nvd devices\`'s first device row (got '$max_r'): $("$NVD" devices 2>&1 | head -3)"
+elif [[ $max_r -lt 1024 ]]; then
   over=$((max_r + 1))
   expect_error reconstruct_binding "resolution $over: hole filling and the cells bind the whole $over\^3 grid \([0-9]+ voxels\).*use --resolution $max_r or lower" \
     5 "$WORK/rec-binding" -- reconstruct "$CLOUD" --resolution "$over" -o "$WORK/rec-binding" --quiet
