@@ -3,6 +3,8 @@
 // gives, with both candidates' errors in its info.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/error.h"
@@ -35,7 +37,8 @@ pipeline::ReconstructionRun runOn(gpu::Context& context, const PointCloud& point
 }
 
 TEST_F(PickBoundary, KeepsTheSingleBoundaryRunThatFitsBetter) {
-  const PointCloud points = grid::AnalyticShape::make(grid::ShapeKind::Box).sample(4000, 5);
+  const grid::AnalyticShape box = grid::AnalyticShape::make(grid::ShapeKind::Box);
+  const PointCloud points = box.sample(4000, 5);
   const pipeline::ReconstructionRun network = runOn(context(), points, "nvd");
   const pipeline::ReconstructionRun analytic = runOn(context(), points, "analytic");
   const pipeline::ReconstructionRun both = runOn(context(), points, "both");
@@ -50,8 +53,29 @@ TEST_F(PickBoundary, KeepsTheSingleBoundaryRunThatFitsBetter) {
   EXPECT_EQ(both.info.boundary_candidates[1].fit_error, analytic_error);
   EXPECT_EQ(both.info.boundary_candidates[1].surfaces, int(analytic.model.surfaces.size()));
 
-  const pipeline::ReconstructionRun& kept = analytic_error <= network_error ? analytic : network;
-  EXPECT_EQ(both.info.boundary, kept.info.boundary);
+  // The winner, from the measurement rather than from the rule under test: on this box the
+  // analytic boundary's model fits a little closer (support fit error 1.285e-4 against the
+  // network's 1.326e-4).
+  std::printf("support fit error: network %.4g, analytic %.4g; kept %s\n", network_error, analytic_error,
+              both.info.boundary.c_str());
+  EXPECT_LT(analytic_error, network_error);
+  EXPECT_EQ(both.info.boundary, analytic.info.boundary);
+  const pipeline::ReconstructionRun& kept = analytic;
+  // What is kept is the box: six planes, one per face, each within a quarter voxel of it.
+  const double voxel = 2.0 / (64 - 1);
+  ASSERT_EQ(both.model.surfaces.size(), 6u);
+  int faces_found[3][2] = {};
+  for (const auto& s : both.model.surfaces) {
+    ASSERT_EQ(s.surface.type, SurfaceType::Plane);
+    int axis = 0;
+    s.surface.axis.cwiseAbs().maxCoeff(&axis);
+    EXPECT_GT(std::abs(s.surface.axis[axis]), std::cos(M_PI / 180)) << "plane tilted over 1 degree";
+    const double offset = s.surface.location.dot(s.surface.axis) / s.surface.axis[axis];
+    EXPECT_NEAR(std::abs(offset), box.halfExtent()[axis], 0.25 * voxel) << "axis " << axis;
+    ++faces_found[axis][offset > 0];
+  }
+  for (const auto& axis : faces_found)
+    for (int found : axis) EXPECT_EQ(found, 1);
   EXPECT_EQ(both.cells.labels.data, kept.cells.labels.data);
   ASSERT_EQ(both.model.surfaces.size(), kept.model.surfaces.size());
   for (size_t s = 0; s < kept.model.surfaces.size(); ++s) {
