@@ -23,7 +23,6 @@ struct NormalsArguments {
 };
 
 void printScore(const nvd::PointCloud& cloud, const nvd::normals::CloudNormals& estimated, const NormalsArguments& a) {
-  if (!cloud.hasNormals()) throw nvd::Error(a.input + ": --score needs a file with normals to compare with");
   const double edge_distance = a.edge_voxels * nvd::gridSpacing(a.resolution);
   const auto s = nvd::normals::normalAccuracy(cloud.points, estimated.normals, cloud.normals, edge_distance);
   std::printf("angle error (degrees): median %.2f, p95 %.2f; within %g voxels of an edge (%zu points): median %.2f, "
@@ -45,6 +44,8 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   cmd->callback([args] {
     nvd::CanonicalFrame frame;
     const nvd::PointCloud cloud = nvd::io::loadPointCloudCanonical(args->input, &frame);
+    if (args->score && !cloud.hasNormals())
+      throw nvd::Error(args->input + ": --score needs a file with normals to compare with");
     const nvd::normals::CloudNormals estimated = nvd::normals::estimateNormals(cloud);
     std::fprintf(stderr, "nvd normals: %zu points, k = %d, %zu signs from the outside, %zu from a wall's other side, %zu from neighbours%s\n",
                  cloud.size(), estimated.estimate.neighbours, estimated.estimate.oriented_by_outside,

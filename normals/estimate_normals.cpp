@@ -124,8 +124,9 @@ CloudNormals estimateNormals(const PointCloud& cloud, const NormalOptions& o) {
 
   std::vector<double> gaps;
   gaps.reserve(points.size());
+  const size_t gap_neighbour = std::min<size_t>(o.spacing_neighbour, size_t(most)) - 1;
   for (size_t i = 0; i < points.size(); ++i)
-    if (!neighbours[i].empty()) gaps.push_back((points[neighbours[i][0]] - points[i]).norm());
+    if (neighbours[i].size() > gap_neighbour) gaps.push_back((points[neighbours[i][gap_neighbour]] - points[i]).norm());
   e.spacing = median(gaps);
 
   std::vector<Vec3f> unoriented(points.size());

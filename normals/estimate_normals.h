@@ -29,13 +29,17 @@ struct NormalOptions {
   // A neighbourhood whose residual is within this factor of the cloud's median keeps its own
   // plane: it is as flat as the cloud's faces, noise included, so it straddles no edge.
   double flat_residual_factor = 1.5;
+  // The sample spacing is the median distance to this nearest neighbour. The 4th bridges the
+  // gaps of a randomly sampled cloud better, but fills walls that the nearest keeps open: on
+  // Poisson-disk clouds of CAD parts it flipped 7 % of the screw's normals against 1.5 %.
+  int spacing_neighbour = 1;
   OrientOptions orient;
 };
 
 // How a cloud's normals were estimated (model.json's "normals").
 struct NormalEstimate {
   int neighbours = 0;                // the k used
-  double spacing = 0;                // median distance between neighbouring samples (canonical)
+  double spacing = 0;                // median distance to the spacing_neighbour-th nearest sample (canonical)
   size_t oriented_by_outside = 0;    // signs read off the cloud's occupancy
   size_t oriented_by_wall = 0;       // signs from the other side of a thin wall
   size_t oriented_by_neighbours = 0; // signs propagated from neighbours

@@ -27,3 +27,5 @@ nvd_add_cli_test(cli_limits limits_test.sh)
 if(TARGET nvd_train_dataset)
   nvd_add_cli_test(cli_dataset dataset_test.sh)
 endif()
+# `nvd normals`: a bare box's estimated normals unit and outward, --score, an open sheet, bad input.
+nvd_add_cli_test(cli_normals normals_cli_test.sh)
