@@ -30,6 +30,7 @@
 
 #include "core/geometry.h"
 #include "core/grid.h"
+#include "fit/solid_check.h"
 #include "fit/surface.h"
 
 namespace nvd::fit {
@@ -121,17 +122,5 @@ SolidResult buildSolid(const std::vector<Surface>& surfaces, const Grid3<int8_t>
 // missing" when it reaches the padded box); for a valid result.
 std::string solidSummary(const SolidResult& r);
 
-// The checks buildSolid applies, for any shape (e.g. one read back from STEP).
-struct SolidCheck {
-  bool valid = false, closed = false, manifold = false;
-  int solids = 0, faces = 0, edges = 0, vertices = 0;
-  double volume = 0;
-  std::string problem;  // empty when valid
-};
-SolidCheck checkSolid(const TopoDS_Shape& shape);
-
-// Signed side of p with respect to s: > 0 on the side the surface normal points to (plane:
-// along its axis; cylinder, cone, sphere, torus: outside), < 0 on the other, ~distance.
-double surfaceSide(const Surface& s, const Vec3d& p);
 
 }  // namespace nvd::fit

@@ -193,4 +193,25 @@ void orthonormalizeFrame(Surface& s) {
   s.x_direction = x;
 }
 
+double surfaceSide(const Surface& s, const Vec3d& p) {
+  const Vec3d q = p - s.location;
+  switch (s.type) {
+    case SurfaceType::Plane: return s.axis.dot(q);
+    case SurfaceType::Cylinder: return (q - q.dot(s.axis) * s.axis).norm() - s.radius;
+    case SurfaceType::Sphere: return q.norm() - s.radius;
+    case SurfaceType::Torus: {
+      const double z = q.dot(s.axis);
+      const double rho = (q - z * s.axis).norm();
+      return std::hypot(rho - s.radius, z) - s.minor_radius;
+    }
+    case SurfaceType::Cone: {
+      const bool inside = q.dot(s.axis) > q.norm() * std::cos(s.semi_angle);
+      const double d = surfaceDistance(s, p);
+      return inside ? -d : d;
+    }
+    case SurfaceType::Other: break;
+  }
+  return 0.0;
+}
+
 }  // namespace nvd::fit

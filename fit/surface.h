@@ -42,6 +42,9 @@ Vec3d surfaceNormal(const Surface& s, const Vec3d& p);
 // (u, v) of the surface point closest to p; u in [0, 2 pi) for the periodic directions.
 Eigen::Vector2d surfaceParameters(const Surface& s, const Vec3d& p);
 Vec3d surfacePoint(const Surface& s, double u, double v);
+// Signed side of p with respect to s: > 0 on the side the surface normal points to (plane:
+// along its axis; cylinder, cone, sphere, torus: outside), < 0 on the other, ~distance.
+double surfaceSide(const Surface& s, const Vec3d& p);
 
 // x_direction made perpendicular to axis (any perpendicular when it is parallel), both unit.
 void orthonormalizeFrame(Surface& s);

@@ -1,0 +1,108 @@
+#pragma once
+// The stages fit::reconstruct runs in order (fit/reconstruct.h), each on its own: the surface
+// instances of the cells, their growth and merging, the residue, the simpler types, the final
+// surfaces, the curves.
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "core/geometry.h"
+#include "core/grid.h"
+#include "fit/fit_points.h"
+#include "fit/fit_tolerances.h"
+#include "fit/grow_surfaces.h"
+#include "fit/reconstruct.h"
+#include "fit/reconstruction.h"
+#include "fit/surface.h"
+
+namespace nvd::fit {
+
+// A surface while the stages refine it.
+struct SurfaceInstance {
+  Surface surface;
+  std::vector<size_t> seeds;  // nodes it was fitted on (cells, RANSAC members)
+  std::vector<int> cells;
+  bool residue = false;
+  bool alive = true;
+};
+
+// The points the surface of a node set is fitted on: its projected nodes (thinned) and the
+// input points that fall on those nodes (exact samples where the projected nodes carry the
+// UDF's error).
+class SupportPoints {
+ public:
+  // thin: projected points closer than this are thinned (fit/projected_points.h).
+  SupportPoints(const UdfGrid& udf, const PointCloud& points, bool use_input_points, double thin);
+  // `projected` (optional) receives how many of them are projected nodes (they come first).
+  FitPoints of(const std::vector<size_t>& nodes, size_t* projected = nullptr) const;
+  // The ones to fit on (fit/fit_cell.h's preferredFitPoints).
+  FitPoints preferred(const std::vector<size_t>& nodes, bool* from_input = nullptr) const;
+  // (nearest node, input point index) of every input point inside the grid, sorted.
+  const std::vector<std::pair<size_t, int>>& nodePoints() const { return node_points_; }
+  const UdfGrid& udf() const { return udf_; }
+  const PointCloud& points() const { return points_; }
+  double thin() const { return thin_; }
+  // The input point i's normal, or the UDF's at node v when the input has none.
+  Vec3d normalOf(int i, size_t v) const;
+
+ private:
+  const UdfGrid& udf_;
+  const PointCloud& points_;
+  double thin_;
+  std::vector<std::pair<size_t, int>> node_points_;
+};
+
+// Stage 1: one fit per cell (in parallel); a cell of several surfaces gives each the cell's
+// nodes closest to it within the inlier distance. Counts the cells by kind into r.
+std::vector<SurfaceInstance> cellInstances(const LabelGrid& labels, const SupportPoints& support,
+                                           const FitTolerances& tol, uint64_t seed, Reconstruction& r);
+
+// Stage 2: surfaces grow into the band nodes `claimable` marks (fit/grow_surfaces.h), and
+// adjacent surfaces whose union one surface explains become that surface.
+class SurfaceGrowth {
+ public:
+  SurfaceGrowth(const SupportPoints& support, const FitTolerances& tol, float band, int merge_rounds,
+                const std::vector<SurfaceInstance>& instances);
+  // The owner of every node after growing the live instances from their seeds.
+  std::vector<int32_t> grown(const std::vector<SurfaceInstance>& instances) const;
+  // Merge rounds until one merges nothing; the grown owners of the surfaces it leaves.
+  // Adds the merges to r.merged_surfaces.
+  std::vector<int32_t> mergeAdjacent(std::vector<SurfaceInstance>& instances, Reconstruction& r) const;
+  // Nodes the instances' seeds hold are no longer claimable by growth.
+  void claimSeeds(const std::vector<SurfaceInstance>& instances);
+  const GrowthOptions& options() const { return growth_; }
+
+ private:
+  int mergeRound(std::vector<SurfaceInstance>& instances, const std::vector<int32_t>& owner) const;
+  const SupportPoints& support_;
+  FitTolerances tol_;
+  int merge_rounds_;
+  GrowthOptions growth_;
+  std::vector<uint8_t> claimable_;
+};
+
+// Adjacent surfaces merge only where they meet at this many nodes.
+inline constexpr int64_t kMinContacts = 3;
+
+// Stage 3: band nodes no surface took and input points no surface near them explains go
+// through sequential RANSAC; a piece of a surface already there joins it, the others are new
+// instances. Counts them into r.
+void addResidueSurfaces(std::vector<SurfaceInstance>& instances, const std::vector<int32_t>& owner,
+                        const SupportPoints& support, const FitTolerances& tol, float band, uint64_t seed,
+                        Reconstruction& r);
+
+// Stage 4: flexible surfaces whose grown support holds enough input points choose their type
+// again among the simpler ones; returns how many changed (their seeds become that support).
+int simplerTypes(std::vector<SurfaceInstance>& instances, const std::vector<int32_t>& owner,
+                 const SupportPoints& support, const FitTolerances& tol);
+
+// Stage 5: the live instances as the model's surfaces, renumbered (owner too), with their
+// nodes, axes snapped and errors measured on their supports.
+void finalSurfaces(const std::vector<SurfaceInstance>& instances, std::vector<int32_t>& owner,
+                   const SupportPoints& support, const FitTolerances& tol, Reconstruction& r);
+
+// Stage 6: FF and the curves along the surfaces' common boundaries.
+void curvesAlongBoundaries(const UdfGrid& udf, const std::vector<int32_t>& owner, double max_step,
+                           const FitTolerances& tol, Reconstruction& r);
+
+}  // namespace nvd::fit
