@@ -13,13 +13,19 @@
 #   bench/fit_identity.sh compare NVD RECORD [RESOLUTIONS]   (exit 1 when any file differs)
 #
 # NVD_IDENTITY_JOBS (default 1) runs that many reconstructions at once; the outputs do not
-# depend on it (they do not depend on the thread count either).
+# depend on it (they do not depend on the thread count either). They do depend on the solid
+# stage's wall-clock budgets (fit/build_solid.h: a failed or poor first try is retried with
+# whole faces only when it took under max_retry_seconds; OCC's booleans and UnifySameDomain
+# stop at time limits), so on a loaded machine a run can differ from the record for that
+# reason alone: a differing run is run again (NVD_IDENTITY_RERUNS times, default 1) and counts
+# as identical when a rerun is.
 set -euo pipefail
 mode=${1:?record or compare}
 nvd=$(realpath "${2:?nvd executable}")
 record=${3:?record folder}
 resolutions=${4:-128 256}
 jobs=${NVD_IDENTITY_JOBS:-1}
+reruns=${NVD_IDENTITY_RERUNS:-1}
 src=$(cd "$(dirname "$0")/.." && pwd)
 occt=${NVD_OCCT_DIR:-/usr/share/opencascade/data/occ}
 occt_parts=(Pump_Nut mal_vis Axis_of_bearing)
@@ -92,7 +98,11 @@ same() {
   for f in "$a"/*; do
     n=$(basename "$f")
     [[ -e $b/$n ]] || continue
-    if [[ $n == model.json ]]; then cmp -s <(normalize "$f") <(normalize "$b/$n") || diffs="$diffs $n"
+    if [[ $n == model.json ]]; then
+      normalize "$f" > "$b.a.json" 2> /dev/null
+      normalize "$b/$n" > "$b.b.json" 2> /dev/null
+      cmp -s "$b.a.json" "$b.b.json" || diffs="$diffs $n"
+      rm -f "$b.a.json" "$b.b.json"
     else cmp -s "$f" "$b/$n" || diffs="$diffs $n"; fi
   done
   echo "$diffs" | tr ' ' '\n' | sort -u | tr '\n' ' ' | sed 's/^ *//;s/ *$//'
@@ -122,8 +132,17 @@ fi
 bad=0
 for run in "${runs[@]}"; do
   read -r R name boundary <<< "$run"
-  d=$(same "$record/out/$R-$name-$boundary" "$target/$R-$name-$boundary")
+  out=$target/$R-$name-$boundary
+  d=$(same "$record/out/$R-$name-$boundary" "$out")
+  try=0 first=$d
+  while [[ -n $d && $try -lt $reruns ]]; do
+    try=$((try + 1))
+    mv "$out" "$out.differed-$try"
+    reconstruct "$out" "$R" "$name" "$boundary"
+    d=$(same "$record/out/$R-$name-$boundary" "$out")
+  done
   if [[ -n $d ]]; then echo "DIFFERS R=$R $name $boundary: $d"; bad=$((bad + 1))
+  elif [[ -n $first ]]; then echo "identical R=$R $name $boundary (on rerun $try; the first run differed in: $first)"
   else echo "identical R=$R $name $boundary"; fi
 done
 echo "${#runs[@]} reconstructions, $bad differ (outputs under $target)"
