@@ -42,4 +42,10 @@ SolidResult buildModelSolid(const Reconstruction& r, const UdfGrid& udf, const P
   return solid;
 }
 
+Reconstruction withSolidSurfaces(Reconstruction model, const SolidResult& solid) {
+  if (solid.snapped_surfaces.size() != model.surfaces.size()) return model;
+  for (size_t s = 0; s < model.surfaces.size(); ++s) model.surfaces[s].surface = solid.snapped_surfaces[s];
+  return model;
+}
+
 }  // namespace nvd::fit

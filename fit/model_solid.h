@@ -12,4 +12,11 @@ namespace nvd::fit {
 
 SolidResult buildModelSolid(const Reconstruction& r, const UdfGrid& udf, const PointCloud& canonical_points);
 
+// The model with the solid's surfaces: snapped into tangency (fit/build_solid.h, step 1), the
+// ones model.step's faces lie on, so model.json, the evaluation layout and model.step agree.
+// Each surface keeps its fit error (measured on its support before the snap, which moves it
+// by at most snap_voxels). A solid that never reached its surfaces (no occupancy, too many
+// surfaces) leaves the model as it is.
+Reconstruction withSolidSurfaces(Reconstruction model, const SolidResult& solid);
+
 }  // namespace nvd::fit

@@ -275,6 +275,7 @@ void fitAndSolid(ReconstructionRun& run, const ReconstructionRequest& request, c
   if (!request.solid) return;
   announce(started, "solid");
   run.solid = fit::buildModelSolid(run.model, run.input.udf, run.input.points);
+  run.model = fit::withSolidSurfaces(std::move(run.model), *run.solid);
   report(progress, "solid", run.solid->seconds,
          run.solid->valid ? fit::solidSummary(*run.solid) : "no valid solid: " + run.solid->status);
 }

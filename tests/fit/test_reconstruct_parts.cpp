@@ -9,11 +9,15 @@
 // of each is one valid closed solid with the CAD part's face count and a volume within 1 %.
 //
 // R = 128 keeps the suite short; the fillets (r = 0.12) are 10 voxels, the holes 5.
+#include <BRepAdaptor_Surface.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepGProp.hxx>
 #include <GProp_GProps.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
 #include <gp_Ax2.hxx>
 
 #include <algorithm>
@@ -97,6 +101,7 @@ class ReconstructParts : public testing::GpuTest {
     out.reconstruction = fit::reconstruct(udf, cells.labels, cloud);
     if (edit) edit(out.reconstruction, udf);
     out.solid = fit::buildModelSolid(out.reconstruction, udf, cloud);
+    out.reconstruction = fit::withSolidSurfaces(std::move(out.reconstruction), out.solid);
     GProp_GProps props;
     BRepGProp::VolumeProperties(gt.shape, props);
     out.cad_volume = props.Mass();
@@ -119,8 +124,8 @@ class ReconstructParts : public testing::GpuTest {
                     surfaceTypeName(out.reconstruction.surfaces[c.surfaces[1]].surface.type), fit::curveLength(c.curve),
                     c.inliers, c.error, c.curve.radius, c.curve.minor_radius, c.vertices.size());
     const auto& m = out.metrics;
-    std::printf("%s: solid %s, %d faces, volume %.5f vs CAD %.5f (%+.2f %%): %s\n", name.c_str(),
-                out.solid.valid ? "valid" : "NOT valid", out.solid.faces, out.solid.volume, out.cad_volume,
+    std::printf("%s: solid %s, %d faces, %d surfaces snapped, volume %.5f vs CAD %.5f (%+.2f %%): %s\n", name.c_str(),
+                out.solid.valid ? "valid" : "NOT valid", out.solid.faces, out.solid.snapped, out.solid.volume, out.cad_volume,
                 100.0 * (out.solid.volume / out.cad_volume - 1.0), out.solid.status.c_str());
     std::printf("%s: %zu surfaces, %zu curves, %zu vertices; F1 V %.3f C %.3f S %.3f (ceiling %.3f), FE %.3f EV %s\n",
                 name.c_str(), out.reconstruction.surfaces.size(), out.reconstruction.curves.size(),
@@ -137,6 +142,30 @@ class ReconstructParts : public testing::GpuTest {
     EXPECT_EQ(p.solid.faces, faces);
     EXPECT_NEAR(p.solid.volume / p.cad_volume, 1.0, 0.01);
     EXPECT_GE(p.solid.points_on_faces, 0.98);
+    expectModelSurfacesAreTheFaces(p);
+  }
+
+  // The model's surfaces are the solid's: every face of the solid (model.step) lies on the
+  // model surface it is assigned to (model.json's), within 1e-9.
+  static void expectModelSurfacesAreTheFaces(const PartResult& p) {
+    TopTools_IndexedMapOfShape faces;
+    TopExp::MapShapes(p.solid.shape, TopAbs_FACE, faces);
+    ASSERT_EQ(size_t(faces.Extent()), p.solid.face_surfaces.size());
+    double worst = 0;
+    for (int f = 1; f <= faces.Extent(); ++f) {
+      const int s = p.solid.face_surfaces[f - 1];
+      if (s < 0) continue;
+      ASSERT_LT(size_t(s), p.reconstruction.surfaces.size());
+      const BRepAdaptor_Surface face(TopoDS::Face(faces(f)));
+      for (int i = 0; i <= 4; ++i)
+        for (int j = 0; j <= 4; ++j) {
+          const double u = face.FirstUParameter() + 0.25 * i * (face.LastUParameter() - face.FirstUParameter());
+          const double v = face.FirstVParameter() + 0.25 * j * (face.LastVParameter() - face.FirstVParameter());
+          const gp_Pnt P = face.Value(u, v);
+          worst = std::max(worst, fit::surfaceDistance(p.reconstruction.surfaces[s].surface, Vec3d(P.X(), P.Y(), P.Z())));
+        }
+    }
+    EXPECT_LE(worst, 1e-9);
   }
 
   static void expectScores(const PartResult& p) {
@@ -268,6 +297,9 @@ TEST_F(ReconstructParts, BoxWithFilletedVerticalEdges) {
   EXPECT_GE(m.surfaces.f1.value_or(0), p.ceiling.surfaces.f1.value_or(1) - 0.07);
   EXPECT_NEAR(m.fe.f1.value_or(0), 1.0, 1e-3);
   EXPECT_GE(m.ev.f1.value_or(0), 0.9);
+  // The fillets are snapped into tangency with their planes, so expectSolid's check that the
+  // model's surfaces are the solid's faces' sees moved surfaces.
+  EXPECT_GT(p.solid.snapped, 0);
   expectSolid(p, 10);
 }
 
