@@ -18,13 +18,13 @@
 #include <limits>
 
 #include "fit/centroid.h"
+#include "fit/fit_tolerances.h"
 #include "fit/levenberg_marquardt.h"
 #include "fit/plane_frame.h"
 
 namespace nvd::fit {
 namespace {
 
-constexpr double kMaxRadius = 100.0;
 
 struct Circle2d {
   Eigen::Vector2d centre;
@@ -82,7 +82,7 @@ std::optional<Curve> fitCircle(const std::vector<Vec3d>& points) {
   if (!plane) return std::nullopt;
   const Vec3d &axis_u = plane->u, &axis_v = plane->v, &start_normal = plane->normal;
   const std::optional<Circle2d> start = prattCircle(plane->coordinates);
-  if (!start || start->radius > kMaxRadius) return std::nullopt;
+  if (!start || start->radius > kMaxPrimitiveSize) return std::nullopt;
 
   // x = (centre, two tangent offsets of the normal, radius).
   Eigen::VectorXd x(6);
@@ -119,7 +119,7 @@ std::optional<Curve> fitCircle(const std::vector<Vec3d>& points) {
   if (x_direction.norm() < 1e-6) x_direction = axis_v - axis_v.dot(normal) * normal;
   circle.x_direction = x_direction.normalized();
   if (!circle.location.allFinite() || !circle.direction.allFinite() || !circle.x_direction.allFinite() ||
-      !std::isfinite(circle.radius) || !(circle.radius > 0.0) || circle.radius > kMaxRadius)
+      !std::isfinite(circle.radius) || !(circle.radius > 0.0) || circle.radius > kMaxPrimitiveSize)
     return std::nullopt;
   return circle;
 }

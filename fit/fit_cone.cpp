@@ -34,6 +34,7 @@
 #include "fit/centroid.h"
 #include "fit/fit_cylinder.h"
 #include "fit/fit_plane.h"
+#include "fit/fit_tolerances.h"
 #include "fit/levenberg_marquardt.h"
 
 namespace nvd::fit {
@@ -45,7 +46,6 @@ constexpr size_t kMaxNormalCloudPoints = 2048;
 constexpr int kNormalNeighbours = 32;  // large: noise, not curvature, dominates PCA normals
 constexpr size_t kMaxCandidatePoints = 256;
 constexpr size_t kMaxRefinePoints = 8192;
-constexpr double kMaxDistance = 100.0;
 constexpr double kMinSemiAngle = M_PI / 180.0;
 constexpr double kMaxSemiAngle = 89.0 * M_PI / 180.0;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -235,7 +235,7 @@ std::optional<Surface> fitCone(const FitPoints& input) {
   cone.axis = axis;
   cone.semi_angle = semi_angle;
   cone.location = best.cone.point - axis * (best.cone.radius / std::tan(semi_angle));
-  if (!cone.location.allFinite() || cone.location.norm() > kMaxDistance) return std::nullopt;
+  if (!cone.location.allFinite() || cone.location.norm() > kMaxPrimitiveSize) return std::nullopt;
   cone.x_direction = -(centroid - cone.location);  // the patch's side is at u = pi
   orthonormalizeFrame(cone);
   return cone;

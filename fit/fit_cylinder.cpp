@@ -26,6 +26,7 @@
 #include "fit/axial_refinement.h"
 #include "fit/centroid.h"
 #include "fit/fit_plane.h"
+#include "fit/fit_tolerances.h"
 #include "fit/levenberg_marquardt.h"
 
 namespace nvd::fit {
@@ -36,7 +37,6 @@ constexpr size_t kMaxSearchPoints = 128;
 constexpr size_t kMaxCandidatePoints = 1024;
 constexpr size_t kMaxRefinePoints = 8192;
 constexpr int kSearchDirections = 256;
-constexpr double kMaxRadius = 100.0;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 struct CylinderGuess {
@@ -196,7 +196,7 @@ std::optional<Surface> fitCylinder(const FitPoints& input) {
   const double scale = std::sqrt(spread.sum());
   std::vector<Vec3d> search_points;
   for (size_t i : strideSubsample(n, kMaxSearchPoints)) search_points.push_back((input.points[i] - centroid) / scale);
-  const double max_radius_scaled = kMaxRadius / scale;
+  const double max_radius_scaled = kMaxPrimitiveSize / scale;
 
   std::vector<CylinderGuess> guesses;
   const auto addGuess = [&](const Vec3d& axis) {
@@ -239,7 +239,7 @@ std::optional<Surface> fitCylinder(const FitPoints& input) {
   cylinder.radius = best.cylinder.radius;
   cylinder.location = best.cylinder.point + cylinder.axis * cylinder.axis.dot(centroid - best.cylinder.point);
   if (!cylinder.axis.allFinite() || !cylinder.location.allFinite() || !(cylinder.radius > 1e-12) ||
-      cylinder.radius > kMaxRadius)
+      cylinder.radius > kMaxPrimitiveSize)
     return std::nullopt;
   cylinder.x_direction = cylinder.location - centroid;  // the patch's side is at u = pi
   orthonormalizeFrame(cylinder);

@@ -21,13 +21,13 @@
 #include <cmath>
 
 #include "fit/centroid.h"
+#include "fit/fit_tolerances.h"
 #include "fit/levenberg_marquardt.h"
 #include "fit/plane_frame.h"
 
 namespace nvd::fit {
 namespace {
 
-constexpr double kMaxSemiAxis = 100.0;
 
 struct Ellipse2d {
   Eigen::Vector2d centre;
@@ -106,7 +106,7 @@ std::optional<Curve> fitEllipse(const std::vector<Vec3d>& points) {
   if (!plane) return std::nullopt;
   const Vec3d &axis_u = plane->u, &axis_v = plane->v, &plane_normal = plane->normal;
   const std::optional<Ellipse2d> start = directEllipse(plane->coordinates);
-  if (!start || start->major > kMaxSemiAxis) return std::nullopt;
+  if (!start || start->major > kMaxPrimitiveSize) return std::nullopt;
 
   const Vec3d start_x = start->major_direction.x() * axis_u + start->major_direction.y() * axis_v;
   // x = (centre, rotation vector of the start frame, major, minor).
@@ -159,7 +159,7 @@ std::optional<Curve> fitEllipse(const std::vector<Vec3d>& points) {
   const Vec3d& normal = ellipse.direction;
   ellipse.x_direction = (ellipse.x_direction - ellipse.x_direction.dot(normal) * normal).normalized();
   if (!ellipse.location.allFinite() || !ellipse.direction.allFinite() || !ellipse.x_direction.allFinite() ||
-      !std::isfinite(ellipse.radius) || !(ellipse.minor_radius > 0.0) || ellipse.radius > kMaxSemiAxis)
+      !std::isfinite(ellipse.radius) || !(ellipse.minor_radius > 0.0) || ellipse.radius > kMaxPrimitiveSize)
     return std::nullopt;
   return ellipse;
 }

@@ -12,6 +12,7 @@
 
 #include "fit/centroid.h"
 #include "fit/fit_plane.h"
+#include "fit/fit_tolerances.h"
 #include "fit/levenberg_marquardt.h"
 
 namespace nvd::fit {
@@ -19,7 +20,6 @@ namespace {
 
 constexpr size_t kMinPoints = 6;
 constexpr size_t kMaxRefinePoints = 8192;
-constexpr double kMaxRadius = 100.0;
 // Smallest/largest eigenvalue of the scaled normal equations below which the points are
 // taken as coplanar.
 constexpr double kMinConditioning = 1e-10;
@@ -70,7 +70,7 @@ std::optional<Surface> fitSphere(const FitPoints& input) {
   sphere.type = SurfaceType::Sphere;
   sphere.location = x.head<3>();
   sphere.radius = std::abs(x[3]);
-  if (!(sphere.radius > 1e-12) || sphere.radius > kMaxRadius || sphere.location.norm() > 2 * kMaxRadius)
+  if (!(sphere.radius > 1e-12) || sphere.radius > kMaxPrimitiveSize || sphere.location.norm() > 2 * kMaxPrimitiveSize)
     return std::nullopt;
   // Frame: the centroid's direction from the centre is -x_direction (u = pi, v = 0).
   const Vec3d towards_points = centroid - sphere.location;

@@ -6,6 +6,12 @@
 
 namespace nvd::fit {
 
+// The largest size a fitted primitive may have (a radius, a semi-axis, a torus's or a cone
+// apex's distance from the origin), in canonical units, where the part's bounding-box
+// diagonal is 1.6: past it a curved type has absorbed a flat patch or a straight run, and the
+// fitter rejects it so the simpler type wins. The one bound of every fitter.
+inline constexpr double kMaxPrimitiveSize = 100.0;
+
 struct FitTolerances {
   double voxel = 2.0 / 255;   // grid spacing h
   double noise = 0.0;         // estimated noise of the input (std. dev.), 0 for clean data

@@ -34,6 +34,7 @@
 #include "fit/centroid.h"
 #include "fit/fit_cylinder.h"
 #include "fit/fit_plane.h"
+#include "fit/fit_tolerances.h"
 #include "fit/levenberg_marquardt.h"
 
 namespace nvd::fit {
@@ -47,7 +48,6 @@ constexpr int kRefinedCandidates = 1;  // lattice axes refined besides the 3 eig
 constexpr size_t kMaxCandidatePoints = 256;
 constexpr size_t kMaxRefinePoints = 8192;
 constexpr int kAxisCombinations = 32;
-constexpr double kMaxSize = 100.0;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 struct TorusGuess {
@@ -65,7 +65,7 @@ std::optional<std::pair<double, TorusGuess>> meridianCircleGuess(const std::vect
     const double h = axis.dot(d);
     meridian.emplace_back((d - h * axis).norm(), h);
   }
-  const auto circle = fitPlanarCircleAlgebraic(meridian, kMaxSize);
+  const auto circle = fitPlanarCircleAlgebraic(meridian, kMaxPrimitiveSize);
   if (!circle) return std::nullopt;
   TorusGuess guess;
   guess.axis = axis;
@@ -88,7 +88,7 @@ std::optional<TorusGuess> polishAxis(const std::vector<Vec3d>& points, const Tor
       const AxialCoordinates c = axialCoordinates(points[i] - point, axis);
       meridian[i] = Eigen::Vector2d(c.radial, c.height);
     }
-    return fitPlanarCircleAlgebraic(meridian, kMaxSize);
+    return fitPlanarCircleAlgebraic(meridian, kMaxPrimitiveSize);
   };
   const auto residuals = [&](const Eigen::VectorXd& params, Eigen::VectorXd& r) {
     const auto circle = circleFor(params);
@@ -243,9 +243,9 @@ std::optional<Surface> fitTorus(const FitPoints& input) {
   torus.axis = best.torus.axis.normalized();
   torus.radius = best.torus.major;
   torus.minor_radius = best.torus.minor;
-  if (!torus.location.allFinite() || !torus.axis.allFinite() || torus.location.norm() > kMaxSize ||
-      !(torus.radius > 1e-9) || !(torus.minor_radius > 1e-9) || torus.radius > kMaxSize ||
-      torus.minor_radius > kMaxSize)
+  if (!torus.location.allFinite() || !torus.axis.allFinite() || torus.location.norm() > kMaxPrimitiveSize ||
+      !(torus.radius > 1e-9) || !(torus.minor_radius > 1e-9) || torus.radius > kMaxPrimitiveSize ||
+      torus.minor_radius > kMaxPrimitiveSize)
     return std::nullopt;
   torus.x_direction = -(centroid - torus.location);  // the patch's side is at u = pi
   orthonormalizeFrame(torus);
