@@ -38,18 +38,7 @@ die() { echo "fit_identity: $*" >&2; exit 1; }
 [[ -x $nvd ]] || die "$nvd is not executable"
 
 # model.json without the timing fields, keys sorted.
-normalize() {
-  python3 - "$1" <<'PY'
-import json, sys
-def strip(o):
-    if isinstance(o, dict):
-        return {k: strip(v) for k, v in o.items() if k not in ("times", "seconds")}
-    if isinstance(o, list):
-        return [strip(v) for v in o]
-    return o
-print(json.dumps(strip(json.load(open(sys.argv[1]))), sort_keys=True, indent=1))
-PY
-}
+normalize() { python3 "$src/scripts/model_json_untimed.py" "$1"; }
 
 # The part files of the fixed set, by name.
 declare -A part_file

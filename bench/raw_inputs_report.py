@@ -17,33 +17,41 @@ def fmt(x):
     return "-" if x is None else f"{x:.3f}"
 
 
+def mean(values):
+    values = [v for v in values if v is not None]
+    return sum(values) / len(values) if values else None
+
+
 def scores_table(work, tags):
+    """Means over the parts every row of a set has a model for (a run cut short scores fewer)."""
     rows = ["| run | set | input | parts | F1 S | F1 C | F1 V | FE | EV | valid solids | s/part (median) |",
             "|---|---|---|---|---|---|---|---|---|---|---|"]
-    for tag in tags:
-        for s in ("synth", "occt"):
-            for inp in INPUT_NAMES:
-                path = os.path.join(work, tag, f"scores_{s}_{inp}.json")
-                if not os.path.exists(path):
-                    continue
-                score = json.load(open(path))
-                mean, shapes = score["mean"], score["shapes"]
-                valid = 0
-                for sh in shapes:
-                    mj = os.path.join(work, tag, "pred", inp, s, sh["name"], "model.json")
-                    if os.path.exists(mj) and json.load(open(mj)).get("brep", {}).get("valid"):
-                        valid += 1
-                times = []
-                tpath = os.path.join(work, tag, f"times_{inp}.tsv")
-                if os.path.exists(tpath):
-                    for line in open(tpath):
-                        i, sp, t = line.rstrip("\n").split("\t")
-                        if sp.startswith(s + "/"):
-                            times.append(float(t))
-                rows.append(f"| {tag} | {s} | {INPUT_NAMES[inp]} | {len(shapes)} | {fmt(mean.get('f1_s'))} | "
-                            f"{fmt(mean.get('f1_c'))} | {fmt(mean.get('f1_v'))} | {fmt(mean.get('fe_f1'))} | "
-                            f"{fmt(mean.get('ev_f1'))} | {valid}/{len(shapes)} | "
-                            f"{statistics.median(times) if times else '-'} |")
+    for s in ("synth", "occt"):
+        runs = [(tag, inp) for tag in tags for inp in INPUT_NAMES
+                if os.path.exists(os.path.join(work, tag, f"scores_{s}_{inp}.json"))]
+        done = lambda tag, inp, name: os.path.exists(os.path.join(work, tag, "pred", inp, s, name, "model.json"))
+        scores = {r: json.load(open(os.path.join(work, r[0], f"scores_{s}_{r[1]}.json")))["shapes"] for r in runs}
+        common = None
+        for (tag, inp), shapes in scores.items():
+            names = {sh["name"] for sh in shapes if done(tag, inp, sh["name"])}
+            common = names if common is None else common & names
+        for tag, inp in runs:
+            shapes = [sh for sh in scores[(tag, inp)] if sh["name"] in (common or set())]
+            if not shapes:
+                continue
+            valid = sum(bool(json.load(open(os.path.join(work, tag, "pred", inp, s, sh["name"], "model.json")))
+                             .get("brep", {}).get("valid")) for sh in shapes)
+            times = []
+            tpath = os.path.join(work, tag, f"times_{inp}.tsv")
+            if os.path.exists(tpath):
+                for line in open(tpath):
+                    _, sp, t = line.rstrip("\n").split("\t")
+                    if sp.split("/", 1) == [s, sp.split("/", 1)[-1]] and sp.split("/", 1)[-1] in common:
+                        times.append(float(t))
+            m = {k: mean(sh.get(k) for sh in shapes) for k in ("f1_s", "f1_c", "f1_v", "fe_f1", "ev_f1")}
+            rows.append(f"| {tag} | {s} | {INPUT_NAMES[inp]} | {len(shapes)} | {fmt(m['f1_s'])} | {fmt(m['f1_c'])} | "
+                        f"{fmt(m['f1_v'])} | {fmt(m['fe_f1'])} | {fmt(m['ev_f1'])} | {valid}/{len(shapes)} | "
+                        f"{statistics.median(times) if times else '-'} |")
     return "\n".join(rows)
 
 

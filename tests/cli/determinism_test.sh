@@ -5,7 +5,8 @@
 # segmentation.ply, model_mesh.ply, preview.png, input.png); model.json after dropping its
 # wall-clock fields ("times", "seconds"). Two parts: the shipped flange with its ground-truth
 # boundary (many cells, curves, vertices), and a synthetic part with the analytic boundary
-# (few cells, so the residue RANSAC finds most faces: the seeded random path).
+# (few cells, so the residue RANSAC finds most faces: the seeded random path), and that part's
+# points without normals (the estimated normals).
 # The solid stage has wall-clock budgets (OCC booleans, UnifySameDomain); these parts finish
 # far inside them, and a run that hit one could differ with machine load.
 #   bash determinism_test.sh NVD_EXECUTABLE SOURCE_DIR
@@ -14,20 +15,7 @@ export LP_NUM_THREADS=2
 unset NVD_WRITE_OWNER_GRID
 
 # model.json without the timing fields, keys sorted, so that two runs compare as text.
-normalize() {
-  python3 - "$1" <<'PY'
-import json, sys
-def strip(o):
-    if isinstance(o, dict):
-        return {k: strip(v) for k, v in o.items() if k not in ("times", "seconds")}
-    if isinstance(o, list):
-        return [strip(v) for v in o]
-    return o
-m = json.load(open(sys.argv[1]))
-assert m.get("finished") is True, "model.json not finished"
-print(json.dumps(strip(m), sort_keys=True, indent=1))
-PY
-}
+normalize() { python3 "$SRC/scripts/model_json_untimed.py" --finished "$1"; }
 
 # same_outputs A B: every file of A is in B with the same bytes, and B has no others.
 same_outputs() {
@@ -89,6 +77,9 @@ if same_outputs "$WORK/n1" "$WORK/n2" > /dev/null; then bad "a changed face coun
 
 check flange "$WORK/flange/points.ply" --boundary "$WORK/flange/labels.npy" --resolution 72
 check part "$WORK/part/points.ply" --boundary analytic --resolution 64
+# The same points without normals: nvd estimates them (normals/), in parallel, the same way.
+python3 "$SRC/bench/strip_normals.py" "$WORK/part/points.ply" "$WORK/part.xyz"
+check bare "$WORK/part.xyz" --boundary analytic --resolution 64
 
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]
