@@ -12,7 +12,7 @@
 # parts of bench/results/network.md. Knobs (environment): NVD_RAW_TAG (the run's name, default
 # "current"), NVD_RAW_BINARY (another nvd to run, e.g. a copy built before a change; nvd gt,
 # eval and normals always come from BUILD_DIR), NVD_RAW_INPUTS ("normals bare noise05 noise1"),
-# NVD_RAW_SEED (110000), NVD_RAW_COUNT (5), NVD_RAW_OCCT ("occ/Axis_of_bearing.brep ..."),
+# NVD_RAW_SEED (110000), NVD_RAW_COUNT (5; 0: no synthetic parts), NVD_RAW_OCCT ("occ/Axis_of_bearing.brep ..."),
 # NVD_RAW_ARGS (extra reconstruct arguments), NVD_RAW_WORK (BUILD_DIR/raw_inputs).
 # Output: WORK/<tag>/scores_<set>_<input>.json, WORK/<tag>/normals.tsv, and the tables of
 # bench/raw_inputs_report.py on stdout.
@@ -64,7 +64,9 @@ input_of() {  # INPUT SET PART -> the file reconstruct gets
 }
 
 parts=()
-"$NVD" gen --seed "$SEED" --count "$COUNT" -o "$WORK/cad/synth" > "$WORK/logs/gen.log" 2>&1 || die "nvd gen failed"
+if ((COUNT > 0)); then  # NVD_RAW_COUNT=0: occt-misc parts only
+  "$NVD" gen --seed "$SEED" --count "$COUNT" -o "$WORK/cad/synth" > "$WORK/logs/gen.log" 2>&1 || die "nvd gen failed"
+fi
 for ((s = SEED; s < SEED + COUNT; ++s)); do ground_truth synth "$s" "$WORK/cad/synth/$s.step" && parts+=("synth/$s"); done
 for p in $OCCT; do
   name=$(basename "${p%.*}")
