@@ -51,7 +51,7 @@ def scores_table(work, tags):
             m = {k: mean(sh.get(k) for sh in shapes) for k in ("f1_s", "f1_c", "f1_v", "fe_f1", "ev_f1")}
             rows.append(f"| {tag} | {s} | {INPUT_NAMES[inp]} | {len(shapes)} | {fmt(m['f1_s'])} | {fmt(m['f1_c'])} | "
                         f"{fmt(m['f1_v'])} | {fmt(m['fe_f1'])} | {fmt(m['ev_f1'])} | {valid}/{len(shapes)} | "
-                        f"{statistics.median(times) if times else '-'} |")
+                        f"{f'{statistics.median(times):.1f}' if times else '-'} |")
     return "\n".join(rows)
 
 
