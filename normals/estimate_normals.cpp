@@ -101,7 +101,10 @@ CloudNormals estimateNormals(const PointCloud& cloud, const NormalOptions& o) {
   if (points.size() < 4) throw Error("normals: " + std::to_string(points.size()) + " points are too few to estimate normals");
   const int most = int(std::min<size_t>(points.size() - 1, size_t(std::max({o.neighbours, o.candidates, o.max_neighbours}))));
   const KdTree tree(points);
-  const std::vector<std::vector<int>> neighbours = nearestNeighbours(tree, points, most);
+  // A clean cloud needs no more than the candidates; a noisy one's grown k is found below, and
+  // only then are the lists lengthened (each list is a prefix of a longer one).
+  std::vector<std::vector<int>> neighbours =
+      nearestNeighbours(tree, points, std::min(most, std::max(o.neighbours, o.candidates)));
 
   const auto t0 = std::chrono::steady_clock::now();
   CloudNormals out;
@@ -110,7 +113,10 @@ CloudNormals estimateNormals(const PointCloud& cloud, const NormalOptions& o) {
   int k = std::min(o.neighbours, most);
   scales[1] = {k, localPlanes(points, neighbours, k)};
   const int noisy_k = std::min(neighboursForNoise(cloud, scales[1].planes, k, o), most);
-  if (noisy_k > k) scales[1] = {k = noisy_k, localPlanes(points, neighbours, noisy_k)};
+  if (noisy_k > k) {
+    if (size_t(noisy_k) > neighbours.front().size()) neighbours = nearestNeighbours(tree, points, noisy_k);
+    scales[1] = {k = noisy_k, localPlanes(points, neighbours, noisy_k)};
+  }
   // On a noisy cloud a small neighbourhood's plane is mostly noise: one scale only.
   if (noisy_k <= k) {
     const int small_k = std::max(o.min_refit_points, k / 2);

@@ -140,6 +140,8 @@ void propagateSigns(Orientation& o, std::vector<char>& decided, const std::vecto
   for (size_t i = 0; i < n; ++i)
     if (decided[i]) pushEdges(int(i));
   size_t next_seed = 0;
+  std::vector<uint32_t> seen_in_round(n, 0);  // round stamps: no clearing per component
+  uint32_t round = 0;
   while (true) {
     while (!queue.empty()) {
       const auto [from, to] = queue.top().second;
@@ -155,11 +157,10 @@ void propagateSigns(Orientation& o, std::vector<char>& decided, const std::vecto
     if (next_seed == n) return;
     int seed = int(next_seed);
     std::vector<int> component{seed};
-    std::vector<char> seen(n, 0);
-    seen[seed] = 1;
+    seen_in_round[seed] = ++round;
     for (size_t c = 0; c < component.size(); ++c)
       for (int j : neighbours[component[c]])
-        if (!decided[j] && !seen[j]) seen[j] = 1, component.push_back(j);
+        if (!decided[j] && seen_in_round[j] != round) seen_in_round[j] = round, component.push_back(j);
     for (int c : component)
       if (points[c].x() > points[seed].x()) seed = c;
     if (o.normals[seed].x() < 0) o.normals[seed] = -o.normals[seed];

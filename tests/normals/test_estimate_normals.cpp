@@ -6,9 +6,6 @@
 // The bounds are a small margin over what the estimate measured (printed with each check),
 // and PCA of the same neighbourhoods, the estimate this replaces, is checked to fail them at
 // edges, so the test sees the difference sharpness makes.
-#include <BRepAlgoAPI_Cut.hxx>
-#include <BRepPrimAPI_MakeCylinder.hxx>
-#include <gp_Ax2.hxx>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -48,12 +45,6 @@ Sample sampled(const TopoDS_Shape& shape, double noise_share, uint64_t seed = 1)
     s.true_normals.push_back(poisson.samples.normals[i].cast<float>());
   }
   return s;
-}
-
-TopoDS_Shape cylinderWithHole() {
-  const TopoDS_Shape outer = BRepPrimAPI_MakeCylinder(1.0, 1.5).Shape();
-  const TopoDS_Shape hole = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -0.1), gp_Dir(0, 0, 1)), 0.45, 1.7).Shape();
-  return BRepAlgoAPI_Cut(outer, hole).Shape();
 }
 
 // Plain PCA over the same k nearest neighbours: what the UDF's disks used for a bare cloud.
@@ -102,7 +93,7 @@ TEST(EstimateNormals, CubeIsSharpAtEdgesAndOutward) {
 }
 
 TEST(EstimateNormals, CylinderWithHoleFacesTheHole) {
-  check("cylinder with a hole", sampled(cylinderWithHole(), 0), {0.5, 6.0, 1.0, 12.0, 0.0});
+  check("cylinder with a hole", sampled(cad::test::makeCylinderWithHole(), 0), {0.5, 6.0, 1.0, 12.0, 0.0});
 }
 
 TEST(EstimateNormals, FilletedBoxFollowsTangentJoints) {
@@ -111,7 +102,7 @@ TEST(EstimateNormals, FilletedBoxFollowsTangentJoints) {
 
 TEST(EstimateNormals, NoisyCloudsStayOriented) {
   check("cube, 0.5 % noise", sampled(cad::test::makeBox(1, 1, 1), 0.005), {3.5, 16, 12, -1, 0.0005});
-  check("cylinder with a hole, 0.5 % noise", sampled(cylinderWithHole(), 0.005), {3.5, 16, 12, -1, 0.0005});
+  check("cylinder with a hole, 0.5 % noise", sampled(cad::test::makeCylinderWithHole(), 0.005), {3.5, 16, 12, -1, 0.0005});
   check("filleted box, 0.5 % noise", sampled(cad::test::makeFilletedBox(1, 0.15), 0.005),
         {3.5, 10, 0, 0, 0.0005, false});
 }

@@ -8,9 +8,6 @@
 // normals' model is wrong too, 14 planes for the cube), the test asserts the measured count
 // difference (the sum over types of |estimated - true|) so that it cannot grow, and prints the
 // goal of 0 beside it.
-#include <BRepAlgoAPI_Cut.hxx>
-#include <BRepPrimAPI_MakeCylinder.hxx>
-#include <gp_Ax2.hxx>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -56,12 +53,6 @@ std::string counts(const fit::Reconstruction& r) {
   out += "|";
   for (const auto& [t, n] : c) out += " " + t + "=" + std::to_string(n);
   return out + " | vertices " + std::to_string(r.vertices.size());
-}
-
-TopoDS_Shape cylinderWithHole() {
-  const TopoDS_Shape outer = BRepPrimAPI_MakeCylinder(1.0, 1.5).Shape();
-  const TopoDS_Shape hole = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -0.1), gp_Dir(0, 0, 1)), 0.45, 1.7).Shape();
-  return BRepAlgoAPI_Cut(outer, hole).Shape();
 }
 
 class BareCloud : public testing::GpuTest {
@@ -120,8 +111,8 @@ TEST_F(BareCloud, CubeGivesTheModelOfTrueNormals) {
 }
 
 TEST_F(BareCloud, CylinderWithHoleGivesTheModelOfTrueNormals) {
-  expectSameModel("cylinder with a hole", cylinderWithHole(), 0, 0);
-  expectSameModel("cylinder with a hole, 0.5 % noise", cylinderWithHole(), 0.005, 4);
+  expectSameModel("cylinder with a hole", cad::test::makeCylinderWithHole(), 0, 0);
+  expectSameModel("cylinder with a hole, 0.5 % noise", cad::test::makeCylinderWithHole(), 0.005, 4);
 }
 
 TEST_F(BareCloud, FilletedBoxGivesTheModelOfTrueNormals) {
