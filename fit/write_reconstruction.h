@@ -11,58 +11,22 @@
 //       when no valid solid came out, the shells or faces it got, and model.json says so) as
 //       STEP AP214, and its faces triangulated and coloured by surface.
 // The folder is written under a temporary name beside OUTDIR and renamed when complete, so
-// a failure leaves no half-written OUTDIR (an older complete one is replaced only then).
+// a failure leaves no half-written OUTDIR (an older complete one is replaced only then:
+// io/atomic_output_folder.h).
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "core/frame.h"
 #include "core/grid.h"
 #include "eval/evaluation_layout.h"
-#include "fit/build_solid.h"
-#include "fit/reconstruction.h"
-#include "normals/estimate_normals.h"
-#include <nlohmann/json_fwd.hpp>
+#include "fit/model_json.h"
 
 namespace nvd::fit {
-
-// Where the evaluation layout comes from: the cells' trimmed primitives (Cells, the default:
-// it scored better on the flange and on synthetic parts, because the arrangement splits
-// faces, edges and vertices where the primitives do not), or the valid B-Rep solid (Brep; an
-// error when there is none).
-enum class LayoutSource { Cells, Brep };
-
-struct ReconstructionInfo {
-  std::string input;
-  std::string input_kind;
-  std::string boundary;          // "network", "analytic", or the .npy path
-  std::string frame_source;      // "bounding box", or the file it came from
-  std::string normals = "none";  // the points' normals: "given", "estimated" or "none"
-  normals::NormalEstimate normal_estimate;  // when estimated
-  CanonicalFrame frame;
-  std::vector<StageTime> times;  // stages before fitting (udf, boundary, cells)
-  uint64_t seed = 0;
-  LayoutSource layout = LayoutSource::Cells;
-  std::string device;               // the Vulkan device of the grid stages ("" when none ran)
-  uint64_t device_memory_peak = 0;  // bytes: the most device memory those stages held at once
-  // `--boundary both`: each boundary's model and its supportWeightedFitError; `boundary` names
-  // the one kept.
-  struct BoundaryCandidate {
-    std::string boundary;
-    double fit_error = 0;  // canonical units
-    int surfaces = 0;
-  };
-  std::vector<BoundaryCandidate> boundary_candidates;
-};
 
 // The evaluation layout of the reconstruction in user units (what the writer puts in
 // vertices/curves/surfaces.ply and adj_matrix.txt).
 eval::EvaluationLayout reconstructionLayout(const Reconstruction& r, const UdfGrid& udf, const CanonicalFrame& frame,
                                             uint64_t seed);
-
-// The reconstruction as JSON, in user units; `solid` (may be null) adds the "brep" summary.
-nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionInfo& info,
-                                  const SolidResult* solid = nullptr);
 
 // Writes the folder (see above). `points`: the input in the canonical frame (may be empty).
 // `write_extra`, when given, is called with the temporary folder just before it is renamed

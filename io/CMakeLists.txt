@@ -1,6 +1,8 @@
 add_library(nvd_io STATIC
   input_file.cpp
   output_file.cpp
+  stop_signals.cpp
+  atomic_output_folder.cpp
   text_tokens.cpp
   ply_header.cpp
   ply_read.cpp
