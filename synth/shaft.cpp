@@ -74,9 +74,8 @@ struct Section {
   double radius, length, z0;
 };
 
-}  // namespace
-
-BuiltPart buildShaft(SeededRandom& rng) {
+// 2 to 5 sections of differing radii, stacked from z = 0.
+std::vector<Section> randomSections(SeededRandom& rng) {
   const int count = rng.integer(2, 5);
   std::vector<Section> sections;
   double z = 0;
@@ -90,163 +89,178 @@ BuiltPart buildShaft(SeededRandom& rng) {
     z += length;
     previous = r;
   }
-  const double total = z;
-  double smallest = sections[0].radius;
-  for (const Section& s : sections) smallest = std::min(smallest, s.radius);
-  const bool hollow = rng.chance(0.15);
-  const double bore = hollow ? rng.uniform(0.3, 0.7) * smallest : 0.0;
+  return sections;
+}
 
-  // Height of a spherical end cap of radius domeRatio * r on a cylinder of radius r.
-  auto capHeight = [](double r, double domeRatio) {
-    const double R = domeRatio * r;
-    return R - std::sqrt(R * R - r * r);
-  };
-  const double bottomDome = rng.uniform(1.05, 2.0), topDome = rng.uniform(1.05, 2.0);
-  auto endStyle = [&](const Section& s, double domeRatio) {
-    const double u = rng.unit();
-    if (u < 0.3) return EndStyle::Chamfer;
-    if (u < 0.45) return EndStyle::Round;
-    if (u < 0.65 && !hollow && capHeight(s.radius, domeRatio) < 0.3 * s.length) return EndStyle::Dome;
-    if (u < 0.8 && !hollow) return EndStyle::CentreDrill;
-    return EndStyle::Plain;
-  };
-  const EndStyle bottomStyle = endStyle(sections.front(), bottomDome);
-  const EndStyle topStyle = endStyle(sections.back(), topDome);
+// Height of a spherical end cap of radius dome_ratio * r on a cylinder of radius r.
+double capHeight(double r, double dome_ratio) {
+  const double R = dome_ratio * r;
+  return R - std::sqrt(R * R - r * r);
+}
 
-  // Bottom end, drawn from the axis (or bore) outwards at z = 0.
-  const Section& first = sections.front();
+// One end of the shaft: its style and, for a dome, the sphere's radius over the section's.
+struct ShaftEnd {
+  EndStyle style = EndStyle::Plain;
+  double dome_ratio = 1;
+};
+
+EndStyle randomEndStyle(const Section& s, double dome_ratio, bool hollow, SeededRandom& rng) {
+  const double u = rng.unit();
+  if (u < 0.3) return EndStyle::Chamfer;
+  if (u < 0.45) return EndStyle::Round;
+  if (u < 0.65 && !hollow && capHeight(s.radius, dome_ratio) < 0.3 * s.length) return EndStyle::Dome;
+  if (u < 0.8 && !hollow) return EndStyle::CentreDrill;
+  return EndStyle::Plain;
+}
+
+// The bottom end, drawn from the axis (or bore) outwards at z = 0.
+void drawBottomEnd(HalfProfile& profile, const Section& first, const ShaftEnd& end, double bore, SeededRandom& rng) {
   const double edgeRoom = 0.3 * std::min(first.length, first.radius - bore);
-  HalfProfile profile;
-  if (bottomStyle == EndStyle::CentreDrill) {
+  if (end.style == EndStyle::CentreDrill) {
     const double drill = rng.uniform(0.12, 0.25) * first.radius;
     const double depth = rng.uniform(0.3, 0.6) * std::min(first.length, 2 * first.radius);
     profile.startAt(0, depth + drill / kDrillPointTan);
     profile.lineTo(drill, depth);
     profile.lineTo(drill, 0);
-  } else if (bottomStyle == EndStyle::Dome) {
+  } else if (end.style == EndStyle::Dome) {
     profile.startAt(0, 0);
   } else {
     profile.startAt(bore, 0);
   }
   const double c0 = rng.uniform(0.3, 1.0) * edgeRoom;
-  if (bottomStyle == EndStyle::Chamfer) {
+  if (end.style == EndStyle::Chamfer) {
     profile.lineTo(first.radius - c0, 0);
     profile.lineTo(first.radius, c0);
-  } else if (bottomStyle == EndStyle::Round) {
+  } else if (end.style == EndStyle::Round) {
     profile.lineTo(first.radius - c0, 0);
     profile.arcTo(first.radius - c0 + c0 * kInvSqrt2, c0 - c0 * kInvSqrt2, first.radius, c0);
-  } else if (bottomStyle == EndStyle::Dome) {
+  } else if (end.style == EndStyle::Dome) {
     // Spherical cap of radius R centred on the axis, meeting the cylinder at height h.
-    const double R = bottomDome * first.radius;
-    const double h = capHeight(first.radius, bottomDome);
+    const double R = end.dome_ratio * first.radius;
+    const double h = capHeight(first.radius, end.dome_ratio);
     const double a = 0.5 * std::asin(first.radius / R);  // half the cap angle, for a midpoint
     profile.arcTo(R * std::sin(a), R - R * std::cos(a), first.radius, h);
   } else {
     profile.lineTo(first.radius, 0);
   }
+}
 
-  // Sections and the transitions between them.
-  int grooveSection = -1;
-  for (int i = 0; i < count; ++i) {
-    const Section& s = sections[size_t(i)];
-    const double end = s.z0 + s.length;
-    // Groove in the middle of a long section: transitions and end treatments each use less
-    // than 0.3 of a section's length, the groove stays within [0.34, 0.66].
-    if (grooveSection < 0 && s.length > 14 && rng.chance(0.3)) {
-      const double width = rng.uniform(0.08, 0.15) * s.length;
-      const double centre = s.z0 + rng.uniform(0.42, 0.58) * s.length;
-      const bool roundBottom = rng.chance(0.5);
-      const double depth = roundBottom ? 0.5 * width : std::min(rng.uniform(0.08, 0.2) * s.radius, 0.45 * width);
-      if (depth > 0.4 && s.radius - depth > bore + 1.5 && centre - 0.5 * width > profile.z() + 0.5) {
-        grooveSection = i;
-        profile.lineTo(s.radius, centre - 0.5 * width);
-        if (roundBottom) {  // round-bottomed (torus) groove
-          const double half = 0.5 * width;
-          profile.arcTo(s.radius - half, centre, s.radius, centre + half);
-        } else {
-          profile.lineTo(s.radius - depth, centre - 0.5 * width);
-          profile.lineTo(s.radius - depth, centre + 0.5 * width);
-          profile.lineTo(s.radius, centre + 0.5 * width);
-        }
-      }
-    }
-    if (i + 1 == count) break;
-    const Section& n = sections[size_t(i + 1)];
-    const double room = 0.3 * std::min({s.length, n.length, std::abs(n.radius - s.radius)});
-    const double t = rng.unit();
-    if (t < 0.2) {  // taper: a cone from this radius to the next
-      const double taper = rng.uniform(0.12, 0.28) * n.length;
+// A groove in the middle of a long section, when it fits: transitions and end treatments
+// each use less than 0.3 of a section's length, the groove stays within [0.34, 0.66].
+bool drawGroove(HalfProfile& profile, const Section& s, double bore, SeededRandom& rng) {
+  const double width = rng.uniform(0.08, 0.15) * s.length;
+  const double centre = s.z0 + rng.uniform(0.42, 0.58) * s.length;
+  const bool roundBottom = rng.chance(0.5);
+  const double depth = roundBottom ? 0.5 * width : std::min(rng.uniform(0.08, 0.2) * s.radius, 0.45 * width);
+  if (!(depth > 0.4 && s.radius - depth > bore + 1.5 && centre - 0.5 * width > profile.z() + 0.5)) return false;
+  profile.lineTo(s.radius, centre - 0.5 * width);
+  if (roundBottom) {  // round-bottomed (torus) groove
+    const double half = 0.5 * width;
+    profile.arcTo(s.radius - half, centre, s.radius, centre + half);
+  } else {
+    profile.lineTo(s.radius - depth, centre - 0.5 * width);
+    profile.lineTo(s.radius - depth, centre + 0.5 * width);
+    profile.lineTo(s.radius, centre + 0.5 * width);
+  }
+  return true;
+}
+
+// From section s to the next one n at s's end: a taper, or a step up or down with an
+// optional round root and chamfered edge.
+void drawTransition(HalfProfile& profile, const Section& s, const Section& n, SeededRandom& rng) {
+  const double end = s.z0 + s.length;
+  const double room = 0.3 * std::min({s.length, n.length, std::abs(n.radius - s.radius)});
+  const double t = rng.unit();
+  if (t < 0.2) {  // taper: a cone from this radius to the next
+    const double taper = rng.uniform(0.12, 0.28) * n.length;
+    profile.lineTo(s.radius, end);
+    profile.lineTo(n.radius, end + taper);
+    return;
+  }
+  const bool roundRoot = rng.chance(0.5);
+  const bool chamferTop = rng.chance(0.45);
+  const double f = rng.uniform(0.4, 1.0) * room;
+  const double c = rng.uniform(0.4, 1.0) * room;
+  if (n.radius > s.radius) {  // step up: concave root at (s.radius, end)
+    if (roundRoot) {
+      profile.lineTo(s.radius, end - f);
+      profile.arcTo(s.radius + f - f * kInvSqrt2, end - f + f * kInvSqrt2, s.radius + f, end);
+    } else {
       profile.lineTo(s.radius, end);
-      profile.lineTo(n.radius, end + taper);
-      continue;
     }
-    const bool roundRoot = rng.chance(0.5);
-    const bool chamferTop = rng.chance(0.45);
-    const double f = rng.uniform(0.4, 1.0) * room;
-    const double c = rng.uniform(0.4, 1.0) * room;
-    if (n.radius > s.radius) {  // step up: concave root at (s.radius, end)
-      if (roundRoot) {
-        profile.lineTo(s.radius, end - f);
-        profile.arcTo(s.radius + f - f * kInvSqrt2, end - f + f * kInvSqrt2, s.radius + f, end);
-      } else {
-        profile.lineTo(s.radius, end);
-      }
-      if (chamferTop) {
-        profile.lineTo(n.radius - c, end);
-        profile.lineTo(n.radius, end + c);
-      } else {
-        profile.lineTo(n.radius, end);
-      }
-    } else {  // step down: convex edge at (s.radius, end), concave root at (n.radius, end)
-      if (chamferTop) {
-        profile.lineTo(s.radius, end - c);
-        profile.lineTo(s.radius - c, end);
-      } else {
-        profile.lineTo(s.radius, end);
-      }
-      if (roundRoot) {
-        profile.lineTo(n.radius + f, end);
-        profile.arcTo(n.radius + f - f * kInvSqrt2, end + f - f * kInvSqrt2, n.radius, end + f);
-      } else {
-        profile.lineTo(n.radius, end);
-      }
+    if (chamferTop) {
+      profile.lineTo(n.radius - c, end);
+      profile.lineTo(n.radius, end + c);
+    } else {
+      profile.lineTo(n.radius, end);
+    }
+  } else {  // step down: convex edge at (s.radius, end), concave root at (n.radius, end)
+    if (chamferTop) {
+      profile.lineTo(s.radius, end - c);
+      profile.lineTo(s.radius - c, end);
+    } else {
+      profile.lineTo(s.radius, end);
+    }
+    if (roundRoot) {
+      profile.lineTo(n.radius + f, end);
+      profile.arcTo(n.radius + f - f * kInvSqrt2, end + f - f * kInvSqrt2, n.radius, end + f);
+    } else {
+      profile.lineTo(n.radius, end);
     }
   }
+}
 
-  // Top end at z = total.
-  const Section& last = sections.back();
+// The sections' sides with at most one groove and the transitions; returns the grooved
+// section (-1: none).
+int drawSections(HalfProfile& profile, const std::vector<Section>& sections, double bore, SeededRandom& rng) {
+  int grooveSection = -1;
+  for (size_t i = 0; i < sections.size(); ++i) {
+    const Section& s = sections[i];
+    if (grooveSection < 0 && s.length > 14 && rng.chance(0.3) && drawGroove(profile, s, bore, rng))
+      grooveSection = int(i);
+    if (i + 1 == sections.size()) break;
+    drawTransition(profile, s, sections[i + 1], rng);
+  }
+  return grooveSection;
+}
+
+// The top end at z = total, drawn inwards to the axis (or bore).
+void drawTopEnd(HalfProfile& profile, const Section& last, const ShaftEnd& end, double bore, double total,
+                SeededRandom& rng) {
   const double topRoom = 0.3 * std::min(last.length, last.radius - bore);
   const double c1 = rng.uniform(0.3, 1.0) * topRoom;
-  if (topStyle == EndStyle::Chamfer) {
+  if (end.style == EndStyle::Chamfer) {
     profile.lineTo(last.radius, total - c1);
     profile.lineTo(last.radius - c1, total);
-  } else if (topStyle == EndStyle::Round) {
+  } else if (end.style == EndStyle::Round) {
     profile.lineTo(last.radius, total - c1);
     profile.arcTo(last.radius - c1 + c1 * kInvSqrt2, total - c1 + c1 * kInvSqrt2, last.radius - c1, total);
-  } else if (topStyle == EndStyle::Dome) {
-    const double R = topDome * last.radius;
-    const double h = capHeight(last.radius, topDome);
+  } else if (end.style == EndStyle::Dome) {
+    const double R = end.dome_ratio * last.radius;
+    const double h = capHeight(last.radius, end.dome_ratio);
     const double a = 0.5 * std::asin(last.radius / R);
     profile.lineTo(last.radius, total - h);
     profile.arcTo(R * std::sin(a), total - R + R * std::cos(a), 0, total);
   } else {
     profile.lineTo(last.radius, total);
   }
-  if (topStyle == EndStyle::CentreDrill) {
+  if (end.style == EndStyle::CentreDrill) {
     const double drill = rng.uniform(0.12, 0.25) * last.radius;
     const double depth = rng.uniform(0.3, 0.6) * std::min(last.length, 2 * last.radius);
     profile.lineTo(drill, total);
     profile.lineTo(drill, total - depth);
     profile.lineTo(0, total - depth - drill / kDrillPointTan);
-  } else if (topStyle != EndStyle::Dome) {
+  } else if (end.style != EndStyle::Dome) {
     profile.lineTo(bore, total);
   }
-  SolidBuilder part(profile.revolve());
+}
 
-  // Cut features on sections that kept their plain cylinder.
-  for (int i = 0; i < count; ++i) {
-    const Section& s = sections[size_t(i)];
-    if (i == grooveSection || s.length < 12) continue;
+// Keyways, cross holes and wrench flats on sections that kept their plain cylinder.
+void cutFeatures(SolidBuilder& part, const std::vector<Section>& sections, int grooveSection, double bore,
+                 SeededRandom& rng) {
+  for (size_t i = 0; i < sections.size(); ++i) {
+    const Section& s = sections[i];
+    if (int(i) == grooveSection || s.length < 12) continue;
     const double zc = s.z0 + 0.5 * s.length;
     const double u = rng.unit();
     if (u < 0.3) {  // keyway on +X
@@ -269,6 +283,29 @@ BuiltPart buildShaft(SeededRandom& rng) {
                                 2 * s.radius + 2, depth));
     }
   }
+}
+
+}  // namespace
+
+BuiltPart buildShaft(SeededRandom& rng) {
+  const std::vector<Section> sections = randomSections(rng);
+  const double total = sections.back().z0 + sections.back().length;
+  double smallest = sections[0].radius;
+  for (const Section& s : sections) smallest = std::min(smallest, s.radius);
+  const bool hollow = rng.chance(0.15);
+  const double bore = hollow ? rng.uniform(0.3, 0.7) * smallest : 0.0;
+  ShaftEnd bottom, top;
+  bottom.dome_ratio = rng.uniform(1.05, 2.0);
+  top.dome_ratio = rng.uniform(1.05, 2.0);
+  bottom.style = randomEndStyle(sections.front(), bottom.dome_ratio, hollow, rng);
+  top.style = randomEndStyle(sections.back(), top.dome_ratio, hollow, rng);
+
+  HalfProfile profile;
+  drawBottomEnd(profile, sections.front(), bottom, bore, rng);
+  const int grooveSection = drawSections(profile, sections, bore, rng);
+  drawTopEnd(profile, sections.back(), top, bore, total, rng);
+  SolidBuilder part(profile.revolve());
+  cutFeatures(part, sections, grooveSection, bore, rng);
   return part.result();
 }
 
