@@ -142,11 +142,7 @@ void requireSame(int given, int stored, const char* flag, const std::string& run
                 std::to_string(given) + " disagrees (drop the flag or use another --run)");
 }
 
-}  // namespace
-
-FitResult runFit(const FitOptions& options, std::ostream& log) {
-  PatchFolder train_folder(existingSubfolder(options.data_dir, "train").string());
-  PatchFolder val_folder(existingSubfolder(options.data_dir, "val").string());
+void checkFitOptions(const FitOptions& options) {
   if (options.batch) checkPositive(*options.batch, "--batch");
   checkPositive(options.threads, "--threads");
   if (options.learning_rate && !(*options.learning_rate > 0.0)) throw Error("--lr must be positive");
@@ -154,6 +150,197 @@ FitResult runFit(const FitOptions& options, std::ostream& log) {
   if (options.hours && !(*options.hours >= 0.0)) throw Error("--hours must not be negative");
   if (options.val_every.value_or(0) < 0 || options.checkpoint_every.value_or(0) < 0)
     throw Error("--val-every and --checkpoint-every must not be negative");
+}
+
+// What a fit trains and carries from one invocation to the next.
+struct TrainingRun {
+  RunState state;
+  UNet3D model{nullptr};
+  std::unique_ptr<torch::optim::Adam> optimizer;
+  std::optional<EpochSampler> sampler;
+};
+
+// The run of checkpoint.pt, its architecture checked against the flags and the flags given
+// replacing its batch, learning rate and intervals.
+TrainingRun resumeRun(const FitOptions& options, const fs::path& checkpoint_path, const torch::Device& device,
+                      std::ostream& log) {
+  if (!options.init_weights.empty())
+    throw Error("--init starts a new run, but " + options.run_dir + " already holds checkpoint.pt (resume without --init)");
+  LoadedRun loaded = readRunFile(checkpoint_path.string(), true, device);
+  TrainingRun run;
+  RunState& state = run.state;
+  state = loaded.state;
+  if (options.width) requireSame(*options.width, state.architecture.base_width, "--width", options.run_dir);
+  if (options.depth) requireSame(*options.depth, state.architecture.depth, "--depth", options.run_dir);
+  run.model = loaded.model;
+  run.optimizer = std::move(loaded.optimizer);
+  run.sampler = EpochSampler::deserialize(state.sampler, checkpoint_path.string());
+  if (options.batch) state.batch = *options.batch;
+  if (options.learning_rate) state.learning_rate = *options.learning_rate;
+  if (options.val_every) state.val_every = *options.val_every;
+  if (options.checkpoint_every) state.checkpoint_every = *options.checkpoint_every;
+  for (auto& group : run.optimizer->param_groups())
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(state.learning_rate);
+  log << "resuming " << options.run_dir << " at step " << state.step << " (" << state.architecture.describe()
+      << ", epoch " << run.sampler->epoch() << ")\n";
+  return run;
+}
+
+// A new run: random weights from the seed, or those of --init.
+TrainingRun startRun(const FitOptions& options, const fs::path& best_path, const torch::Device& device,
+                     std::ostream& log) {
+  TrainingRun run;
+  RunState& state = run.state;
+  std::optional<net::UNetWeights> init;
+  if (!options.init_weights.empty()) {
+    init = net::readUNetWeights(options.init_weights);
+    if ((options.width && *options.width != init->architecture.base_width) ||
+        (options.depth && *options.depth != init->architecture.depth))
+      throw Error("--init " + options.init_weights + " holds " + init->architecture.describe() +
+                  ", which --width/--depth contradict (drop them)");
+    state.architecture = init->architecture;
+  } else {
+    state.architecture.base_width = options.width.value_or(8);
+    state.architecture.depth = options.depth.value_or(4);
+  }
+  state.architecture.validate("nvd-train fit");
+  state.batch = options.batch.value_or(8);
+  state.learning_rate = options.learning_rate.value_or(1e-4);
+  state.val_every = options.val_every.value_or(200);
+  state.checkpoint_every = options.checkpoint_every.value_or(100);
+  torch::manual_seed(options.seed);  // the initial weights
+  run.model = UNet3D(state.architecture);
+  if (init) loadUNetWeights(run.model, *init);
+  run.model->to(device);
+  run.optimizer =
+      std::make_unique<torch::optim::Adam>(run.model->parameters(), torch::optim::AdamOptions(state.learning_rate));
+  run.sampler.emplace(options.seed);
+  std::error_code error;
+  fs::remove(best_path, error);  // left by an attempt that stopped before its first checkpoint
+  log << "new run " << options.run_dir << ": " << state.architecture.describe() << ", "
+      << net::trainableParameterCount(state.architecture) << " trainable parameters"
+      << (init ? ", starting from " + options.init_weights : std::string()) << "\n";
+  return run;
+}
+
+// The steps of one invocation: each logged to train.csv, validated every val_every steps
+// (best.pt keeps the best validation F1), checkpointed every checkpoint_every steps and when
+// it stops (--steps, --hours or a stop signal).
+class FitLoop {
+ public:
+  FitLoop(TrainingRun& run, const FitOptions& options, const fs::path& run_dir, std::ostream& log)
+      : run_(run),
+        options_(options),
+        checkpoint_path_(run_dir / "checkpoint.pt"),
+        best_path_(run_dir / "best.pt"),
+        log_(log),
+        train_csv_(keptRows(run_dir / "train.csv", kTrainCsvHeader, run.state.step)),
+        val_csv_(keptRows(run_dir / "val.csv", validationCsvHeader(), run.state.step)) {}
+
+  // Returns the stop signal that ended it, or 0.
+  int run(PatchFolder& train_folder, PatchFolder& val_folder, const torch::Device& device) {
+    RunState& state = run_.state;
+    const StopSignals stop_signals;
+    start_ = std::chrono::steady_clock::now();
+    seconds_before_ = state.seconds;
+    // A resumed run's checkpoint already holds its state; a new run writes one even for 0 steps.
+    saved_step_ = fs::exists(checkpoint_path_) ? state.step : -1;
+    if (options_.steps && state.step >= *options_.steps)
+      log_ << "run " << options_.run_dir << " is already at step " << state.step << " (--steps " << *options_.steps
+           << ")\n";
+    run_.model->train();
+    while (!(options_.steps && state.step >= *options_.steps) && !stop_signals.received() &&
+           !(options_.hours && secondsSince(start_) >= *options_.hours * 3600.0)) {
+      trainStep(train_folder, device);
+      if (state.val_every && state.step % state.val_every == 0) validateAndKeepBest(val_folder);
+      if (state.checkpoint_every && state.step % state.checkpoint_every == 0) saveCheckpoint();
+    }
+    if (saved_step_ != state.step) saveCheckpoint();
+    return stop_signals.received();
+  }
+
+ private:
+  // The CSV log at `path` with the rows past `step` dropped, opened for appending.
+  static fs::path keptRows(const fs::path& path, const std::string& header, int64_t step) {
+    keepRowsUpToStep(path, header, step);
+    return path;
+  }
+
+  double runSeconds() const { return seconds_before_ + secondsSince(start_); }
+
+  void trainStep(PatchFolder& train_folder, const torch::Device& device) {
+    RunState& state = run_.state;
+    const auto step_start = std::chrono::steady_clock::now();
+    Batch batch = nextBatch(*run_.sampler, train_folder, state.batch);
+    run_.optimizer->zero_grad();
+    torch::Tensor loss = bandFocalLoss(run_.model->forward(batch.features.to(device)), batch.targets.to(device),
+                                       batch.band.to(device));
+    loss.backward();
+    run_.optimizer->step();
+    ++state.step;
+    const double loss_value = loss.item<double>();
+    const double step_seconds = secondsSince(step_start);
+    loss_sum_since_save_ += loss_value;
+    ++steps_since_save_;
+    char row[160];
+    std::snprintf(row, sizeof row, "%lld,%.3f,%.7g,%.3f", (long long)state.step, runSeconds(), loss_value,
+                  double(state.batch) / step_seconds);
+    train_csv_.row(row);
+  }
+
+  void validateAndKeepBest(PatchFolder& val_folder) {
+    RunState& state = run_.state;
+    val_folder.rescan();
+    if (val_folder.totalPatches() == 0) {
+      log_ << "step " << state.step << ": validation skipped, " << val_folder.folder() << " holds no patch yet\n";
+      return;
+    }
+    const ValidationReport report = validate(run_.model, val_folder, state.batch);
+    val_csv_.row(validationCsvRow(state.step, report));
+    const bool best = report.network.f1() > state.best_f1;
+    log_ << "step " << state.step << ": " << describeValidation(report) << (best ? " (best)" : "") << '\n'
+         << std::flush;
+    if (!best) return;
+    state.best_f1 = report.network.f1();
+    state.best_step = state.step;
+    state.seconds = runSeconds();
+    state.sampler = run_.sampler->serialize();
+    writeRunFile(best_path_.string(), run_.model, nullptr, state);
+  }
+
+  void saveCheckpoint() {
+    RunState& state = run_.state;
+    state.seconds = runSeconds();
+    state.sampler = run_.sampler->serialize();
+    writeRunFile(checkpoint_path_.string(), run_.model, run_.optimizer.get(), state);
+    saved_step_ = state.step;
+    char line[256];
+    std::snprintf(line, sizeof line, "step %lld: mean loss %.5f over the last %lld steps, checkpoint written\n",
+                  (long long)state.step, steps_since_save_ ? loss_sum_since_save_ / double(steps_since_save_) : 0.0,
+                  (long long)steps_since_save_);
+    log_ << line << std::flush;
+    loss_sum_since_save_ = 0.0;
+    steps_since_save_ = 0;
+  }
+
+  TrainingRun& run_;
+  const FitOptions& options_;
+  fs::path checkpoint_path_, best_path_;
+  std::ostream& log_;
+  CsvLog train_csv_, val_csv_;
+  std::chrono::steady_clock::time_point start_;
+  double seconds_before_ = 0;
+  int64_t saved_step_ = -1;
+  double loss_sum_since_save_ = 0.0;
+  int64_t steps_since_save_ = 0;
+};
+
+}  // namespace
+
+FitResult runFit(const FitOptions& options, std::ostream& log) {
+  PatchFolder train_folder(existingSubfolder(options.data_dir, "train").string());
+  PatchFolder val_folder(existingSubfolder(options.data_dir, "val").string());
+  checkFitOptions(options);
   const torch::Device device = trainingDevice(options.device);
 
   std::error_code error;
@@ -161,66 +348,13 @@ FitResult runFit(const FitOptions& options, std::ostream& log) {
   if (!fs::is_directory(options.run_dir, error)) throw Error("cannot create run folder " + options.run_dir);
   const fs::path run_dir(options.run_dir);
   const fs::path checkpoint_path = run_dir / "checkpoint.pt";
-  const fs::path best_path = run_dir / "best.pt";
   torch::set_num_threads(options.threads);
 
-  RunState state;
-  UNet3D model{nullptr};
-  std::unique_ptr<torch::optim::Adam> optimizer;
-  std::optional<EpochSampler> sampler;
-  if (fs::exists(checkpoint_path)) {
-    if (!options.init_weights.empty())
-      throw Error("--init starts a new run, but " + options.run_dir + " already holds checkpoint.pt (resume without --init)");
-    LoadedRun run = readRunFile(checkpoint_path.string(), true, device);
-    state = run.state;
-    if (options.width) requireSame(*options.width, state.architecture.base_width, "--width", options.run_dir);
-    if (options.depth) requireSame(*options.depth, state.architecture.depth, "--depth", options.run_dir);
-    model = run.model;
-    optimizer = std::move(run.optimizer);
-    sampler = EpochSampler::deserialize(state.sampler, checkpoint_path.string());
-    if (options.batch) state.batch = *options.batch;
-    if (options.learning_rate) state.learning_rate = *options.learning_rate;
-    if (options.val_every) state.val_every = *options.val_every;
-    if (options.checkpoint_every) state.checkpoint_every = *options.checkpoint_every;
-    for (auto& group : optimizer->param_groups())
-      static_cast<torch::optim::AdamOptions&>(group.options()).lr(state.learning_rate);
-    log << "resuming " << options.run_dir << " at step " << state.step << " (" << state.architecture.describe()
-        << ", epoch " << sampler->epoch() << ")\n";
-  } else {
-    std::optional<net::UNetWeights> init;
-    if (!options.init_weights.empty()) {
-      init = net::readUNetWeights(options.init_weights);
-      if ((options.width && *options.width != init->architecture.base_width) ||
-          (options.depth && *options.depth != init->architecture.depth))
-        throw Error("--init " + options.init_weights + " holds " + init->architecture.describe() +
-                    ", which --width/--depth contradict (drop them)");
-      state.architecture = init->architecture;
-    } else {
-      state.architecture.base_width = options.width.value_or(8);
-      state.architecture.depth = options.depth.value_or(4);
-    }
-    state.architecture.validate("nvd-train fit");
-    state.batch = options.batch.value_or(8);
-    state.learning_rate = options.learning_rate.value_or(1e-4);
-    state.val_every = options.val_every.value_or(200);
-    state.checkpoint_every = options.checkpoint_every.value_or(100);
-    torch::manual_seed(options.seed);  // the initial weights
-    model = UNet3D(state.architecture);
-    if (init) loadUNetWeights(model, *init);
-    model->to(device);
-    optimizer =
-        std::make_unique<torch::optim::Adam>(model->parameters(), torch::optim::AdamOptions(state.learning_rate));
-    sampler.emplace(options.seed);
-    fs::remove(best_path, error);  // left by an attempt that stopped before its first checkpoint
-    log << "new run " << options.run_dir << ": " << state.architecture.describe() << ", "
-        << net::trainableParameterCount(state.architecture) << " trainable parameters"
-        << (init ? ", starting from " + options.init_weights : std::string()) << "\n";
-  }
+  TrainingRun run = fs::exists(checkpoint_path) ? resumeRun(options, checkpoint_path, device, log)
+                                                : startRun(options, run_dir / "best.pt", device, log);
+  RunState& state = run.state;
   state.data_dir = fs::absolute(options.data_dir).lexically_normal().string();
-  keepRowsUpToStep(run_dir / "train.csv", kTrainCsvHeader, state.step);
-  keepRowsUpToStep(run_dir / "val.csv", validationCsvHeader(), state.step);
-  CsvLog train_csv(run_dir / "train.csv");
-  CsvLog val_csv(run_dir / "val.csv");
+  FitLoop loop(run, options, run_dir, log);
 
   train_folder.rescan();
   val_folder.rescan();
@@ -232,74 +366,9 @@ FitResult runFit(const FitOptions& options, std::ostream& log) {
       << ", checkpoint every " << state.checkpoint_every << " steps, " << options.threads << " threads, device "
       << describeDevice(device) << "\n";
 
-  const StopSignals stop_signals;
-  const auto run_start = std::chrono::steady_clock::now();
-  const double seconds_before = state.seconds;
-  // A resumed run's checkpoint already holds its state; a new run writes one even for 0 steps.
-  int64_t saved_step = fs::exists(checkpoint_path) ? state.step : -1;
-  if (options.steps && state.step >= *options.steps)
-    log << "run " << options.run_dir << " is already at step " << state.step << " (--steps " << *options.steps << ")\n";
-  double loss_sum_since_save = 0.0;
-  int64_t steps_since_save = 0;
-  auto saveCheckpoint = [&] {
-    state.seconds = seconds_before + secondsSince(run_start);
-    state.sampler = sampler->serialize();
-    writeRunFile(checkpoint_path.string(), model, optimizer.get(), state);
-    saved_step = state.step;
-    char line[256];
-    std::snprintf(line, sizeof line, "step %lld: mean loss %.5f over the last %lld steps, checkpoint written\n",
-                  (long long)state.step, steps_since_save ? loss_sum_since_save / double(steps_since_save) : 0.0,
-                  (long long)steps_since_save);
-    log << line << std::flush;
-    loss_sum_since_save = 0.0;
-    steps_since_save = 0;
-  };
-
-  model->train();
-  while (!(options.steps && state.step >= *options.steps) && !stop_signals.received() &&
-         !(options.hours && secondsSince(run_start) >= *options.hours * 3600.0)) {
-    const auto step_start = std::chrono::steady_clock::now();
-    Batch batch = nextBatch(*sampler, train_folder, state.batch);
-    optimizer->zero_grad();
-    torch::Tensor loss = bandFocalLoss(model->forward(batch.features.to(device)), batch.targets.to(device),
-                                       batch.band.to(device));
-    loss.backward();
-    optimizer->step();
-    ++state.step;
-    const double loss_value = loss.item<double>();
-    const double step_seconds = secondsSince(step_start);
-    loss_sum_since_save += loss_value;
-    ++steps_since_save;
-    char row[160];
-    std::snprintf(row, sizeof row, "%lld,%.3f,%.7g,%.3f", (long long)state.step,
-                  seconds_before + secondsSince(run_start), loss_value, double(state.batch) / step_seconds);
-    train_csv.row(row);
-
-    if (state.val_every && state.step % state.val_every == 0) {
-      val_folder.rescan();
-      if (val_folder.totalPatches() == 0) {
-        log << "step " << state.step << ": validation skipped, " << val_folder.folder() << " holds no patch yet\n";
-      } else {
-        const ValidationReport report = validate(model, val_folder, state.batch);
-        val_csv.row(validationCsvRow(state.step, report));
-        const bool best = report.network.f1() > state.best_f1;
-        log << "step " << state.step << ": " << describeValidation(report) << (best ? " (best)" : "") << '\n'
-            << std::flush;
-        if (best) {
-          state.best_f1 = report.network.f1();
-          state.best_step = state.step;
-          state.seconds = seconds_before + secondsSince(run_start);
-          state.sampler = sampler->serialize();
-          writeRunFile(best_path.string(), model, nullptr, state);
-        }
-      }
-    }
-    if (state.checkpoint_every && state.step % state.checkpoint_every == 0) saveCheckpoint();
-  }
-  if (saved_step != state.step) saveCheckpoint();
   FitResult result;
+  result.stop_signal = loop.run(train_folder, val_folder, device);
   result.step = state.step;
-  result.stop_signal = stop_signals.received();
   if (result.stop_signal)
     log << "stopped by " << (result.stop_signal == SIGINT ? "SIGINT" : "SIGTERM") << " at step " << state.step << '\n';
   return result;
