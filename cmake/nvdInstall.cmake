@@ -26,7 +26,7 @@ set(NVD_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/nvd)
 set(NVD_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/nvd)
 
 # Stage libraries: one per NVD_MODULES folder that built a library named nvd_<folder>, plus
-# the Vulkan U-Net library that engine/ops builds. A module added later (e.g. render/) is
+# the Vulkan U-Net library that engine/ops builds and the fitters' library of fit/primitives. A module added later (e.g. render/) is
 # picked up by the same rule.
 set(nvd_installed_libraries "")
 foreach(dir ${NVD_MODULES})
@@ -34,9 +34,11 @@ foreach(dir ${NVD_MODULES})
     list(APPEND nvd_installed_libraries nvd_${dir})
   endif()
 endforeach()
-if(TARGET nvd_engine_unet)
-  list(APPEND nvd_installed_libraries nvd_engine_unet)
-endif()
+foreach(sublibrary nvd_engine_unet nvd_fit_primitives)
+  if(TARGET ${sublibrary})
+    list(APPEND nvd_installed_libraries ${sublibrary})
+  endif()
+endforeach()
 
 # One INTERFACE target for applications: nvd::nvd pulls in every stage and, through them,
 # Vulkan, Eigen, TBB, OpenCASCADE, nlohmann_json and Threads. (`nvd` is the executable's name,

@@ -31,7 +31,7 @@
 #include "core/geometry.h"
 #include "core/grid.h"
 #include "fit/solid_check.h"
-#include "fit/surface.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

@@ -13,7 +13,7 @@
 // not confirmed as adjacent).
 #include <vector>
 
-#include "fit/fit_tolerances.h"
+#include "fit/primitives/fit_tolerances.h"
 #include "fit/reconstruction.h"
 
 namespace nvd::fit {

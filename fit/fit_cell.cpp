@@ -6,14 +6,14 @@
 #include <string>
 
 #include "core/kd_tree.h"
-#include "fit/fit_circle.h"
-#include "fit/fit_cone.h"
-#include "fit/fit_cylinder.h"
-#include "fit/fit_ellipse.h"
-#include "fit/fit_line.h"
-#include "fit/fit_plane.h"
-#include "fit/fit_sphere.h"
-#include "fit/fit_torus.h"
+#include "fit/primitives/fit_circle.h"
+#include "fit/primitives/fit_cone.h"
+#include "fit/primitives/fit_cylinder.h"
+#include "fit/primitives/fit_ellipse.h"
+#include "fit/primitives/fit_line.h"
+#include "fit/primitives/fit_plane.h"
+#include "fit/primitives/fit_sphere.h"
+#include "fit/primitives/fit_torus.h"
 #include "fit/ransac_surfaces.h"
 #include "fit/trim_curve.h"
 

@@ -14,10 +14,10 @@
 #include <optional>
 #include <vector>
 
-#include "fit/curve.h"
-#include "fit/fit_points.h"
-#include "fit/fit_tolerances.h"
-#include "fit/surface.h"
+#include "fit/primitives/curve.h"
+#include "fit/primitives/fit_points.h"
+#include "fit/primitives/fit_tolerances.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

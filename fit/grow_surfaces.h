@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/grid.h"
-#include "fit/surface.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

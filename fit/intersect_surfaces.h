@@ -6,8 +6,8 @@
 // or a pair of nearby curves; the caller falls back to the common boundary then.
 #include <vector>
 
-#include "fit/curve.h"
-#include "fit/surface.h"
+#include "fit/primitives/curve.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <chrono>
 
-#include "fit/fit_tolerances.h"
+#include "fit/primitives/fit_tolerances.h"
 #include "fit/solid_occupancy.h"
-#include "fit/surface.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

@@ -9,8 +9,8 @@
 
 #include <vector>
 
-#include "fit/curve.h"
-#include "fit/surface.h"
+#include "fit/primitives/curve.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/grid.h"
-#include "fit/fit_points.h"
+#include "fit/primitives/fit_points.h"
 
 namespace nvd::fit {
 

@@ -8,12 +8,12 @@
 
 #include "core/geometry.h"
 #include "core/grid.h"
-#include "fit/fit_points.h"
-#include "fit/fit_tolerances.h"
+#include "fit/primitives/fit_points.h"
+#include "fit/primitives/fit_tolerances.h"
 #include "fit/grow_surfaces.h"
 #include "fit/reconstruct.h"
 #include "fit/reconstruction.h"
-#include "fit/surface.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

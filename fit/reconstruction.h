@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "fit/curve.h"
-#include "fit/surface.h"
+#include "fit/primitives/curve.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

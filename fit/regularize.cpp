@@ -5,7 +5,7 @@
 #include <numeric>
 
 #include "fit/fit_cell.h"
-#include "fit/fit_circle.h"
+#include "fit/primitives/fit_circle.h"
 
 namespace nvd::fit {
 

@@ -13,9 +13,9 @@
 //    circle of their mean radius.
 #include <vector>
 
-#include "fit/curve.h"
-#include "fit/fit_points.h"
-#include "fit/surface.h"
+#include "fit/primitives/curve.h"
+#include "fit/primitives/fit_points.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

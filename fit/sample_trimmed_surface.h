@@ -14,8 +14,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "fit/curve.h"
-#include "fit/surface.h"
+#include "fit/primitives/curve.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "core/geometry.h"
-#include "fit/surface.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

@@ -11,7 +11,7 @@
 #include "core/grid.h"
 #include "fit/build_solid.h"
 #include "fit/solid_arrangement.h"
-#include "fit/surface.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/kd_tree.h"
-#include "fit/curve.h"
+#include "fit/primitives/curve.h"
 
 namespace nvd::fit {
 

@@ -1,5 +1,9 @@
 # One test executable per group of fitters / stages; each is added once its source exists.
-foreach(t surface_fitters curve_fitters levenberg_marquardt fit_cell unify_faces unify_faces_per_surface shape_job_in_child
+# The surface fitters and Levenberg-Marquardt link fit/primitives alone (no OpenCASCADE).
+foreach(t surface_fitters levenberg_marquardt)
+  nvd_add_test(test_fit_${t} SOURCES test_${t}.cpp LIBS nvd_fit_primitives)
+endforeach()
+foreach(t curve_fitters fit_cell unify_faces unify_faces_per_surface shape_job_in_child
     points_on_faces step_round_trip support_fit_error solid_steps model_json)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.cpp)
     nvd_add_test(test_fit_${t} SOURCES test_${t}.cpp LIBS nvd_fit)

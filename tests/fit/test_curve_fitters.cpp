@@ -14,10 +14,10 @@
 #include <random>
 #include <vector>
 
-#include "fit/curve.h"
-#include "fit/fit_circle.h"
-#include "fit/fit_ellipse.h"
-#include "fit/fit_line.h"
+#include "fit/primitives/curve.h"
+#include "fit/primitives/fit_circle.h"
+#include "fit/primitives/fit_ellipse.h"
+#include "fit/primitives/fit_line.h"
 #include "fit/sample_curve_points.h"
 #include "fit/trim_curve.h"
 

@@ -11,9 +11,9 @@
 #include <random>
 
 #include "fit/fit_cell.h"
-#include "fit/fit_plane.h"
-#include "fit/fit_torus.h"
-#include "fit/surface.h"
+#include "fit/primitives/fit_plane.h"
+#include "fit/primitives/fit_torus.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 namespace {

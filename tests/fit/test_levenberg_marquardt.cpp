@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "fit/levenberg_marquardt.h"
+#include "fit/primitives/levenberg_marquardt.h"
 
 namespace nvd::fit {
 namespace {

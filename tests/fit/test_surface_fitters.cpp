@@ -1,4 +1,4 @@
-// The analytic surfaces (fit/surface.h) and their fitters.
+// The analytic surfaces (fit/primitives/surface.h) and their fitters.
 //
 // Geometry: for all five types, closest points against a brute-force search over a dense
 // parameter grid, surfacePoint(surfaceParameters(p)) == closestSurfacePoint(p), round
@@ -21,12 +21,12 @@
 #include <random>
 #include <string>
 
-#include "fit/fit_cone.h"
-#include "fit/fit_cylinder.h"
-#include "fit/fit_plane.h"
-#include "fit/fit_sphere.h"
-#include "fit/fit_torus.h"
-#include "fit/surface.h"
+#include "fit/primitives/fit_cone.h"
+#include "fit/primitives/fit_cylinder.h"
+#include "fit/primitives/fit_plane.h"
+#include "fit/primitives/fit_sphere.h"
+#include "fit/primitives/fit_torus.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 namespace {

@@ -4,8 +4,8 @@
 // fillets (a quarter tube along a rounded edge).
 #include <optional>
 
-#include "fit/fit_points.h"
-#include "fit/surface.h"
+#include "fit/primitives/fit_points.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

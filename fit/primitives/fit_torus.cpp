@@ -23,19 +23,19 @@
 // subsample of) all points. Without normals, PCA normals of many (48) neighbours: at
 // the noise of real scans they are far better than those of a tight neighbourhood, and a
 // torus' normals vary slowly.
-#include "fit/fit_torus.h"
+#include "fit/primitives/fit_torus.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "fit/axial_refinement.h"
-#include "fit/centroid.h"
-#include "fit/fit_cylinder.h"
-#include "fit/fit_plane.h"
-#include "fit/fit_tolerances.h"
-#include "fit/levenberg_marquardt.h"
+#include "fit/primitives/axial_refinement.h"
+#include "fit/primitives/centroid.h"
+#include "fit/primitives/fit_cylinder.h"
+#include "fit/primitives/fit_plane.h"
+#include "fit/primitives/fit_tolerances.h"
+#include "fit/primitives/levenberg_marquardt.h"
 
 namespace nvd::fit {
 namespace {

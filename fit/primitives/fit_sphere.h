@@ -3,8 +3,8 @@
 // Levenberg-Marquardt on the point-to-sphere distances.
 #include <optional>
 
-#include "fit/fit_points.h"
-#include "fit/surface.h"
+#include "fit/primitives/fit_points.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

@@ -1,12 +1,12 @@
 // The plane through the centroid minimising the squared orthogonal distances has the
 // scatter's least eigenvector as its normal; u, the most-spread direction, makes the 2-D
 // coordinates' first axis the one along which an arc extends.
-#include "fit/plane_frame.h"
+#include "fit/primitives/plane_frame.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
-#include "fit/centroid.h"
+#include "fit/primitives/centroid.h"
 
 namespace nvd::fit {
 

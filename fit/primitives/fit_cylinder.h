@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
-#include "fit/fit_points.h"
-#include "fit/surface.h"
+#include "fit/primitives/fit_points.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

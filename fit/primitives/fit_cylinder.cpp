@@ -16,18 +16,18 @@
 // needed), the axis point's two offsets perpendicular to the initial axis (sliding along
 // the axis changes nothing) and the radius, with residual = distance to axis - radius. The
 // best candidate is then refined on (an even subsample of) all points.
-#include "fit/fit_cylinder.h"
+#include "fit/primitives/fit_cylinder.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "fit/axial_refinement.h"
-#include "fit/centroid.h"
-#include "fit/fit_plane.h"
-#include "fit/fit_tolerances.h"
-#include "fit/levenberg_marquardt.h"
+#include "fit/primitives/axial_refinement.h"
+#include "fit/primitives/centroid.h"
+#include "fit/primitives/fit_plane.h"
+#include "fit/primitives/fit_tolerances.h"
+#include "fit/primitives/levenberg_marquardt.h"
 
 namespace nvd::fit {
 namespace {

@@ -5,15 +5,15 @@
 // than by distance, so Levenberg-Marquardt on the geometric residuals |p - c| - r then
 // polishes it. The points are centred and scaled first so that the 4x4 system is well
 // conditioned at any position and size.
-#include "fit/fit_sphere.h"
+#include "fit/primitives/fit_sphere.h"
 
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "fit/centroid.h"
-#include "fit/fit_plane.h"
-#include "fit/fit_tolerances.h"
-#include "fit/levenberg_marquardt.h"
+#include "fit/primitives/centroid.h"
+#include "fit/primitives/fit_plane.h"
+#include "fit/primitives/fit_tolerances.h"
+#include "fit/primitives/levenberg_marquardt.h"
 
 namespace nvd::fit {
 namespace {

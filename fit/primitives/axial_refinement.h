@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "core/geometry.h"
-#include "fit/levenberg_marquardt.h"
+#include "fit/primitives/levenberg_marquardt.h"
 
 namespace nvd::fit {
 

@@ -4,13 +4,13 @@
 // the origin is, and fails for planes through it). The same local PCA on k nearest
 // neighbours gives the normals the curved fitters' initialisations need when the input
 // has none.
-#include "fit/fit_plane.h"
+#include "fit/primitives/fit_plane.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "core/kd_tree.h"
-#include "fit/centroid.h"
+#include "fit/primitives/centroid.h"
 
 namespace nvd::fit {
 namespace {

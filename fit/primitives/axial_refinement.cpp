@@ -1,6 +1,6 @@
 // A diverged refinement scores infinity so that a caller's best-of-candidates keeps its
 // other candidates instead of a NaN.
-#include "fit/axial_refinement.h"
+#include "fit/primitives/axial_refinement.h"
 
 #include <limits>
 

@@ -10,17 +10,17 @@
 //     (two tangent offsets of the start normal, renormalised) and radius. Each point gives
 //     the two components of its offset from the circle (radial in-plane, along the normal),
 //     whose squares sum to its squared distance and which stay smooth where it vanishes.
-#include "fit/fit_circle.h"
+#include "fit/primitives/fit_circle.h"
 
 #include <Eigen/Geometry>  // Vec3d::cross, used by Curve::yDirection
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 
-#include "fit/centroid.h"
-#include "fit/fit_tolerances.h"
-#include "fit/levenberg_marquardt.h"
-#include "fit/plane_frame.h"
+#include "fit/primitives/centroid.h"
+#include "fit/primitives/fit_tolerances.h"
+#include "fit/primitives/levenberg_marquardt.h"
+#include "fit/primitives/plane_frame.h"
 
 namespace nvd::fit {
 namespace {

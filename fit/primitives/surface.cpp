@@ -9,7 +9,7 @@
 // h axis (cone), a circle about the origin (sphere) or about (R, 0) (torus). For a torus
 // whose tube crosses the axis (R < r) the mirrored meridian circle about (-R, 0), i.e. the
 // opposite half-plane, can be nearer, so both are tried.
-#include "fit/surface.h"
+#include "fit/primitives/surface.h"
 
 #include <Eigen/Geometry>
 #include <cmath>

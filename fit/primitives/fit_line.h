@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/geometry.h"
-#include "fit/curve.h"
+#include "fit/primitives/curve.h"
 
 namespace nvd::fit {
 

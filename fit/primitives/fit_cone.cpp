@@ -24,18 +24,18 @@
 // This parametrisation stays well conditioned as a -> 0 (where the apex runs off), unlike
 // one by the apex. The apex is recovered at the end as the point where the line meets the
 // axis.
-#include "fit/fit_cone.h"
+#include "fit/primitives/fit_cone.h"
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
 
-#include "fit/axial_refinement.h"
-#include "fit/centroid.h"
-#include "fit/fit_cylinder.h"
-#include "fit/fit_plane.h"
-#include "fit/fit_tolerances.h"
-#include "fit/levenberg_marquardt.h"
+#include "fit/primitives/axial_refinement.h"
+#include "fit/primitives/centroid.h"
+#include "fit/primitives/fit_cylinder.h"
+#include "fit/primitives/fit_plane.h"
+#include "fit/primitives/fit_tolerances.h"
+#include "fit/primitives/levenberg_marquardt.h"
 
 namespace nvd::fit {
 namespace {

@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "fit/fit_points.h"
-#include "fit/surface.h"
+#include "fit/primitives/fit_points.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

@@ -14,16 +14,16 @@
 //     distance: the 3-D distance itself, a hypot of the two, curves too sharply near zero
 //     for Gauss-Newton, which then oscillates instead of converging. The algebraic fit is
 //     biased towards small ellipses on noisy arcs; the geometric step removes that.
-#include "fit/fit_ellipse.h"
+#include "fit/primitives/fit_ellipse.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "fit/centroid.h"
-#include "fit/fit_tolerances.h"
-#include "fit/levenberg_marquardt.h"
-#include "fit/plane_frame.h"
+#include "fit/primitives/centroid.h"
+#include "fit/primitives/fit_tolerances.h"
+#include "fit/primitives/levenberg_marquardt.h"
+#include "fit/primitives/plane_frame.h"
 
 namespace nvd::fit {
 namespace {

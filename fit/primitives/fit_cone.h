@@ -3,8 +3,8 @@
 // semi-angle from the points' meridian line, then geometric Levenberg-Marquardt.
 #include <optional>
 
-#include "fit/fit_points.h"
-#include "fit/surface.h"
+#include "fit/primitives/fit_points.h"
+#include "fit/primitives/surface.h"
 
 namespace nvd::fit {
 

@@ -2,12 +2,12 @@
 // sum |p - c|^2 - d^T S d (S the scatter about c), minimised by c = the centroid and d the
 // scatter's principal eigenvector: the PCA line is already the geometric optimum, so no
 // iterative refinement is needed.
-#include "fit/fit_line.h"
+#include "fit/primitives/fit_line.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "fit/centroid.h"
+#include "fit/primitives/centroid.h"
 
 namespace nvd::fit {
 

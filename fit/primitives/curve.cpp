@@ -14,7 +14,7 @@
 // axis (v = 0) are solved in closed form. The ellipse's length is an elliptic integral,
 // computed by adaptive Gauss-Legendre quadrature (the integrand has a sharp minimum near
 // t = 0, pi for flat ellipses, so fixed panels would be either slow or inaccurate).
-#include "fit/curve.h"
+#include "fit/primitives/curve.h"
 
 #include <Eigen/Geometry>  // Vec3d::cross, used by Curve::yDirection
 #include <algorithm>
