@@ -37,7 +37,7 @@ struct ReconstructArguments {
   std::string input, output, boundary, weights, frame, layout = "cells";
   int resolution = 256;
   bool resolution_given = false;
-  bool quiet = false, json = false, no_residue = false, no_input_points = false, no_solid = false;
+  bool quiet = false, json = false, no_residue = false, no_denoise = false, no_input_points = false, no_solid = false;
   bool no_preview = false;
   bool tta = false;
   uint64_t seed = 0;
@@ -125,6 +125,7 @@ void run(const ReconstructArguments& a) {
   request.frame = frame_given ? &frame : nullptr;
   request.fit.seed = a.seed;
   request.fit.residue_ransac = !a.no_residue;
+  request.denoise = !a.no_denoise;
   request.fit.use_input_points = !a.no_input_points;
   request.solid = !a.no_solid;
   request.boundary.flip_tta = a.tta;
@@ -208,6 +209,8 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
                   "JSON with the frame {center, scale} (or gt.json's grid_frame); default: gt.json beside points.ply, "
                   "else the input's bounding box");
   cmd->add_option("--seed", args->seed, "seed of the RANSAC and sampling steps")->capture_default_str();
+  cmd->add_flag("--no-denoise", args->no_denoise,
+                "keep a noisy cloud's points where they are (by default they are moved onto their local surfaces before the UDF)");
   cmd->add_flag("--no-residue", args->no_residue, "skip the RANSAC pass over band voxels no surface explains");
   cmd->add_flag("--no-input-points", args->no_input_points, "fit on the projected grid nodes only, not on the input points too");
   cmd->add_option("--layout", args->layout,

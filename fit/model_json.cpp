@@ -115,11 +115,20 @@ nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionI
                          {"encloses_volume", e.encloses_volume},
                          {"seconds", e.seconds}});
   }
+  const normals::DenoiseReport& d = info.denoise;
+  j["denoise"] = {{"applied", d.applied}, {"noise_before", f.lengthToUser(d.noise_before)}};
+  if (d.applied)
+    j["denoise"].update({{"noise_after", f.lengthToUser(d.noise_after)},
+                         {"neighbours", d.neighbours},
+                         {"moved_points", d.moved},
+                         {"median_shift", f.lengthToUser(d.median_shift)},
+                         {"seconds", d.seconds}});
   j["noise_estimate"] = f.lengthToUser(r.noise);
   j["seed"] = info.seed;
   j["cells"] = {{"total", r.cells},          {"surface", r.surface_cells}, {"curve", r.curve_cells},
                 {"vertex", r.vertex_cells},  {"unfit", r.unfit_cells},     {"ransac_split", r.ransac_cells}};
   j["merged_surfaces"] = r.merged_surfaces;
+  j["coincident_surfaces"] = r.coincident_surfaces;
   j["residue_surfaces"] = r.residue_surfaces;
   j["residue_points"] = r.residue_points;
   j["simpler_types"] = r.simpler_types;

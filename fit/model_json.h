@@ -11,6 +11,7 @@
 #include "core/frame.h"
 #include "fit/build_solid.h"
 #include "fit/reconstruction.h"
+#include "normals/denoise_points.h"
 #include "normals/estimate_normals.h"
 #include <nlohmann/json_fwd.hpp>
 
@@ -29,6 +30,7 @@ struct ReconstructionInfo {
   std::string frame_source;      // "bounding box", or the file it came from
   std::string normals = "none";  // the points' normals: "given", "estimated" or "none"
   normals::NormalEstimate normal_estimate;  // when estimated
+  normals::DenoiseReport denoise;           // whether the points were moved onto their surfaces
   CanonicalFrame frame;
   std::vector<StageTime> times;  // stages before fitting (udf, boundary, cells)
   uint64_t seed = 0;

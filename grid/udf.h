@@ -34,6 +34,9 @@ struct UdfOptions {
   // where PCA disks blend two faces) before its UDF, when it is loaded through
   // grid/udf_input.h with use_input_normals; false: PCA disks, as the network was trained on.
   bool estimate_missing_normals = true;
+  // A noisy cloud's points are moved onto their local surfaces before the UDF
+  // (normals/denoise_points.h), when loaded through grid/udf_input.h with normals.
+  bool denoise = true;
   int neighbours = 10;             // k of the kNN PCA and of the disk radius
   float disk_radius_scale = 0.45f;  // disk radius = scale x distance to the k-th neighbour
   int cell_nodes = 0;              // cell edge of the acceleration grid in nodes; 0: defaultUdfCellNodes

@@ -7,6 +7,7 @@
 #include "io/grid_npy.h"
 #include "io/input_file.h"
 #include "io/readers.h"
+#include "normals/prepare_cloud.h"
 
 namespace nvd::grid {
 
@@ -45,16 +46,18 @@ UdfInput loadOrComputeUdf(gpu::Context& context, const std::string& path, int re
   return in;
 }
 
+
 void computeCloudUdf(gpu::Context& context, UdfInput& in, int resolution, const UdfOptions& options,
                      bool with_pca_udf) {
-  if (in.points.hasNormals()) {
-    in.normals = "given";
-  } else if (options.estimate_missing_normals && options.use_input_normals && options.surface_aware) {
-    normals::CloudNormals estimated = normals::estimateNormals(in.points);
-    in.points.normals = std::move(estimated.normals);
-    in.normal_estimate = estimated.estimate;
-    in.normals = "estimated";
-  }
+  normals::PrepareOptions prepare;
+  prepare.estimate_missing = options.estimate_missing_normals && options.use_input_normals && options.surface_aware;
+  prepare.denoise = options.denoise;
+  prepare.voxel = gridSpacing(resolution);
+  normals::PreparedCloud prepared = normals::prepareCloud(std::move(in.points), prepare);
+  in.points = std::move(prepared.cloud);
+  in.normals = prepared.normals;
+  in.normal_estimate = prepared.normal_estimate;
+  in.denoise = prepared.denoise;
   in.input_normals = options.use_input_normals && in.points.hasNormals();
   if (with_pca_udf && in.input_normals && options.surface_aware) {
     PointUdfPair pair = computePointUdfPair(context, in.points, resolution, options);

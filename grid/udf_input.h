@@ -7,7 +7,7 @@
 #include "core/frame.h"
 #include "core/grid.h"
 #include "grid/udf.h"
-#include "normals/estimate_normals.h"
+#include "normals/prepare_cloud.h"
 
 namespace nvd::gpu {
 class Context;
@@ -29,6 +29,7 @@ struct UdfInput {
   // Where points.normals came from: "given" (the file's), "estimated" (below), or "none".
   std::string normals = "none";
   normals::NormalEstimate normal_estimate;  // when estimated
+  normals::DenoiseReport denoise;           // whether the points were moved onto their surfaces
 };
 
 // `given_frame` replaces the input's bounding-box frame (ignored for a grid, which is already

@@ -2,6 +2,9 @@
 # plane fits that keep sharp edges, oriented toward the outside of the cloud's own occupancy.
 add_library(nvd_normals STATIC
   estimate_noise.cpp
+  local_quadric.cpp
+  denoise_points.cpp
+  prepare_cloud.cpp
   local_planes.cpp
   estimate_normals.cpp
   orient_normals.cpp

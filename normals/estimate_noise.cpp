@@ -3,17 +3,35 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "core/kd_tree.h"
+#include "normals/local_quadric.h"
 
 namespace nvd::normals {
 
-double estimateNoise(const PointCloud& cloud, int k) {
-  if (cloud.size() < size_t(k) + 1) return 0.0;
-  const KdTree tree(cloud.points);
-  const size_t samples = std::min<size_t>(cloud.size(), 2000);
-  std::vector<double> residuals;
-  residuals.reserve(samples);
+namespace {
+
+// The inverse of P(|Z| <= z) for a standard normal Z, by bisection on erf.
+double absoluteNormalQuantile(double q) {
+  double lo = 0, hi = 10;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (std::erf(mid / std::sqrt(2.0)) < q ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+struct Residuals {
+  std::vector<double> heights;  // |residual| of each sampled point against its neighbours' quadric
+  double median_radius = 0;     // of the sampled neighbourhoods
+};
+
+Residuals quadricResiduals(const PointCloud& cloud, const KdTree& tree, int k, size_t samples) {
+  Residuals out;
+  std::vector<double> radii;
+  samples = std::min(cloud.size(), samples);
   for (size_t s = 0; s < samples; ++s) {
     const size_t i = s * cloud.size() / samples;
     const auto nb = tree.nearestK(cloud.points[i], k, int(i));
@@ -27,24 +45,47 @@ double estimateNoise(const PointCloud& cloud, int k) {
       cov += d * d.transpose();
     }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-    const Eigen::Matrix3d frame = eig.eigenvectors();  // columns: normal, then tangents
-    Eigen::MatrixXd A(nb.size(), 6);
-    Eigen::VectorXd h(nb.size());
-    for (size_t r = 0; r < nb.size(); ++r) {
-      const Vec3d q = frame.transpose() * (cloud.points[nb[r].second].cast<double>() - mean);
-      A.row(r) << q[1] * q[1], q[1] * q[2], q[2] * q[2], q[1], q[2], 1.0;
-      h[r] = q[0];
-    }
-    const Eigen::VectorXd c = A.colPivHouseholderQr().solve(h);
-    const Vec3d q = frame.transpose() * (cloud.points[i].cast<double>() - mean);
-    const double predicted = c[0] * q[1] * q[1] + c[1] * q[1] * q[2] + c[2] * q[2] * q[2] + c[3] * q[1] + c[4] * q[2] + c[5];
-    if (std::isfinite(predicted)) residuals.push_back(std::abs(q[0] - predicted));
+    std::vector<int> members;
+    members.reserve(nb.size());
+    for (const auto& [d2, j] : nb) members.push_back(j);
+    // The frame's columns: normal, then tangents.
+    const std::optional<HeightQuadric> quadric = fitHeightQuadric(cloud.points, members, mean, eig.eigenvectors());
+    if (!quadric) continue;
+    const double residual = quadric->residual(cloud.points[i].cast<double>());
+    if (!std::isfinite(residual)) continue;
+    out.heights.push_back(std::abs(residual));
+    radii.push_back(std::sqrt(double(nb.back().first)));
   }
-  if (residuals.empty()) return 0.0;
-  std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
-  // The neighbours' own noise also enters the quadric: with 6 coefficients over k points the
-  // prediction's variance is about 6/k of sigma^2.
-  return 1.4826 * residuals[residuals.size() / 2] / std::sqrt(1.0 + 6.0 / double(k));
+  if (!radii.empty()) {
+    std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+    out.median_radius = radii[radii.size() / 2];
+  }
+  return out;
+}
+
+// sigma from the residuals' quantile; the neighbours' own noise also enters the quadric: with
+// 6 coefficients over k points the prediction's variance is about 6/k of sigma^2.
+double sigmaOf(Residuals& r, int k, double quantile) {
+  if (r.heights.empty()) return 0.0;
+  const size_t at = std::min(r.heights.size() - 1, size_t(quantile * double(r.heights.size())));
+  std::nth_element(r.heights.begin(), r.heights.begin() + at, r.heights.end());
+  return r.heights[at] / absoluteNormalQuantile(quantile) / std::sqrt(1.0 + 6.0 / double(k));
+}
+
+}  // namespace
+
+double estimateNoise(const PointCloud& cloud, const NoiseOptions& o) {
+  int k = o.neighbours;
+  if (cloud.size() < size_t(k) + 1) return 0.0;
+  const KdTree tree(cloud.points);
+  Residuals residuals = quadricResiduals(cloud, tree, k, o.samples);
+  double sigma = sigmaOf(residuals, k, o.quantile);
+  while (2 * k <= o.max_neighbours && cloud.size() >= size_t(2 * k) + 1 && residuals.median_radius < o.radius_sigmas * sigma) {
+    k *= 2;
+    residuals = quadricResiduals(cloud, tree, k, o.samples);
+    sigma = sigmaOf(residuals, k, o.quantile);
+  }
+  return sigma;
 }
 
 }  // namespace nvd::normals

@@ -49,14 +49,21 @@ void announce(const StageStarted& started, const char* stage) {
   if (started) started(stage);
 }
 
+grid::UdfOptions udfOptionsOf(const ReconstructionRequest& request) {
+  grid::UdfOptions options;
+  options.denoise = request.denoise;
+  return options;
+}
+
 // Points already in memory and canonical: only their UDF is computed (timed like
 // loadOrComputeUdf, which also times reading the file).
+
 grid::UdfInput pointsUdf(gpu::Context& context, const ReconstructionRequest& request, bool with_pca_udf) {
   if (!request.frame) throw Error(request.input + ": in-memory points need the canonical frame they are in");
   grid::UdfInput in;
   in.points = *request.points;
   const auto t0 = Clock::now();
-  grid::computeCloudUdf(context, in, request.resolution, {}, with_pca_udf);
+  grid::computeCloudUdf(context, in, request.resolution, udfOptionsOf(request), with_pca_udf);
   in.seconds = since(t0);
   in.frame = *request.frame;
   in.kind = "point cloud";
@@ -178,14 +185,15 @@ ReconstructionRun cellsOfRequest(gpu::Context& context, const ReconstructionRequ
   // The network's own field comes from the same pass (boundaryOf).
   const bool network = request.boundary.source == grid::BoundarySource::Network;
   run.input = request.points ? pointsUdf(context, request, network)
-                             : grid::loadOrComputeUdf(context, request.input, request.resolution, {}, request.frame,
-                                                      network);
+                             : grid::loadOrComputeUdf(context, request.input, request.resolution, udfOptionsOf(request),
+                                                      request.frame, network);
   grid::UdfInput& in = run.input;
   checkGridBinding(context, in.udf.resolution);
   info.frame = in.frame;
   info.input_kind = in.kind;
   info.normals = in.normals;
   info.normal_estimate = in.normal_estimate;
+  info.denoise = in.denoise;
   info.times.push_back({"udf", in.seconds});
   report(progress, "udf", in.seconds,
          in.kind + (in.elements ? ", " + std::to_string(in.elements) + " elements" : std::string()) + ", " +
@@ -193,6 +201,8 @@ ReconstructionRun cellsOfRequest(gpu::Context& context, const ReconstructionRequ
              (in.normals == "estimated" ? ", normals estimated (k = " + std::to_string(in.normal_estimate.neighbours) +
                                               (in.normal_estimate.encloses_volume ? "" : ", an open sheet: signs only consistent") + ")"
                                         : std::string()) +
+             (in.denoise.applied ? ", noise " + numberText(std::round(in.denoise.noise_before / gridSpacing(in.udf.resolution) * 100) / 100) +
+                                       " voxels: points denoised" : std::string()) +
              (in.pca_udf.data.empty() ? "" : ", with the bare-cloud UDF for the network") +
              ", frame: " + info.frame_source);
 
@@ -247,15 +257,21 @@ ReconstructionRun computeCells(gpu::Context& context, const ReconstructionReques
 void fitAndSolid(ReconstructionRun& run, const ReconstructionRequest& request, const StageProgress& progress,
                  const StageStarted& started) {
   announce(started, "fit");
+  fit::ReconstructOptions fit_options = request.fit;
+  // The fit allows for the input's noise, not for the denoised points' smaller spread: their
+  // error is a smooth wave shared by neighbours (normals/denoise_points.h), which tolerances
+  // for independent noise do not model. Measured on occt-misc's wedge_ok at 0.5 % noise:
+  // with the spread left (0.37 sigma) as the noise, 24 planes for its 6; with the input's, 7.
+  if (fit_options.noise < 0 && run.input.denoise.applied) fit_options.noise = run.input.denoise.noise_before;
   if (!run.analytic_cells) {
-    run.model = fit::reconstruct(run.input.udf, run.cells.labels, run.input.points, request.fit);
+    run.model = fit::reconstruct(run.input.udf, run.cells.labels, run.input.points, fit_options);
   } else {
     // The two fits run side by side: each has long serial stretches the other fills.
     const auto t0 = Clock::now();
     fit::Reconstruction rival;
     tbb::parallel_invoke(
-        [&] { run.model = fit::reconstruct(run.input.udf, run.cells.labels, run.input.points, request.fit); },
-        [&] { rival = fit::reconstruct(run.input.udf, run.analytic_cells->labels, run.input.points, request.fit); });
+        [&] { run.model = fit::reconstruct(run.input.udf, run.cells.labels, run.input.points, fit_options); },
+        [&] { rival = fit::reconstruct(run.input.udf, run.analytic_cells->labels, run.input.points, fit_options); });
     const double fit_seconds = since(t0);
     const double network_error = fit::supportWeightedFitError(run.model);
     const double analytic_error = fit::supportWeightedFitError(rival);

@@ -98,6 +98,7 @@ struct ReconstructionRequest {
   const CanonicalFrame* frame = nullptr;
   std::string frame_source = "bounding box";  // model.json's name for where `frame` came from
   int resolution = 256;
+  bool denoise = true;             // a noisy cloud's points onto their surfaces (grid::UdfOptions::denoise)
   grid::BoundaryOptions boundary;  // setReconstructionBoundary
   // With the network boundary: also cut the analytic rule's cells on the fitting's field, fit
   // both, keep the better model (picksBetweenBoundaries).

@@ -1,1 +1,2 @@
 nvd_add_test(test_normals_estimate SOURCES test_estimate_normals.cpp LIBS nvd_normals nvd_cad)
+nvd_add_test(test_normals_denoise SOURCES test_denoise_points.cpp LIBS nvd_normals nvd_cad)

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "../cad/cad_test_shapes.h"
+#include "noisy_cad_cloud.h"
 #include "cad/ground_truth.h"
 #include "cad/poisson_points.h"
 #include "core/error.h"
@@ -25,27 +26,9 @@
 namespace nvd {
 namespace {
 
-constexpr double kDiagonal = 1.6;  // canonical frame
 const double kEdgeDistance = 2 * gridSpacing(256);
-
-struct Sample {
-  PointCloud bare;                // what a scanner gives
-  std::vector<Vec3f> true_normals;
-};
-
-Sample sampled(const TopoDS_Shape& shape, double noise_share, uint64_t seed = 1) {
-  const cad::GroundTruth gt = cad::extractGroundTruth(shape);
-  const cad::PoissonPoints poisson = cad::poissonDiskPoints(gt, 10000, seed);
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> gauss(0.0, noise_share * kDiagonal);
-  Sample s;
-  for (size_t i = 0; i < poisson.samples.size(); ++i) {
-    const Vec3d jitter(gauss(rng), gauss(rng), gauss(rng));
-    s.bare.points.push_back((poisson.samples.points[i] + (noise_share > 0 ? jitter : Vec3d::Zero())).cast<float>());
-    s.true_normals.push_back(poisson.samples.normals[i].cast<float>());
-  }
-  return s;
-}
+using test::Sample;
+using test::sampled;
 
 // Plain PCA over the same k nearest neighbours: what the UDF's disks used for a bare cloud.
 std::vector<Vec3f> pcaNormals(const PointCloud& cloud, int k) {

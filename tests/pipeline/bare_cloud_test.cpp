@@ -1,13 +1,15 @@
 // A bare cloud (no normals, as a scanner gives) reconstructs like the same cloud with its true
 // normals: the reconstruction chain (pipeline/, analytic boundary, R = 128) on a cube, a
 // cylinder with a coaxial hole and a box with every edge filleted, 10k Poisson-disk points,
-// clean and with Gaussian noise of 0.5 % of the diagonal. The goal: the estimated normals
-// (normals/estimate_normals.h) give the surface, curve and vertex counts by type that the true
-// normals give, and the run's info says they were estimated. The clean cube and cylinder meet
-// it. Where they do not yet (the filleted box's curves, the noisy clouds: there the true
-// normals' model is wrong too, 14 planes for the cube), the test asserts the measured count
-// difference (the sum over types of |estimated - true|) so that it cannot grow, and prints the
-// goal of 0 beside it.
+// clean and with Gaussian noise of 0.5 % (the cube also 1 %) of the diagonal. The goal: the
+// estimated normals (normals/estimate_normals.h) give the surface, curve and vertex counts by
+// type that the true normals give, and the run's info says they were estimated. The clean cube
+// and cylinder meet it. Where they do not yet, the test asserts the measured count difference
+// (the sum over types of |estimated - true|) so that it cannot grow, and prints the goal of 0
+// beside it: the filleted box's curves; the noisy clouds, which are denoised
+// (normals/denoise_points.h) with either normals: at 0.5 % the true normals give the cube's
+// 6 planes, 12 lines and 8 vertices and the estimated ones 8 planes (before denoising the true
+// normals gave 14); at 1 % the true normals give 8 planes, the estimated ones 7.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -107,12 +109,13 @@ void BareCloud::expectSameModel(const char* name, const TopoDS_Shape& shape, dou
 
 TEST_F(BareCloud, CubeGivesTheModelOfTrueNormals) {
   expectSameModel("cube", cad::test::makeBox(1, 1, 1), 0, 0);
-  expectSameModel("cube, 0.5 % noise", cad::test::makeBox(1, 1, 1), 0.005, 7);
+  expectSameModel("cube, 0.5 % noise", cad::test::makeBox(1, 1, 1), 0.005, 4);
+  expectSameModel("cube, 1 % noise", cad::test::makeBox(1, 1, 1), 0.01, 3);
 }
 
 TEST_F(BareCloud, CylinderWithHoleGivesTheModelOfTrueNormals) {
   expectSameModel("cylinder with a hole", cad::test::makeCylinderWithHole(), 0, 0);
-  expectSameModel("cylinder with a hole, 0.5 % noise", cad::test::makeCylinderWithHole(), 0.005, 4);
+  expectSameModel("cylinder with a hole, 0.5 % noise", cad::test::makeCylinderWithHole(), 0.005, 3);
 }
 
 TEST_F(BareCloud, FilletedBoxGivesTheModelOfTrueNormals) {
