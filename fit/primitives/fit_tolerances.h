@@ -19,14 +19,11 @@ struct FitTolerances {
   double surface() const { return std::max(0.2 * voxel, 2.0 * noise); }
   double curve() const { return std::max(1.0 * voxel, 2.0 * noise); }
   // A simpler surface type wins when its error exceeds the best one's by at most 1.5x + this
-  // (on clean points this only ties exact fits); a union of two pieces is accepted by the same
-  // rule against each piece's own fit. Noisy points (denoised ones too: they keep a smooth
-  // wave of about the noise left, normals/denoise_points.h) let a small piece's own fit follow
-  // what a whole face's cannot, which no factor on the piece's error covers: the noise is added.
-  double slack() const { return std::max(0.002 * voxel, noise); }
+  // (the factor covers noise; this only ties exact fits).
+  double slack() const { return 0.002 * voxel; }
   // The same on projected nodes, whose UDF error (~0.15 voxel) a more flexible type absorbs
   // in part.
-  double projectedSlack() const { return std::max(0.1 * voxel, noise); }
+  double projectedSlack() const { return 0.1 * voxel; }
   // A point is an inlier of a primitive (RANSAC, growth into the boundary layer) below this.
   double inlier() const { return std::max(0.5 * voxel, 3.0 * noise); }
   // A cell whose points all sit this close to their centroid is a vertex.
