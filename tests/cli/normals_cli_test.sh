@@ -1,7 +1,8 @@
 # `nvd normals` as a user runs it: a bare cloud of a box gets unit normals that point outward
 # (written beside the points in the input's units), --score against the normals the file
 # carries, an open sheet still gets consistent normals and says it encloses no volume, and bad
-# input gets one line and exit 1.
+# input gets one line and exit 1. A noisy box is denoised (says so, and its points come closer
+# to the faces) unless --no-denoise.
 source "$(dirname "$0")/../cli/harness.sh" "$@"
 
 # A 2 x 1 x 0.5 box in millimetres, 4000 points on its faces with their outward normals.
@@ -11,7 +12,7 @@ random.seed(7)
 size = (2.0, 1.0, 0.5)
 areas = [size[1] * size[2], size[0] * size[2], size[0] * size[1]]
 with open(sys.argv[1] + "/box.xyz", "w") as bare, open(sys.argv[1] + "/box_normals.xyz", "w") as given, \
-        open(sys.argv[1] + "/sheet.xyz", "w") as sheet:
+        open(sys.argv[1] + "/sheet.xyz", "w") as sheet, open(sys.argv[1] + "/noisy_box.xyz", "w") as noisy:
     for _ in range(4000):
         axis = random.choices(range(3), weights=areas)[0]
         side = random.choice((0.0, 1.0))
@@ -21,6 +22,8 @@ with open(sys.argv[1] + "/box.xyz", "w") as bare, open(sys.argv[1] + "/box_norma
         n[axis] = 1.0 if side else -1.0
         bare.write("%.6f %.6f %.6f\n" % tuple(p))
         given.write("%.6f %.6f %.6f %g %g %g\n" % (*p, *n))
+        # Gaussian noise of 1 % of the diagonal (2.3 mm): 2 voxels at R = 256.
+        noisy.write("%.6f %.6f %.6f\n" % tuple(c + random.gauss(0, 0.0229) for c in p))
     for _ in range(2000):
         x, y = random.uniform(0, 3), random.uniform(0, 2)
         sheet.write("%.6f %.6f %.6f\n" % (x, y, 0.2 * math.sin(x)))
@@ -58,6 +61,41 @@ if "$NVD" normals "$WORK/sheet.xyz" 2> "$WORK/sheet.err" && grep -q "encloses no
   ok "an open sheet says its signs are only consistent"
 else
   bad "open sheet: $(cat "$WORK/sheet.err")"
+fi
+
+# The RMS distance of a PLY's points to the nearest face of the box (inside or out).
+face_rms() {
+  python3 - "$1" <<'PY'
+import math, struct, sys
+f = open(sys.argv[1], "rb")
+count = 0
+while True:
+    words = f.readline().decode().split()
+    if words[:2] == ["element", "vertex"]: count = int(words[2])
+    if words == ["end_header"]: break
+size = (2.0, 1.0, 0.5)
+total = 0.0
+for x, y, z, *_ in struct.iter_unpack("<6f", f.read(24 * count)):
+    p = (x, y, z)
+    inside = all(0 <= p[a] <= size[a] for a in range(3))
+    if inside:
+        d = min(min(p[a], size[a] - p[a]) for a in range(3))
+    else:
+        d = math.sqrt(sum(max(0.0, -p[a], p[a] - size[a]) ** 2 for a in range(3)))
+    total += d * d
+print("%.5f" % math.sqrt(total / count))
+PY
+}
+if "$NVD" normals "$WORK/noisy_box.xyz" -o "$WORK/denoised.ply" 2> "$WORK/noisy.err" && grep -q "moved onto their surfaces" "$WORK/noisy.err" &&
+  "$NVD" normals "$WORK/noisy_box.xyz" -o "$WORK/kept.ply" --no-denoise 2> "$WORK/kept.err" && ! grep -q "moved onto" "$WORK/kept.err"; then
+  denoised=$(face_rms "$WORK/denoised.ply") kept=$(face_rms "$WORK/kept.ply")
+  if python3 -c "import sys; sys.exit(0 if $denoised < 0.5 * $kept else 1)"; then
+    ok "a noisy box is denoised: RMS distance to its faces $kept -> $denoised mm ($(grep moved "$WORK/noisy.err" | cut -c14-))"
+  else
+    bad "denoising did not bring the points closer: $kept -> $denoised"
+  fi
+else
+  bad "noisy box: $(cat "$WORK/noisy.err" "$WORK/kept.err")"
 fi
 
 expect_one_line_error() {  # NAME PATTERN COMMAND...

@@ -9,7 +9,8 @@
 // beside it: the filleted box's curves; the noisy clouds, which are denoised
 // (normals/denoise_points.h) with either normals: at 0.5 % the true normals give the cube's
 // 6 planes, 12 lines and 8 vertices and the estimated ones 8 planes (before denoising the true
-// normals gave 14); at 1 % the true normals give 8 planes, the estimated ones 7.
+// normals gave 14); at 1 % the true normals give 8 planes and a cylinder, the estimated ones
+// 6 planes and a cylinder.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -97,6 +98,9 @@ void BareCloud::expectSameModel(const char* name, const TopoDS_Shape& shape, dou
   EXPECT_EQ(given.info.normals, "given");
   EXPECT_EQ(estimated.info.normals, "estimated");
   EXPECT_TRUE(estimated.info.normal_estimate.encloses_volume);
+  // Noise of 0.5 % of the diagonal is half a voxel at R = 128: denoised; clean points are not.
+  EXPECT_EQ(given.info.denoise.applied, noise_share > 0) << name;
+  EXPECT_EQ(estimated.info.denoise.applied, noise_share > 0) << name;
   const int difference = countDifference(estimated.model, given.model);
   if (measured_difference == 0) {
     EXPECT_EQ(counts(estimated.model), counts(given.model)) << name;
@@ -110,7 +114,7 @@ void BareCloud::expectSameModel(const char* name, const TopoDS_Shape& shape, dou
 TEST_F(BareCloud, CubeGivesTheModelOfTrueNormals) {
   expectSameModel("cube", cad::test::makeBox(1, 1, 1), 0, 0);
   expectSameModel("cube, 0.5 % noise", cad::test::makeBox(1, 1, 1), 0.005, 4);
-  expectSameModel("cube, 1 % noise", cad::test::makeBox(1, 1, 1), 0.01, 3);
+  expectSameModel("cube, 1 % noise", cad::test::makeBox(1, 1, 1), 0.01, 4);
 }
 
 TEST_F(BareCloud, CylinderWithHoleGivesTheModelOfTrueNormals) {
