@@ -12,7 +12,6 @@
 #include "fit/find_vertices.h"
 #include "fit/projected_points.h"
 #include "fit/ransac_surfaces.h"
-#include "fit/merge_coincident.h"
 #include "fit/reconstruct_stages.h"
 #include "fit/regularize.h"
 #include "normals/estimate_noise.h"
@@ -258,8 +257,6 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
   // The pieces of one face that were given flexible types apart (a chamfer cone split into
   // three tori) are now the same surface, and two coincident faces break the arrangement.
   if (r.simpler_types > 0) owner = growth.mergeAdjacent(instances, r);
-  r.coincident_surfaces = mergeCoincidentSurfaces(instances, support, tol);
-  if (r.coincident_surfaces > 0) owner = growth.grown(instances);
   finalSurfaces(instances, owner, support, tol, r);
   r.times.push_back({"retype and merge", since(t0)});
 
