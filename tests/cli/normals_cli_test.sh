@@ -29,6 +29,19 @@ with open(sys.argv[1] + "/box.xyz", "w") as bare, open(sys.argv[1] + "/box_norma
         sheet.write("%.6f %.6f %.6f\n" % (x, y, 0.2 * math.sin(x)))
 PY
 
+# The (x, y, z, nx, ny, nz) rows of a PLY that nvd normals writes (binary float32).
+cat > "$WORK/ply_rows.py" <<'PY'
+import struct
+def rows_of(path):
+    with open(path, "rb") as f:
+        count = 0
+        while True:
+            words = f.readline().decode().split()
+            if words[:2] == ["element", "vertex"]: count = int(words[2])
+            if words == ["end_header"]: break
+        return list(struct.iter_unpack("<6f", f.read(24 * count)))
+PY
+
 if "$NVD" normals "$WORK/box.xyz" -o "$WORK/box.ply" 2> "$WORK/box.err" && grep -q "signs from the outside" "$WORK/box.err"; then
   ok "a bare box gets normals"
 else
@@ -37,14 +50,10 @@ fi
 # Every written normal is unit length and points away from the box's centre, and the points
 # are the input's (millimetres, not the canonical frame).
 if python3 - "$WORK/box.ply" <<'PY'
-import struct, sys
-f = open(sys.argv[1], "rb")
-count = 0
-while True:
-    words = f.readline().decode().split()
-    if words[:2] == ["element", "vertex"]: count = int(words[2])
-    if words == ["end_header"]: break
-rows = list(struct.iter_unpack("<6f", f.read(24 * count)))
+import sys
+sys.path.insert(0, sys.argv[1].rsplit("/", 1)[0])
+from ply_rows import rows_of
+rows = rows_of(sys.argv[1])
 assert len(rows) == 4000, len(rows)
 outward = sum((x - 1.0) * nx + (y - 0.5) * ny + (z - 0.25) * nz > 0 for x, y, z, nx, ny, nz in rows)
 unit = all(abs(nx * nx + ny * ny + nz * nz - 1) < 1e-4 for *_, nx, ny, nz in rows)
@@ -66,16 +75,13 @@ fi
 # The RMS distance of a PLY's points to the nearest face of the box (inside or out).
 face_rms() {
   python3 - "$1" <<'PY'
-import math, struct, sys
-f = open(sys.argv[1], "rb")
-count = 0
-while True:
-    words = f.readline().decode().split()
-    if words[:2] == ["element", "vertex"]: count = int(words[2])
-    if words == ["end_header"]: break
+import math, sys
+sys.path.insert(0, sys.argv[1].rsplit("/", 1)[0])
+from ply_rows import rows_of
 size = (2.0, 1.0, 0.5)
+rows = rows_of(sys.argv[1])
 total = 0.0
-for x, y, z, *_ in struct.iter_unpack("<6f", f.read(24 * count)):
+for x, y, z, *_ in rows:
     p = (x, y, z)
     inside = all(0 <= p[a] <= size[a] for a in range(3))
     if inside:
@@ -83,7 +89,7 @@ for x, y, z, *_ in struct.iter_unpack("<6f", f.read(24 * count)):
     else:
         d = math.sqrt(sum(max(0.0, -p[a], p[a] - size[a]) ** 2 for a in range(3)))
     total += d * d
-print("%.5f" % math.sqrt(total / count))
+print("%.5f" % math.sqrt(total / len(rows)))
 PY
 }
 if "$NVD" normals "$WORK/noisy_box.xyz" -o "$WORK/denoised.ply" 2> "$WORK/noisy.err" && grep -q "moved onto their surfaces" "$WORK/noisy.err" &&
