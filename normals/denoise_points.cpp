@@ -32,7 +32,8 @@ Vec3f projected(size_t i, const PointCloud& cloud, const std::vector<int>& neigh
   std::vector<int> members{int(i)};
   for (int j : neighbours) {
     const Vec3d q = cloud.points[j].cast<double>();
-    if (std::abs(cloud.normals[j].cast<double>().normalized().dot(n)) >= min_agreement && std::abs((q - p).dot(n)) <= band)
+    // Signed: the other side of a thin wall faces the other way and is another surface.
+    if (cloud.normals[j].cast<double>().normalized().dot(n) >= min_agreement && std::abs((q - p).dot(n)) <= band)
       members.push_back(j);
   }
   if (int(members.size()) < o.min_members) return cloud.points[i];

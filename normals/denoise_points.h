@@ -21,7 +21,7 @@ struct DenoiseOptions {
   int min_neighbours = 16;    // k on a mildly noisy cloud
   int max_neighbours = 96;    // the most k grows to (its radius must stay below the faces')
   double residual_target_voxels = 0.25;  // k grows until sigma * sqrt(6 / k) reaches this
-  double normal_agreement_degrees = 30;  // a neighbour whose normal differs more is on another face
+  double normal_agreement_degrees = 30;  // a neighbour whose normal differs more is on another face (or side)
   double height_band_sigmas = 4;         // ... or one farther than this from the point's tangent plane
   int min_members = 12;                  // fewer agreeing neighbours: the point stays
   double max_shift_sigmas = 3;           // a projection farther than this is a bad fit: the point stays
@@ -47,7 +47,7 @@ struct DenoisedCloud {
   DenoiseReport report;
 };
 
-// `cloud` must have one normal per point (sign irrelevant); `voxel` is the grid spacing the
+// `cloud` must have one oriented normal per point (a thin wall's two sides face apart); `voxel` is the grid spacing the
 // cloud will be sampled at and `noise` its estimated sigma (normals/estimate_noise.h).
 DenoisedCloud denoisePoints(const PointCloud& cloud, double noise, double voxel, const DenoiseOptions& options = {});
 

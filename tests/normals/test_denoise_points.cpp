@@ -95,6 +95,21 @@ TEST(DenoisePoints, MovesNoisyPointsOntoTheirFacesAndKeepsEdges) {
   }
 }
 
+// A plate 3 voxels thick at 0.5 % noise: both sides lie within each other's band (4 sigma), and
+// only the normals' signs tell them apart. Were the sides mixed, the points would be pulled
+// toward the mid-plane, 1.5 voxels from either face, more than the noise.
+TEST(DenoisePoints, KeepsTheTwoSidesOfAThinWall) {
+  const Sample s = sampled(cad::test::makeBox(1, 1, 0.02), 0.005);
+  const std::vector<bool> near_edge = nearEdge(s);
+  const PointCloud noisy = withTrueNormals(s);
+  const normals::DenoisedCloud denoised = normals::denoisePoints(noisy, normals::estimateNoise(noisy), kVoxel);
+  ASSERT_TRUE(denoised.report.applied);
+  const double before = surfaceOffsetRms(noisy.points, s, near_edge).first;
+  const double after = surfaceOffsetRms(denoised.cloud.points, s, near_edge).first;
+  std::printf("thin plate: offset RMS %.5f -> %.5f\n", before, after);
+  EXPECT_LT(after, 0.4 * before);
+}
+
 TEST(DenoisePoints, LeavesACleanCloudAsItIs) {
   const PointCloud clean = withTrueNormals(sampled(cad::test::makeCylinderWithHole(), 0));
   const normals::DenoisedCloud denoised = normals::denoisePoints(clean, normals::estimateNoise(clean), kVoxel);
