@@ -46,7 +46,6 @@ UdfInput loadOrComputeUdf(gpu::Context& context, const std::string& path, int re
   return in;
 }
 
-
 void computeCloudUdf(gpu::Context& context, UdfInput& in, int resolution, const UdfOptions& options,
                      bool with_pca_udf) {
   normals::PrepareOptions prepare;

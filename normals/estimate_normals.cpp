@@ -38,7 +38,7 @@ int neighboursForNoise(const PointCloud& cloud, const std::vector<LocalPlane>& p
   for (const LocalPlane& p : planes) radii.push_back(p.radius);
   const double radius = median(radii);
   if (!(radius > 0)) return k;
-  const double share = estimateNoise(cloud) / radius;
+  const double share = (o.noise >= 0 ? o.noise : estimateNoise(cloud)) / radius;
   if (!(share > o.noise_share)) return k;
   const double grown = k * (share / o.noise_share) * (share / o.noise_share);
   return int(std::min<double>(o.max_neighbours, std::ceil(grown)));

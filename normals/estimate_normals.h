@@ -23,6 +23,7 @@ struct NormalOptions {
   int candidates = 32;        // the nearest points whose planes compete for a point (reach past an edge)
   int max_neighbours = 96;    // the most k grows to on a noisy cloud
   double noise_share = 0.1;   // noise sigma / median radius above this: k grows (sigma / r, the tilt)
+  double noise = -1;          // the cloud's noise sigma where the caller has it; < 0: estimated here
   double inlier_rms = 2.5;    // a point lies on a plane within this many of the plane's RMS residuals ...
   double inlier_radius_share = 0.05;  // ... or this share of its radius (a clean flat patch has no residual)
   int min_refit_points = 6;   // fewer inliers than this keep the chosen plane's normal

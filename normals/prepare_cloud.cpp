@@ -20,12 +20,17 @@ void estimateInto(PreparedCloud& out, const NormalOptions& options) {
 PreparedCloud prepareCloud(PointCloud cloud, const PrepareOptions& o) {
   PreparedCloud out;
   out.cloud = std::move(cloud);
-  if (out.cloud.hasNormals())
+  // The noise of the points as given, estimated once for the normals' k and the denoising.
+  const double noise = estimateNoise(out.cloud);
+  if (out.cloud.hasNormals()) {
     out.normals = "given";
-  else if (o.estimate_missing)
-    estimateInto(out, o.normals);
+  } else if (o.estimate_missing) {
+    NormalOptions first = o.normals;
+    first.noise = noise;
+    estimateInto(out, first);
+  }
   if (!o.denoise || !out.cloud.hasNormals() || !(o.voxel > 0)) return out;
-  DenoisedCloud denoised = denoisePoints(out.cloud, estimateNoise(out.cloud), o.voxel, o.denoising);
+  DenoisedCloud denoised = denoisePoints(out.cloud, noise, o.voxel, o.denoising);
   out.denoise = denoised.report;
   if (!out.denoise.applied) return out;
   out.cloud = std::move(denoised.cloud);
