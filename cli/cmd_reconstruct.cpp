@@ -37,7 +37,8 @@ struct ReconstructArguments {
   std::string input, output, boundary, weights, frame, layout = "cells";
   int resolution = 256;
   bool resolution_given = false;
-  bool quiet = false, json = false, no_residue = false, no_denoise = false, no_input_points = false, no_solid = false;
+  bool quiet = false, json = false, no_residue = false, no_denoise = false, no_input_points = false, no_solid = false,
+       no_completion = false;
   bool no_preview = false;
   bool tta = false;
   uint64_t seed = 0;
@@ -126,6 +127,7 @@ void run(const ReconstructArguments& a) {
   request.fit.seed = a.seed;
   request.fit.residue_ransac = !a.no_residue;
   request.denoise = !a.no_denoise;
+  request.completion.complete = !a.no_completion;
   request.fit.use_input_points = !a.no_input_points;
   request.solid = !a.no_solid;
   request.boundary.flip_tta = a.tta;
@@ -185,6 +187,8 @@ void run(const ReconstructArguments& a) {
     if (solid)
       brep = solid->valid ? "model.step: " + nvd::fit::solidSummary(*solid)
                           : "model.step: NOT a valid solid (" + solid->status + ")";
+    if (solid && solid->valid && !info.completion.unexplained.empty())
+      brep += "; features missing: " + nvd::fit::unexplainedSummary(info.completion.unexplained, info.frame);
     // With both boundaries fitted, say which model was kept and over which.
     std::string boundary = info.boundary;
     for (const auto& c : info.boundary_candidates)
@@ -211,6 +215,8 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   cmd->add_option("--seed", args->seed, "seed of the RANSAC and sampling steps")->capture_default_str();
   cmd->add_flag("--no-denoise", args->no_denoise,
                 "keep a noisy cloud's points where they are (by default they are moved onto their local surfaces before the UDF)");
+  cmd->add_flag("--no-completion", args->no_completion,
+                "do not add surfaces where the solid leaves input points unexplained (they are still found and reported)");
   cmd->add_flag("--no-residue", args->no_residue, "skip the RANSAC pass over band voxels no surface explains");
   cmd->add_flag("--no-input-points", args->no_input_points, "fit on the projected grid nodes only, not on the input points too");
   cmd->add_option("--layout", args->layout,

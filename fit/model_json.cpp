@@ -45,6 +45,7 @@ nlohmann::json surfaceJson(const ReconstructedSurface& rs, const CanonicalFrame&
   j["support_nodes"] = rs.nodes.size();
   j["cells"] = rs.cells;
   j["from_residue"] = rs.from_residue;
+  j["from_completion"] = rs.from_completion;
   return j;
 }
 
@@ -123,6 +124,14 @@ nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionI
                          {"moved_points", d.moved},
                          {"median_shift", f.lengthToUser(d.median_shift)},
                          {"seconds", d.seconds}});
+  if (info.completion.ran) {
+    const CompletionReport& c = info.completion;
+    auto clusters = nlohmann::json::array();
+    for (const auto& cluster : c.unexplained)
+      clusters.push_back({{"points", cluster.points.size()}, {"centre", vec(f.toUser(cluster.centre))}});
+    j["completion"] = {{"added_surfaces", c.added_surfaces}, {"rounds", c.rounds}, {"tried_rounds", c.tried_rounds},
+                       {"seconds", c.seconds}, {"unexplained_clusters", clusters}};
+  }
   j["noise_estimate"] = f.lengthToUser(r.noise);
   j["seed"] = info.seed;
   j["cells"] = {{"total", r.cells},          {"surface", r.surface_cells}, {"curve", r.curve_cells},

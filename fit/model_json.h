@@ -10,6 +10,7 @@
 
 #include "core/frame.h"
 #include "fit/build_solid.h"
+#include "fit/complete_model.h"
 #include "fit/reconstruction.h"
 #include "normals/denoise_points.h"
 #include "normals/estimate_normals.h"
@@ -45,6 +46,7 @@ struct ReconstructionInfo {
     int surfaces = 0;
   };
   std::vector<BoundaryCandidate> boundary_candidates;
+  CompletionReport completion;      // what the solid leaves unexplained, and the surfaces added for it
 };
 
 // The reconstruction as JSON, in user units; `solid` (may be null) adds the "brep" summary.

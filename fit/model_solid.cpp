@@ -11,7 +11,7 @@ namespace nvd::fit {
 
 SolidResult buildModelSolid(const Reconstruction& r, const UdfGrid& udf, const PointCloud& points) {
   const auto t0 = std::chrono::steady_clock::now();
-  const Grid3<int8_t> occupancy = solidOccupancy(udf);
+  const Grid3<int8_t> occupancy = solidOccupancy(udf, points);
   const PointCloud oriented = orientedSurfacePoints(udf, occupancy, points);
   std::vector<Surface> surfaces;
   std::vector<std::vector<Vec3d>> supports;

@@ -1,7 +1,6 @@
 #include "fit/points_on_faces.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
+#include <tbb/parallel_for.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -13,10 +12,11 @@
 
 namespace nvd::fit {
 
-double shareOfPointsOnFaces(const TopoDS_Shape& shape, const std::vector<Vec3f>& points, double within) {
-  if (points.empty()) return 1.0;
+std::vector<char> pointsOnFaces(const TopoDS_Shape& shape, const std::vector<Vec3f>& points, double within) {
+  std::vector<char> on(points.size(), 0);
+  if (points.empty()) return on;
   const TriangleMesh mesh = triangulateBRep(shape, CanonicalFrame{}, within / 4).mesh;
-  if (mesh.triangles.empty()) return 0.0;
+  if (mesh.triangles.empty()) return on;
   // Rows parallel to each triangle's longest edge, `spacing` apart and sampled `spacing` apart
   // along, so a sliver costs its length, not its length squared.
   const double spacing = within / 2;
@@ -37,14 +37,14 @@ double shareOfPointsOnFaces(const TopoDS_Shape& shape, const std::vector<Vec3f>&
   }
   const KdTree tree(samples);
   const float limit = float(within * within);
-  const size_t near = tbb::parallel_reduce(
-      tbb::blocked_range<size_t>(0, points.size()), size_t(0),
-      [&](const tbb::blocked_range<size_t>& range, size_t count) {
-        for (size_t i = range.begin(); i != range.end(); ++i) count += tree.nearest(points[i]).first <= limit;
-        return count;
-      },
-      [](size_t x, size_t y) { return x + y; });
-  return double(near) / double(points.size());
+  tbb::parallel_for(size_t(0), points.size(), [&](size_t i) { on[i] = tree.nearest(points[i]).first <= limit; });
+  return on;
+}
+
+double shareOfPointsOnFaces(const TopoDS_Shape& shape, const std::vector<Vec3f>& points, double within) {
+  if (points.empty()) return 1.0;
+  const std::vector<char> on = pointsOnFaces(shape, points, within);
+  return double(std::count(on.begin(), on.end(), 1)) / double(points.size());
 }
 
 }  // namespace nvd::fit

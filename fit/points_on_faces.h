@@ -13,7 +13,10 @@
 
 namespace nvd::fit {
 
-// 0 for a shape without faces; 1 when there are no points.
+// Per point, 1 when it lies within `within` of the shape's faces (all 0 for a shape without faces).
+std::vector<char> pointsOnFaces(const TopoDS_Shape& shape, const std::vector<Vec3f>& points, double within);
+
+// The share of pointsOnFaces: 0 for a shape without faces; 1 when there are no points.
 double shareOfPointsOnFaces(const TopoDS_Shape& shape, const std::vector<Vec3f>& points, double within);
 
 }  // namespace nvd::fit

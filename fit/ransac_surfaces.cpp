@@ -55,8 +55,9 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
   std::vector<char> free_point(points.size(), 1);
   size_t free_count = points.size();
   std::mt19937_64 rng(seed);
-  const double radii[] = {3 * tol.voxel, 6 * tol.voxel, 12 * tol.voxel};
-  const double inlier = tol.inlier(), step = 2.0 * tol.voxel;
+  const double unit = o.spacing > 0 ? o.spacing : tol.voxel;
+  const double radii[] = {3 * unit, 6 * unit, 12 * unit};
+  const double inlier = tol.inlier(), step = 2.0 * unit;
   const int most_flexible = surfaceSimplicity(o.most_flexible);
   while (int(out.size()) < o.max_surfaces && free_count >= o.min_inliers) {
     std::vector<int> free_idx;

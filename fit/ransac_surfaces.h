@@ -19,6 +19,10 @@ struct RansacOptions {
   int max_surfaces = 12;
   size_t min_inliers = 30;
   SurfaceType most_flexible = SurfaceType::Torus;  // no candidate type more flexible (bestSurface's order)
+  // The unit of the seed radii and the inlier steps; 0: the voxel. Sparse input points (a
+  // 10k-point cloud at R = 256 has one every two voxels) need their own spacing here, or a
+  // seed's neighbourhood holds too few of them and an inlier step never reaches the next.
+  double spacing = 0;
 };
 
 std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolerances& tolerances, uint64_t seed,

@@ -24,11 +24,6 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// How far around a node (in nodes, each way) the surfaces that could explain it are looked for.
-constexpr int kExplainReach = 3;
-// At most this many distinct surfaces around a node are tried.
-constexpr int kMaxNearbyOwners = 8;
-
 // The residue's points: band nodes that no surface took and that no surface owning a node
 // close by comes near (within the joint tolerance), and input points the surfaces around them
 // do not come close to. `nodes` receives each point's node.
@@ -42,24 +37,9 @@ FitPoints residuePoints(const std::vector<SurfaceInstance>& instances, const std
   std::vector<size_t> unowned;
   for (size_t v = 0; v < udf.nodeCount(); ++v)
     if (owner[v] < 0 && udf.data[4 * v] <= band) unowned.push_back(v);
-  // Whether a surface owning a node near node v passes within `bar` of q; `owners` (optional)
-  // receives how many such surfaces there are (at most kMaxNearbyOwners).
-  auto explainedNear = [&](size_t v, const Vec3d& q, double bar, int* owners = nullptr) {
-    const int i = int(v / (size_t(R) * R)), j = int((v / R) % R), k = int(v % R);
-    int32_t checked[kMaxNearbyOwners];
-    int count = 0;
-    for (int dx = -kExplainReach; dx <= kExplainReach; ++dx)
-      for (int dy = -kExplainReach; dy <= kExplainReach; ++dy)
-        for (int dz = -kExplainReach; dz <= kExplainReach; ++dz) {
-          const int x = i + dx, y = j + dy, z = k + dz;
-          if (x < 0 || y < 0 || z < 0 || x >= R || y >= R || z >= R) continue;
-          const int32_t s = owner[(size_t(x) * R + y) * R + z];
-          if (s < 0 || std::find(checked, checked + count, s) != checked + count) continue;
-          if (surfaceDistance(instances[s].surface, q) <= bar) return true;
-          if (count < kMaxNearbyOwners) checked[count++] = s;
-        }
-    if (owners) *owners = count;
-    return false;
+  const auto surface_of = [&](int32_t s) -> const Surface& { return instances[s].surface; };
+  const auto explainedNear = [&](size_t v, const Vec3d& q, double bar, int* owners = nullptr) {
+    return explainedByOwnerNear(owner, R, v, q, bar, surface_of, owners);
   };
   std::vector<char> unexplained(unowned.size(), 0);
   tbb::parallel_for(size_t(0), unowned.size(), [&](size_t n) {
@@ -217,6 +197,35 @@ void curvesAlongBoundaries(const UdfGrid& udf, const std::vector<int32_t>& owner
       r.curves.push_back(std::move(c));
     }
   }
+}
+
+bool explainedByOwnerNear(const std::vector<int32_t>& owner, int R, size_t v, const Vec3d& q, double bar,
+                          const std::function<const Surface&(int32_t)>& surface_of, int* owners,
+                          const Vec3d* normal, double min_cos) {
+  const int i = int(v / (size_t(R) * R)), j = int((v / R) % R), k = int(v % R);
+  int32_t checked[kMaxNearbyOwners];
+  int count = 0;
+  for (int dx = -kExplainReach; dx <= kExplainReach; ++dx)
+    for (int dy = -kExplainReach; dy <= kExplainReach; ++dy)
+      for (int dz = -kExplainReach; dz <= kExplainReach; ++dz) {
+        const int x = i + dx, y = j + dy, z = k + dz;
+        if (x < 0 || y < 0 || z < 0 || x >= R || y >= R || z >= R) continue;
+        const int32_t s = owner[(size_t(x) * R + y) * R + z];
+        if (s < 0 || std::find(checked, checked + count, s) != checked + count) continue;
+        if (surfaceDistance(surface_of(s), q) <= bar &&
+            (!normal || std::abs(normal->dot(surfaceNormal(surface_of(s), q))) >= min_cos))
+          return true;
+        if (count < kMaxNearbyOwners) checked[count++] = s;
+      }
+  if (owners) *owners = count;
+  return false;
+}
+
+std::vector<int32_t> ownerGrid(const Reconstruction& r, size_t nodes) {
+  std::vector<int32_t> owner(nodes, -1);
+  for (size_t s = 0; s < r.surfaces.size(); ++s)
+    for (size_t v : r.surfaces[s].nodes) owner[v] = int32_t(s);
+  return owner;
 }
 
 const char* curveSourceName(CurveSource source) {

@@ -3,6 +3,7 @@
 // instances of the cells, their growth and merging, the residue, the simpler types, the final
 // surfaces, the curves.
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -80,6 +81,24 @@ class SurfaceGrowth {
   GrowthOptions growth_;
   std::vector<uint8_t> claimable_;
 };
+
+// The longest step between neighbouring nodes of one surface's support: growth does not jump
+// a gap wider than this to another sheet of the surface, and common boundaries link over it.
+inline double boundaryStep(const FitTolerances& tol) { return 3.0 * tol.voxel; }
+
+// How far around a node (in nodes, each way) the surfaces that could explain it are looked for,
+// and at most how many distinct ones.
+inline constexpr int kExplainReach = 3;
+inline constexpr int kMaxNearbyOwners = 8;
+
+// Whether a surface owning a node within kExplainReach of node v passes within `bar` of q;
+// `owners` (optional) receives how many distinct such surfaces there are (at most
+// kMaxNearbyOwners). An infinite surface explains only near where it is supported. With a
+// `normal` (unit, either sign), a surface explains q only where its own normal there is within
+// acos(min_cos) of it: a wall's samples next to the floor's edge are the wall's.
+bool explainedByOwnerNear(const std::vector<int32_t>& owner, int R, size_t v, const Vec3d& q, double bar,
+                          const std::function<const Surface&(int32_t)>& surface_of, int* owners = nullptr,
+                          const Vec3d* normal = nullptr, double min_cos = 0);
 
 // Adjacent surfaces merge only where they meet at this many nodes.
 inline constexpr int64_t kMinContacts = 3;

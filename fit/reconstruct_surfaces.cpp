@@ -142,7 +142,7 @@ SurfaceGrowth::SurfaceGrowth(const SupportPoints& support, const FitTolerances& 
   const std::vector<int32_t> seeds = seedOwners(N, instances);
   for (size_t v = 0; v < N; ++v) claimable_[v] = seeds[v] < 0 && udf.data[4 * v] <= band;
   growth_.accept = tol.inlier();
-  growth_.max_step = 3.0 * tol.voxel;
+  growth_.max_step = boundaryStep(tol);
 }
 
 std::vector<int32_t> SurfaceGrowth::grown(const std::vector<SurfaceInstance>& instances) const {

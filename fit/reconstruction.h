@@ -18,6 +18,7 @@ struct ReconstructedSurface {
   std::vector<size_t> nodes;      // supporting band nodes (cells + growth into the boundary)
   std::vector<int> cells;         // the cells it was fitted on (empty: found in the residue)
   bool from_residue = false;
+  bool from_completion = false;   // found where the solid left input points unexplained (fit/complete_model.h)
 };
 
 enum class CurveSource { Intersection, CommonBoundary, Cell };
@@ -56,5 +57,9 @@ struct Reconstruction {
   double noise = 0;                     // estimated input noise
   std::vector<StageTime> times;
 };
+
+// Per grid node (of `nodes`), the index of the surface whose support holds it, -1 for none
+// (fit/reconstruct.cpp).
+std::vector<int32_t> ownerGrid(const Reconstruction& r, size_t nodes);
 
 }  // namespace nvd::fit

@@ -1,6 +1,7 @@
 #include "fit/solid_occupancy.h"
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "core/error.h"
@@ -8,7 +9,78 @@
 
 namespace nvd::fit {
 
-Grid3<int8_t> solidOccupancy(const UdfGrid& udf, const OccupancyOptions& options) {
+namespace {
+
+constexpr std::array<std::array<int, 3>, 6> kFaceSteps{
+    {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
+
+// 6-connected components of the nodes whose occupancy is `side`, numbered from 0 in node
+// order; -1 elsewhere.
+std::vector<int32_t> componentsOf(const Grid3<int8_t>& occ, int8_t side, int32_t& count) {
+  const int R = occ.resolution;
+  const size_t RR = size_t(R) * R;
+  std::vector<int32_t> id(occ.nodeCount(), -1);
+  count = 0;
+  std::vector<size_t> stack;
+  for (size_t start = 0; start < occ.nodeCount(); ++start) {
+    if (occ.data[start] != side || id[start] >= 0) continue;
+    id[start] = count;
+    stack.push_back(start);
+    while (!stack.empty()) {
+      const size_t n = stack.back();
+      stack.pop_back();
+      const int i = int(n / RR), j = int((n / R) % R), k = int(n % R);
+      for (const auto& s : kFaceSteps) {
+        const int a = i + s[0], b = j + s[1], c = k + s[2];
+        if (a < 0 || b < 0 || c < 0 || a >= R || b >= R || c >= R) continue;
+        const size_t m = occ.node(a, b, c);
+        if (occ.data[m] != side || id[m] >= 0) continue;
+        id[m] = count;
+        stack.push_back(m);
+      }
+    }
+    ++count;
+  }
+  return id;
+}
+
+// The enclosed regions the points' normals look into are cavities (solid_occupancy.h).
+// A probe counts only where the point is the nearest surface it sees (d at the probe about the
+// probe's reach): the inward probe of a shell's outer side crosses the inner side and lands in
+// the cavity, but nearer to the inner side than to its own point.
+void openCavities(Grid3<int8_t>& occ, const UdfGrid& udf, const PointCloud& points, const OccupancyOptions& o) {
+  if (!points.hasNormals()) return;
+  int32_t count = 0;
+  const std::vector<int32_t> id = componentsOf(occ, kInside, count);
+  if (count == 0) return;
+  const int R = occ.resolution;
+  const double h = gridSpacing(R);
+  const double reach = (o.far_voxels + o.probe_voxels) * h;
+  std::vector<size_t> front(size_t(count), 0), back(size_t(count), 0);
+  const auto component = [&](const Vec3d& q) -> int32_t {
+    int c[3];
+    for (int a = 0; a < 3; ++a) {
+      c[a] = int(std::lround((q[a] + 1.0) * 0.5 * (R - 1)));
+      if (c[a] < 0 || c[a] >= R) return -1;
+    }
+    const size_t v = occ.node(c[0], c[1], c[2]);
+    return udf.data[size_t(udf.channels) * v] >= reach - h ? id[v] : -1;
+  };
+  for (size_t n = 0; n < points.size(); ++n) {
+    const Vec3d p = points.points[n].cast<double>(), normal = points.normals[n].cast<double>().normalized();
+    if (const int32_t c = component(p + reach * normal); c >= 0) ++front[c];
+    if (const int32_t c = component(p - reach * normal); c >= 0) ++back[c];
+  }
+  std::vector<char> cavity(size_t(count), 0);
+  for (int32_t c = 0; c < count; ++c)
+    cavity[c] = front[c] >= o.min_cavity_probes && double(front[c]) > o.cavity_ratio * double(back[c]);
+  for (size_t n = 0; n < occ.nodeCount(); ++n)
+    if (id[n] >= 0 && cavity[id[n]]) occ.data[n] = kOutside;
+}
+
+}  // namespace
+
+Grid3<int8_t> solidOccupancy(const UdfGrid& udf, const PointCloud& points, const OccupancyOptions& options) {
   const int R = udf.resolution;
   if (R < 2 || udf.channels < 1 || udf.data.size() != udf.nodeCount() * size_t(udf.channels))
     throw Error("solid occupancy: the UDF grid is empty or malformed (resolution " + std::to_string(R) + ")");
@@ -30,8 +102,7 @@ Grid3<int8_t> solidOccupancy(const UdfGrid& udf, const OccupancyOptions& options
     const size_t n = stack.back();
     stack.pop_back();
     const int i = int(n / RR), j = int((n / R) % R), k = int(n % R);
-    const std::array<std::array<int, 3>, 6> steps{{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
-    for (const auto& s : steps) {
+    for (const auto& s : kFaceSteps) {
       const int a = i + s[0], b = j + s[1], c = k + s[2];
       if (a < 0 || b < 0 || c < 0 || a >= R || b >= R || c >= R) continue;
       int8_t& v = occ.at(a, b, c);
@@ -40,6 +111,7 @@ Grid3<int8_t> solidOccupancy(const UdfGrid& udf, const OccupancyOptions& options
       stack.push_back(occ.node(a, b, c));
     }
   }
+  openCavities(occ, udf, points, options);
   return occ;
 }
 

@@ -10,6 +10,12 @@
 // open ball of radius d around a node holds no surface, so a node known to be outside sees
 // its foot point x + d g from outside, and -g is the outward normal there (+g for a node
 // known to be inside). Both sides of a thin wall are seen from the outside region.
+//
+// An enclosed region is not always material: the void of a closed shell whose wall is thinner
+// than the band (a tank, a hollow ball) is enclosed too. Where the input points carry outward
+// normals, each one probes the far region a little beyond the band on both sides: an enclosed
+// region its normals look into (front probes) far more often than away from (back probes) is
+// a cavity, and outside.
 #include <cstdint>
 
 #include "core/geometry.h"
@@ -21,10 +27,14 @@ enum Occupancy : int8_t { kOutside = -1, kUnknown = 0, kInside = 1 };
 
 struct OccupancyOptions {
   double far_voxels = 2.5;  // d > far_voxels * grid spacing is "away from the surface"
+  double probe_voxels = 1.5;   // the normals' probes land this far beyond the band
+  double cavity_ratio = 4.0;   // front probes over back probes that make an enclosed region a cavity
+  size_t min_cavity_probes = 20;
 };
 
 // -1 outside, +1 inside, 0 unknown, one channel, the UDF's resolution. Reads channel 0 (d).
-Grid3<int8_t> solidOccupancy(const UdfGrid& udf, const OccupancyOptions& options = {});
+// points (canonical, may be empty or without normals): their outward normals find cavities.
+Grid3<int8_t> solidOccupancy(const UdfGrid& udf, const PointCloud& points = {}, const OccupancyOptions& options = {});
 
 // Oriented points from the UDF: the foot point x + d g of every node with a known side and
 // d <= (far + shell) voxels, with outward normal -g (outside node) or +g (inside node).

@@ -29,14 +29,6 @@ namespace {
 constexpr double kSurfaceDensity = 10000;  // per unit area, canonical (the ground truth's)
 constexpr double kCurveDensity = 1000;     // per unit length
 
-// Owner grid of the final surfaces (what segmentation reads).
-std::vector<int32_t> ownerGrid(const Reconstruction& r, size_t nodes) {
-  std::vector<int32_t> owner(nodes, -1);
-  for (size_t s = 0; s < r.surfaces.size(); ++s)
-    for (size_t v : r.surfaces[s].nodes) owner[v] = int32_t(s);
-  return owner;
-}
-
 // The surface of the grid node nearest to p; failing that, the closest surface among those
 // owning a node within two voxels; -1 when none.
 int segmentPoint(const Reconstruction& r, const std::vector<int32_t>& owner, int R, const Vec3d& p) {

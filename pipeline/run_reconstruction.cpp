@@ -295,10 +295,21 @@ void fitAndSolid(ReconstructionRun& run, const ReconstructionRequest& request, c
   for (const auto& t : run.model.times) report(progress, t.stage.c_str(), t.seconds, "");
   if (!request.solid) return;
   announce(started, "solid");
-  run.solid = fit::buildModelSolid(run.model, run.input.udf, run.input.points);
-  run.model = fit::withSolidSurfaces(std::move(run.model), *run.solid);
-  report(progress, "solid", run.solid->seconds,
-         run.solid->valid ? fit::solidSummary(*run.solid) : "no valid solid: " + run.solid->status);
+  const fit::SolidResult first = fit::buildModelSolid(run.model, run.input.udf, run.input.points);
+  report(progress, "solid", first.seconds, first.valid ? fit::solidSummary(first) : "no valid solid: " + first.status);
+  announce(started, "completion");
+  fit::Completion completed = fit::completeModel(std::move(run.model), first, run.input.udf, run.input.points,
+                                                 fit_options, run.info.frame, request.completion);
+  run.info.completion = std::move(completed.report);
+  run.solid = std::move(completed.solid);
+  run.model = fit::withSolidSurfaces(std::move(completed.model), *run.solid);
+  const fit::CompletionReport& c = run.info.completion;
+  run.info.times.push_back({"completion", c.seconds});
+  report(progress, "completion", c.seconds,
+         (c.added_surfaces > 0 ? std::to_string(c.added_surfaces) + " surfaces added: " +
+                                     (run.solid->valid ? fit::solidSummary(*run.solid) : "no valid solid")
+                               : std::string("nothing added")) +
+             (c.unexplained.empty() ? "" : "; features missing: " + fit::unexplainedSummary(c.unexplained, run.info.frame)));
 }
 
 }  // namespace nvd::pipeline

@@ -105,6 +105,7 @@ struct ReconstructionRequest {
   bool pick_against_analytic = false;
   fit::ReconstructOptions fit;     // its seed is model.json's seed too
   bool solid = true;               // build the B-Rep solid
+  fit::CompletionOptions completion;  // surfaces for what the solid leaves unexplained (fit/complete_model.h)
   fit::LayoutSource layout = fit::LayoutSource::Cells;
 };
 

@@ -18,6 +18,7 @@
 #include <GProp_GProps.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
@@ -40,6 +41,7 @@
 #include "cad/write_evaluation_layout.h"
 #include "eval/evaluation_layout.h"
 #include "eval/metrics.h"
+#include "fit/complete_model.h"
 #include "fit/model_solid.h"
 #include "fit/reconstruct.h"
 #include "fit/write_reconstruction.h"
@@ -54,6 +56,7 @@ constexpr int kResolution = 128;
 struct PartResult {
   fit::Reconstruction reconstruction;
   fit::SolidResult solid;
+  fit::CompletionReport completion;
   double cad_volume = 0;  // canonical units^3
   eval::ShapeMetrics metrics;
   eval::ShapeMetrics ceiling;  // the ground truth against its own resampling
@@ -89,14 +92,18 @@ class ReconstructParts : public testing::GpuTest {
  protected:
   // `cut` may add boundary voxels to the ground-truth mask before the cells are extracted (a
   // boundary source that splits a face into several cells).
-  // `edit` may change the reconstruction before its solid is built.
+  // `edit` may change the reconstruction before its solid is built; the completion
+  // (fit/complete_model.h) then runs with `completion`.
   PartResult run(const TopoDS_Shape& shape, const std::string& name,
                  const std::function<void(BoundaryMask&)>& cut = nullptr,
-                 const std::function<void(fit::Reconstruction&, const UdfGrid&)>& edit = nullptr) {
+                 const std::function<void(fit::Reconstruction&, const UdfGrid&)>& edit = nullptr,
+                 const fit::CompletionOptions& completion = {}, bool true_normals = false) {
     const cad::GroundTruth gt = cad::extractGroundTruth(shape);
     const cad::PoissonPoints poisson = cad::poissonDiskPoints(gt, 10000, 1);
-    PointCloud cloud;  // canonical already; no normals, as from a scanner
+    PointCloud cloud;  // canonical already; no normals, as from a scanner, unless asked for
     for (const auto& p : poisson.samples.points) cloud.points.push_back(p.cast<float>());
+    if (true_normals)
+      for (const auto& n : poisson.samples.normals) cloud.normals.push_back(n.cast<float>());
     const UdfGrid udf = grid::computePointUdf(context(), cloud, kResolution);
     cad::VoronoiLabels labels = cad::computeVoronoiLabels(gt, kResolution);
     if (cut) cut(labels.boundary);
@@ -104,8 +111,12 @@ class ReconstructParts : public testing::GpuTest {
     PartResult out;
     out.reconstruction = fit::reconstruct(udf, cells.labels, cloud);
     if (edit) edit(out.reconstruction, udf);
-    out.solid = fit::buildModelSolid(out.reconstruction, udf, cloud);
-    out.reconstruction = fit::withSolidSurfaces(std::move(out.reconstruction), out.solid);
+    const fit::SolidResult first = fit::buildModelSolid(out.reconstruction, udf, cloud);
+    fit::Completion completed =
+        fit::completeModel(std::move(out.reconstruction), first, udf, cloud, {}, CanonicalFrame{}, completion);
+    out.completion = std::move(completed.report);
+    out.solid = std::move(completed.solid);
+    out.reconstruction = fit::withSolidSurfaces(std::move(completed.model), out.solid);
     GProp_GProps props;
     BRepGProp::VolumeProperties(gt.shape, props);
     out.cad_volume = props.Mass();
@@ -221,6 +232,48 @@ TEST_F(ReconstructParts, FaceBoundedShortOfItsSupportIsTriedWhole) {
                                          nodes.end());
                            });
   EXPECT_TRUE(p.solid.whole_faces) << p.solid.status;
+  expectSolid(p, 6);
+}
+
+// The model without its top plane (the edit removes it, and the curves and vertices the
+// completion reads again): the top's input points lie off the solid's faces, so the status
+// names them and is not "ok"; with the completion, RANSAC over them finds the plane again
+// and the box comes back whole.
+void withoutTopPlane(fit::Reconstruction& r, const UdfGrid&) {
+  int top = -1;
+  for (size_t s = 0; s < r.surfaces.size(); ++s)
+    if (r.surfaces[s].surface.type == SurfaceType::Plane && std::abs(r.surfaces[s].surface.axis.z()) > 0.99 &&
+        (top < 0 || r.surfaces[s].surface.location.z() > r.surfaces[top].surface.location.z()))
+      top = int(s);
+  ASSERT_GE(top, 0);
+  r.surfaces.erase(r.surfaces.begin() + top);
+  r.curves.clear();
+  r.vertices.clear();
+  r.ff.clear();
+}
+
+TEST_F(ReconstructParts, MissingFaceIsReportedNotOk) {
+  fit::CompletionOptions report_only;
+  report_only.complete = false;
+  const PartResult p = run(cad::test::makeBox(1.0, 0.8, 0.6), "box_no_top_reported", nullptr, withoutTopPlane, report_only);
+  ASSERT_EQ(p.completion.unexplained.size(), 1u) << p.solid.status;
+  EXPECT_GT(p.completion.unexplained[0].points.size(), 1000u);  // the top: a fifth of the part's area
+  const TopoDS_Shape box = cad::test::makeBox(1.0, 0.8, 0.6);
+  const Vec3d top_centre = cad::extractGroundTruth(box).frame.toCanonical(Vec3d(0.5, 0.4, 0.6));
+  EXPECT_LT((p.completion.unexplained[0].centre - top_centre).norm(), 0.02);
+  EXPECT_EQ(p.solid.status.rfind("ok", 0), std::string::npos) << p.solid.status;
+  EXPECT_NE(p.solid.status.find("features missing: 1 cluster of"), std::string::npos) << p.solid.status;
+  EXPECT_EQ(p.completion.added_surfaces, 0);
+}
+
+TEST_F(ReconstructParts, MissingFaceIsFoundFromTheUnexplainedPoints) {
+  const PartResult p = run(cad::test::makeBox(1.0, 0.8, 0.6), "box_no_top_completed", nullptr, withoutTopPlane);
+  EXPECT_EQ(p.completion.added_surfaces, 1);
+  EXPECT_TRUE(p.completion.unexplained.empty());
+  EXPECT_EQ(p.solid.status.rfind("ok", 0), 0u) << p.solid.status;
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"plane", 6}}));
+  EXPECT_EQ(curveTypes(p.reconstruction), (std::map<std::string, int>{{"line", 12}}));
+  EXPECT_EQ(p.reconstruction.vertices.size(), 8u);
   expectSolid(p, 6);
 }
 
@@ -342,6 +395,23 @@ TEST_F(ReconstructParts, PlateWithFourHoles) {
   EXPECT_EQ(p.reconstruction.vertices.size(), 8u);
   expectScores(p, 0.835);  // measured 0.840
   expectSolid(p, 10);
+}
+
+// A closed spherical shell whose wall is 1.5 voxels thick: both sides share the band, and the
+// flood fill from the grid's border cannot reach the cavity, so the grid alone reads the
+// whole ball as material. The input points' outward normals on the inner sphere point into
+// the cavity: it is outside, and the solid is the shell.
+TEST_F(ReconstructParts, ThinSphericalShellIsAShell) {
+  const double outer = 0.5;
+  // Canonical diagonal 1.6 over the ball's sqrt(3): a voxel at R = 128 is 2/127 / scale.
+  const double voxel_user = 2.0 / (kResolution - 1) / (1.6 / (2 * outer * std::sqrt(3.0)));
+  const TopoDS_Shape ball = BRepPrimAPI_MakeSphere(outer).Shape();
+  const TopoDS_Shape cavity = BRepPrimAPI_MakeSphere(outer - 1.5 * voxel_user).Shape();
+  const TopoDS_Shape shell = BRepAlgoAPI_Cut(ball, cavity).Shape();
+  const PartResult p = run(shell, "thin_shell", nullptr, nullptr, {}, true);
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"sphere", 2}}));
+  EXPECT_TRUE(p.solid.valid) << p.solid.status;
+  EXPECT_NEAR(p.solid.volume / p.cad_volume, 1.0, 0.02) << p.solid.status;
 }
 
 }  // namespace

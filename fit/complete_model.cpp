@@ -1,0 +1,235 @@
+#include "fit/complete_model.h"
+
+#include <TopExp_Explorer.hxx>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/number_text.h"
+#include "fit/find_vertices.h"
+#include "fit/model_solid.h"
+#include "fit/points_on_faces.h"
+#include "fit/primitives/fit_tolerances.h"
+#include "fit/ransac_surfaces.h"
+#include "fit/reconstruct_stages.h"
+
+namespace nvd::fit {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A surface found in a cluster, with the input points it was fitted on.
+struct FoundSurface {
+  Surface surface;
+  std::vector<Vec3d> points;
+};
+
+bool hasFaces(const TopoDS_Shape& shape) {
+  return !shape.IsNull() && TopExp_Explorer(shape, TopAbs_FACE).More();
+}
+
+size_t pointCount(const std::vector<PointCluster>& clusters) {
+  size_t n = 0;
+  for (const auto& c : clusters) n += c.points.size();
+  return n;
+}
+
+// The clusters of input points that no face of `shape` comes near.
+std::vector<PointCluster> clustersOffFaces(const TopoDS_Shape& shape, const PointCloud& points,
+                                           const FitTolerances& tol, double link, const CompletionOptions& o) {
+  if (!hasFaces(shape) || points.points.empty()) return {};
+  std::vector<char> off = pointsOnFaces(shape, points.points, o.off_face_inliers * tol.inlier());
+  for (char& c : off) c = !c;
+  return clusterPoints(points.points, off, link, o.min_cluster_points);
+}
+
+// Sequential RANSAC once per type, the simplest first, each pass over what the earlier ones
+// left: counted by inliers alone, a cone through two pocket walls and their corner beats
+// either wall's plane.
+std::vector<FoundSurface> simplestFirstRansac(const FitPoints& points, const FitTolerances& tol, uint64_t seed,
+                                              RansacOptions ro) {
+  std::vector<FoundSurface> found;
+  FitPoints left = points;
+  for (SurfaceType type : {SurfaceType::Plane, SurfaceType::Cylinder, SurfaceType::Sphere, SurfaceType::Cone,
+                           SurfaceType::Torus}) {
+    ro.most_flexible = type;
+    const std::vector<CellSurface> pass = ransacSurfaces(left, tol, seed + uint64_t(type), ro);
+    std::vector<char> taken(left.size(), 0);
+    for (const CellSurface& cs : pass) {
+      FoundSurface f{cs.surface, {}};
+      for (int m : cs.members) f.points.push_back(left.points[m]), taken[m] = 1;
+      found.push_back(std::move(f));
+    }
+    FitPoints rest;
+    for (size_t i = 0; i < left.size(); ++i)
+      if (!taken[i]) {
+        rest.points.push_back(left.points[i]);
+        if (left.hasNormals()) rest.normals.push_back(left.normals[i]);
+      }
+    left = std::move(rest);
+  }
+  return found;
+}
+
+size_t nearestNode(const UdfGrid& udf, const Vec3d& p) {
+  const int R = udf.resolution;
+  int c[3];
+  for (int a = 0; a < 3; ++a) c[a] = std::clamp(int(std::lround((p[a] + 1.0) * 0.5 * (R - 1))), 0, R - 1);
+  return udf.node(c[0], c[1], c[2]);
+}
+
+// Sequential RANSAC over each cluster's points at their own spacing. Points a model surface
+// supported nearby explains (a pocket floor the solid left out for want of its walls) are left
+// out, so what remains is the surfaces the model lacks, and a found surface the model has is
+// not added again.
+std::vector<FoundSurface> surfacesInClusters(const std::vector<PointCluster>& clusters, const PointCloud& points,
+                                             const Reconstruction& model, const UdfGrid& udf, const FitTolerances& tol,
+                                             double spacing, uint64_t seed, const CompletionOptions& o) {
+  std::vector<FoundSurface> found;
+  RansacOptions ro;
+  ro.min_inliers = o.min_inliers;
+  ro.spacing = spacing;
+  const std::vector<int32_t> owner = ownerGrid(model, udf.nodeCount());
+  const auto surface_of = [&](int32_t s) -> const Surface& { return model.surfaces[s].surface; };
+  const double bar = o.off_face_inliers * tol.inlier();
+  for (size_t c = 0; c < clusters.size() && int(found.size()) < o.max_new_surfaces; ++c) {
+    FitPoints fp;
+    for (int i : clusters[c].points) {
+      const Vec3d p = points.points[i].cast<double>();
+      const Vec3d n = points.hasNormals() ? Vec3d(points.normals[i].cast<double>()) : Vec3d::Zero();
+      if (explainedByOwnerNear(owner, udf.resolution, nearestNode(udf, p), p, bar, surface_of, nullptr,
+                               points.hasNormals() ? &n : nullptr, o.min_normal_cos))
+        continue;
+      fp.points.push_back(p);
+      if (points.hasNormals()) fp.normals.push_back(points.normals[i].cast<double>());
+    }
+    for (FoundSurface& f : simplestFirstRansac(fp, tol, seed + 7919 * c, ro)) {
+      const auto explains = [&](const Surface& s) { return meanSurfaceDistance(s, f.points) <= tol.surface(); };
+      const bool known = std::any_of(model.surfaces.begin(), model.surfaces.end(),
+                                     [&](const ReconstructedSurface& s) { return explains(s.surface); }) ||
+                         std::any_of(found.begin(), found.end(), [&](const FoundSurface& g) { return explains(g.surface); });
+      if (!known && int(found.size()) < o.max_new_surfaces) found.push_back(std::move(f));
+    }
+  }
+  return found;
+}
+
+// The band nodes within `reach` of a found surface's points that lie closer to it than to
+// their owner, as (node, new owner) claims; a node several found surfaces reach goes to the
+// closest.
+std::vector<int32_t> ownersWithFound(const Reconstruction& model, const std::vector<FoundSurface>& found,
+                                     const UdfGrid& udf, float band, double reach, const FitTolerances& tol) {
+  std::vector<int32_t> owner = ownerGrid(model, udf.nodeCount());
+  const int R = udf.resolution;
+  const int span = int(std::ceil(reach / tol.voxel));
+  const auto surfaceOf = [&](int32_t s) -> const Surface& {
+    return s < int32_t(model.surfaces.size()) ? model.surfaces[s].surface : found[s - model.surfaces.size()].surface;
+  };
+  for (size_t f = 0; f < found.size(); ++f) {
+    const int32_t id = int32_t(model.surfaces.size() + f);
+    for (const Vec3d& p : found[f].points) {
+      const size_t centre = nearestNode(udf, p);
+      const int c[3] = {int(centre / (size_t(R) * R)), int((centre / R) % R), int(centre % R)};
+      for (int i = std::max(0, c[0] - span); i <= std::min(R - 1, c[0] + span); ++i)
+        for (int j = std::max(0, c[1] - span); j <= std::min(R - 1, c[1] + span); ++j)
+          for (int k = std::max(0, c[2] - span); k <= std::min(R - 1, c[2] + span); ++k) {
+            const size_t v = udf.node(i, j, k);
+            const Vec3d q = udf.position(i, j, k);
+            if (udf.data[4 * v] > band || (q - p).norm() > reach || owner[v] == id) continue;
+            const double d = surfaceDistance(found[f].surface, q);
+            if (d > tol.inlier() || (owner[v] >= 0 && surfaceDistance(surfaceOf(owner[v]), q) <= d)) continue;
+            owner[v] = id;
+          }
+    }
+  }
+  return owner;
+}
+
+// The model with the found surfaces added: nodes from `owner`, curves and vertices read off
+// the new owners as fit::reconstruct reads them.
+Reconstruction withFoundSurfaces(const Reconstruction& model, const std::vector<FoundSurface>& found,
+                                 const std::vector<int32_t>& owner, const UdfGrid& udf, const FitTolerances& tol) {
+  Reconstruction next = model;
+  for (const FoundSurface& f : found) {
+    ReconstructedSurface rs;
+    rs.surface = f.surface;
+    rs.error = meanSurfaceDistance(f.surface, f.points);
+    rs.from_completion = true;
+    next.surfaces.push_back(std::move(rs));
+  }
+  for (auto& s : next.surfaces) s.nodes.clear();
+  for (size_t v = 0; v < owner.size(); ++v)
+    if (owner[v] >= 0) next.surfaces[owner[v]].nodes.push_back(v);
+  next.curves.clear();
+  next.vertices.clear();
+  next.ff.clear();
+  curvesAlongBoundaries(udf, owner, boundaryStep(tol), tol, next);
+  findVertices(next, 2.0 * tol.joint());
+  return next;
+}
+
+// The status of a solid with `clusters` left: never "ok" while a cluster remains.
+std::string statusWith(const std::string& status, const std::vector<PointCluster>& clusters,
+                       const CompletionReport& c, const CanonicalFrame& frame) {
+  std::string text = status;
+  if (!clusters.empty()) {
+    const std::string missing = "features missing: " + unexplainedSummary(clusters, frame);
+    text = text.rfind("ok", 0) == 0 ? missing + text.substr(2) : text + "; " + missing;
+  }
+  if (c.added_surfaces > 0)
+    text += "; completion added " + std::to_string(c.added_surfaces) + " surfaces in " + std::to_string(c.rounds) +
+            (c.rounds == 1 ? " round" : " rounds");
+  return text;
+}
+
+}  // namespace
+
+std::string unexplainedSummary(const std::vector<PointCluster>& clusters, const CanonicalFrame& frame) {
+  if (clusters.empty()) return "";
+  const Vec3d at = frame.toUser(clusters[0].centre);
+  const std::string where = "(" + numberText(at.x()) + ", " + numberText(at.y()) + ", " + numberText(at.z()) + ")";
+  if (clusters.size() == 1)
+    return "1 cluster of " + std::to_string(clusters[0].points.size()) + " input points lies off the faces, at " + where;
+  return std::to_string(clusters.size()) + " clusters of input points lie off the faces (" +
+         std::to_string(pointCount(clusters)) + " points; the largest, " + std::to_string(clusters[0].points.size()) +
+         ", at " + where + ")";
+}
+
+Completion completeModel(Reconstruction model, SolidResult solid, const UdfGrid& udf, const PointCloud& points,
+                         const ReconstructOptions& fit, const CanonicalFrame& frame, const CompletionOptions& o) {
+  const auto t0 = Clock::now();
+  FitTolerances tol;
+  tol.voxel = gridSpacing(udf.resolution);
+  tol.noise = model.noise;
+  const double spacing = std::max(tol.voxel, medianPointSpacing(points.points));
+  const double link = std::max(o.min_link_voxels * tol.voxel, o.link_spacings * spacing);
+  CompletionReport c;
+  c.ran = true;
+  c.unexplained = clustersOffFaces(solid.shape, points, tol, link, o);
+  for (int round = 0; o.complete && round < o.max_rounds && !c.unexplained.empty(); ++round) {
+    if (std::chrono::duration<double>(Clock::now() - t0).count() > o.max_seconds) break;
+    const auto found = surfacesInClusters(c.unexplained, points, model, udf, tol, spacing, fit.seed + round, o);
+    if (found.empty()) break;
+    ++c.tried_rounds;
+    const auto owner = ownersWithFound(model, found, udf, fit.band, std::max(spacing, tol.inlier()), tol);
+    Reconstruction next = withFoundSurfaces(model, found, owner, udf, tol);
+    SolidResult next_solid = buildModelSolid(next, udf, points);
+    auto next_clusters = clustersOffFaces(next_solid.shape, points, tol, link, o);
+    // Kept only when the solid stays as valid and explains more of the points.
+    const bool better = (next_solid.valid || !solid.valid) && pointCount(next_clusters) < pointCount(c.unexplained) &&
+                        next_solid.points_on_faces >= solid.points_on_faces;
+    if (!better) break;
+    c.added_surfaces += int(found.size());
+    ++c.rounds;
+    model = std::move(next);
+    solid = std::move(next_solid);
+    c.unexplained = std::move(next_clusters);
+  }
+  c.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  solid.status = statusWith(solid.status, c.unexplained, c, frame);
+  return {std::move(model), std::move(solid), std::move(c)};
+}
+
+}  // namespace nvd::fit
