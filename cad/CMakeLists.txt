@@ -5,6 +5,8 @@ add_library(nvd_cad STATIC
   sew_faces.cpp
   canonical_shape.cpp
   extract_ground_truth.cpp
+  same_geometry.cpp
+  merge_same_surfaces.cpp
   sample_surface.cpp
   sample_curve.cpp
   poisson_points.cpp

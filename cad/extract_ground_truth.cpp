@@ -18,6 +18,7 @@
 
 #include "cad/canonical_shape.h"
 #include "cad/ground_truth.h"
+#include "cad/merge_same_surfaces.h"
 #include "cad/triangulate_shape.h"
 #include "core/error.h"
 
@@ -57,9 +58,8 @@ const char* curveKind(GeomAbs_CurveType t) {
   }
 }
 
-GtSurface describeFace(const TopoDS_Face& face) {
+GtSurface describeFace(const TopoDS_Face& face, int index) {
   GtSurface s;
-  s.face = face;
   BRepAdaptor_Surface surface(face);
   const GeomAbs_SurfaceType t = surface.GetType();
   s.kind = surfaceKind(t);
@@ -117,12 +117,12 @@ GtSurface describeFace(const TopoDS_Face& face) {
   GProp_GProps props;
   BRepGProp::SurfaceProperties(face, props);
   s.area = props.Mass();
+  s.faces.push_back({face, s.area, index});
   return s;
 }
 
 GtCurve describeEdge(const TopoDS_Edge& edge) {
   GtCurve c;
-  c.edge = edge;
   BRepAdaptor_Curve curve(edge);
   const GeomAbs_CurveType t = curve.GetType();
   c.kind = curveKind(t);
@@ -162,6 +162,7 @@ GtCurve describeEdge(const TopoDS_Edge& edge) {
   c.end = toVec(curve.Value(c.last));
   c.length = GCPnts_AbscissaPoint::Length(curve, c.first, c.last);
   c.closed = BRep_Tool::IsClosed(edge) || (c.start - c.end).norm() <= BRep_Tool::Tolerance(edge);
+  c.edges.push_back({edge, c.length});
   return c;
 }
 
@@ -190,7 +191,7 @@ GroundTruth extract(const TopoDS_Shape& user_shape, const CanonicalFrame* given_
   TopExp::MapShapesAndUniqueAncestors(gt.shape, TopAbs_EDGE, TopAbs_FACE, edge_faces);
   TopExp::MapShapesAndUniqueAncestors(gt.shape, TopAbs_VERTEX, TopAbs_EDGE, vertex_edges);
 
-  for (int i = 1; i <= face_map.Extent(); ++i) gt.surfaces.push_back(describeFace(TopoDS::Face(face_map(i))));
+  for (int i = 1; i <= face_map.Extent(); ++i) gt.surfaces.push_back(describeFace(TopoDS::Face(face_map(i)), i - 1));
 
   std::vector<int> curve_of_edge(edge_map.Extent() + 1, -1);
   gt.surface_curves.resize(gt.surfaces.size());
@@ -255,10 +256,23 @@ size_t GroundTruth::evCount() const {
   return n;
 }
 
-GroundTruth extractGroundTruth(const TopoDS_Shape& shape, const CanonicalFrame* frame) {
+size_t GroundTruth::faceCount() const {
+  size_t n = 0;
+  for (const auto& s : surfaces) n += s.faces.size();
+  return n;
+}
+
+size_t GroundTruth::edgeCount() const {
+  size_t n = 0;
+  for (const auto& c : curves) n += c.edges.size();
+  return n;
+}
+
+GroundTruth extractGroundTruth(const TopoDS_Shape& shape, const CanonicalFrame* frame, GtPrimitives primitives) {
   if (shape.IsNull()) throw Error("extractGroundTruth: the shape is null");
   try {
-    return extract(shape, frame);
+    GroundTruth per_face = extract(shape, frame);
+    return primitives == GtPrimitives::PerPrimitive ? mergeSameSurfaces(per_face) : per_face;
   } catch (const Standard_Failure& failure) {
     throw Error(std::string("ground-truth extraction failed in OpenCASCADE: ") + failure.GetMessageString());
   }

@@ -1,5 +1,7 @@
 #include "cad/feature_mesh.h"
 
+#include "cad/sample_surface.h"
+
 #include <BRep_Tool.hxx>
 #include <Poly_PolygonOnTriangulation.hxx>
 #include <Poly_Triangulation.hxx>
@@ -15,11 +17,15 @@ namespace nvd::cad {
 FeatureMesh buildFeatureMesh(const GroundTruth& gt) {
   FeatureMesh mesh;
   TopTools_IndexedMapOfShape curve_edges, corner_vertices;
-  for (const auto& c : gt.curves) curve_edges.Add(c.edge);
+  std::vector<int> curve_of_edge;  // curve_edges' order: a merged curve holds several edges
+  for (size_t c = 0; c < gt.curves.size(); ++c)
+    for (const GtEdge& e : gt.curves[c].edges)
+      if (curve_edges.Add(e.edge) > int(curve_of_edge.size())) curve_of_edge.push_back(int(c));
   for (const auto& v : gt.corners) corner_vertices.Add(v.vertex);
 
-  for (size_t s = 0; s < gt.surfaces.size(); ++s) {
-    const TopoDS_Face& face = gt.surfaces[s].face;
+  for (const SurfaceFace& surface_face : facesOfSurfaces(gt)) {
+    const TopoDS_Face& face = surface_face.face->face;
+    const int s = surface_face.surface;
     TopLoc_Location loc;
     const Handle(Poly_Triangulation)& tri = BRep_Tool::Triangulation(face, loc);
     if (tri.IsNull() || tri->NbTriangles() == 0) {
@@ -37,12 +43,13 @@ FeatureMesh buildFeatureMesh(const GroundTruth& gt) {
       int a, b, c;
       tri->Triangle(t).Get(a, b, c);
       mesh.triangles.push_back({base + a - 1, base + b - 1, base + c - 1});
-      mesh.triangle_surface.push_back(int(s));
+      mesh.triangle_surface.push_back(s);
     }
     for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
       const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
-      const int curve = curve_edges.FindIndex(edge) - 1;
-      if (curve < 0) continue;
+      const int edge_index = curve_edges.FindIndex(edge) - 1;
+      if (edge_index < 0) continue;  // seam, degenerate, or inside one merged surface: surface nodes
+      const int curve = curve_of_edge[edge_index];
       // The location argument is the triangulation's (the face's), not the edge's own.
       const Handle(Poly_PolygonOnTriangulation) poly = BRep_Tool::PolygonOnTriangulation(edge, tri, loc);
       if (poly.IsNull()) continue;

@@ -44,6 +44,7 @@ nlohmann::json surfaceJson(const GtSurface& s, int index, int id) {
       break;
   }
   if (s.type != SurfaceType::Plane && s.type != SurfaceType::Other) j["x_direction"] = vec(s.x_direction);
+  if (s.faces.size() > 1) j["faces"] = s.faces.size();  // merged: faces of the file on this surface
   return j;
 }
 
@@ -73,6 +74,10 @@ nlohmann::json curveJson(const GtCurve& c, int index) {
     case CurveType::Other:
       break;
   }
+  if (c.edges.size() > 1) {  // merged: the range is its first edge's only
+    j["edges"] = c.edges.size();
+    j.erase("range");
+  }
   return j;
 }
 
@@ -96,6 +101,14 @@ nlohmann::json groundTruthToJson(const GroundTruth& gt, const std::string& sourc
   j["counts"] = {{"surfaces", gt.surfaces.size()}, {"curves", gt.curves.size()}, {"corners", gt.corners.size()},
                  {"fe", gt.feCount()},          {"ev", gt.evCount()},       {"seam_edges", gt.seam_edges},
                  {"degenerate_edges", gt.degenerate_edges}};
+  // Present when faces on one surface were merged (a per-face gt.json is as it always was):
+  // what the file had, and the edges dropped between two faces of one surface.
+  if (gt.primitives == GtPrimitives::PerPrimitive) {
+    j["primitives"] = "faces on one surface merged";
+    j["counts"]["faces"] = gt.faceCount();
+    j["counts"]["edges"] = gt.edgeCount();
+    j["counts"]["inner_edges"] = gt.inner_edges;
+  }
   auto& surfaces = j["surfaces"] = nlohmann::json::array();
   for (size_t s = 0; s < gt.surfaces.size(); ++s) {
     nlohmann::json sj = surfaceJson(gt.surfaces[s], int(s), gt.surfaceId(int(s)));

@@ -2,6 +2,7 @@
 
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
+#include <algorithm>
 #include <limits>
 #include <set>
 
@@ -14,6 +15,18 @@ double distanceTo(const TopoDS_Shape& point, const TopoDS_Shape& target) {
   return extrema.Value();
 }
 
+double distanceToFaces(const TopoDS_Shape& point, const GtSurface& surface) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const GtFace& f : surface.faces) d = std::min(d, distanceTo(point, f.face));
+  return d;
+}
+
+double distanceToEdges(const TopoDS_Shape& point, const GtCurve& curve) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const GtEdge& e : curve.edges) d = std::min(d, distanceTo(point, e.edge));
+  return d;
+}
+
 }  // namespace
 
 ExactNearest nearestPrimitiveExact(const GroundTruth& gt, const Vec3d& p, double tolerance) {
@@ -22,7 +35,7 @@ ExactNearest nearestPrimitiveExact(const GroundTruth& gt, const Vec3d& p, double
   ExactNearest best;
   best.distance = std::numeric_limits<double>::infinity();
   for (size_t s = 0; s < gt.surfaces.size(); ++s) {
-    face_distance[s] = distanceTo(point, gt.surfaces[s].face);
+    face_distance[s] = distanceToFaces(point, gt.surfaces[s]);
     if (face_distance[s] < best.distance) best = {gt.surfaceId(int(s)), face_distance[s]};
   }
   std::set<int> curves;
@@ -32,7 +45,7 @@ ExactNearest nearestPrimitiveExact(const GroundTruth& gt, const Vec3d& p, double
   int best_curve = -1;
   double best_curve_distance = std::numeric_limits<double>::infinity();
   for (int c : curves) {
-    const double d = distanceTo(point, gt.curves[c].edge);
+    const double d = distanceToEdges(point, gt.curves[c]);
     if (d <= best.distance + tolerance) {
       corners.insert(gt.curve_corners[c].begin(), gt.curve_corners[c].end());
       if (d < best_curve_distance) {

@@ -65,17 +65,16 @@ PoissonPoints poissonDiskPoints(const GroundTruth& gt, size_t count, uint64_t se
   if (!(total_area > 0.0)) throw Error("shape has no surface area to sample points on");
 
   const size_t oversampled = 10 * count;
-  std::vector<PrimitiveSamples> per_face(gt.surfaces.size());
-  tbb::parallel_for(size_t(0), gt.surfaces.size(), [&](size_t s) {
-    const size_t n = size_t(std::ceil(double(oversampled) * gt.surfaces[s].area / total_area));
-    per_face[s] = sampleFace(gt.surfaces[s].face, n, int(s), seed * 7919ull + 17 * s + 1);
+  // Per B-Rep face, seeded by the face's index in the file: merged surfaces get the same
+  // points as their faces unmerged, only their surface index differs.
+  const std::vector<SurfaceFace> faces = facesOfSurfaces(gt);
+  std::vector<PrimitiveSamples> per_face(faces.size());
+  tbb::parallel_for(size_t(0), faces.size(), [&](size_t f) {
+    const GtFace& face = *faces[f].face;
+    const size_t n = size_t(std::ceil(double(oversampled) * face.area / total_area));
+    per_face[f] = sampleFace(face.face, n, faces[f].surface, seed * 7919ull + 17 * uint64_t(face.index) + 1);
   });
-  PrimitiveSamples dense;
-  for (auto& f : per_face) {
-    dense.points.insert(dense.points.end(), f.points.begin(), f.points.end());
-    dense.normals.insert(dense.normals.end(), f.normals.begin(), f.normals.end());
-    dense.primitive.insert(dense.primitive.end(), f.primitive.begin(), f.primitive.end());
-  }
+  PrimitiveSamples dense = concatenateSamples(per_face);
   if (dense.size() < count) throw Error("could not draw enough surface samples for " + std::to_string(count) + " points");
 
   std::mt19937_64 rng(seed);

@@ -14,4 +14,15 @@ struct PrimitiveSamples {
   size_t size() const { return points.size(); }
 };
 
+// The parts' samples one after the other (per-face or per-edge samples into one set).
+inline PrimitiveSamples concatenateSamples(const std::vector<PrimitiveSamples>& parts) {
+  PrimitiveSamples all;
+  for (const auto& f : parts) {
+    all.points.insert(all.points.end(), f.points.begin(), f.points.end());
+    all.normals.insert(all.normals.end(), f.normals.begin(), f.normals.end());
+    all.primitive.insert(all.primitive.end(), f.primitive.begin(), f.primitive.end());
+  }
+  return all;
+}
+
 }  // namespace nvd::cad

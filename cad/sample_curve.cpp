@@ -45,18 +45,17 @@ PrimitiveSamples sampleEdge(const TopoDS_Edge& edge, size_t count, int primitive
 }
 
 PrimitiveSamples sampleCurves(const GroundTruth& gt, double points_per_unit_length) {
-  std::vector<PrimitiveSamples> per_curve(gt.curves.size());
-  tbb::parallel_for(size_t(0), gt.curves.size(), [&](size_t c) {
-    const size_t count = std::max<size_t>(1, size_t(std::ceil(points_per_unit_length * gt.curves[c].length)));
-    per_curve[c] = sampleEdge(gt.curves[c].edge, count, int(c));
+  // Each B-Rep edge on its own: a merged curve's samples are the union of its edges'.
+  std::vector<std::pair<int, const GtEdge*>> edges;
+  for (size_t c = 0; c < gt.curves.size(); ++c)
+    for (const GtEdge& edge : gt.curves[c].edges) edges.push_back({int(c), &edge});
+  std::vector<PrimitiveSamples> per_edge(edges.size());
+  tbb::parallel_for(size_t(0), edges.size(), [&](size_t e) {
+    const auto [curve, edge] = edges[e];
+    const size_t count = std::max<size_t>(1, size_t(std::ceil(points_per_unit_length * edge->length)));
+    per_edge[e] = sampleEdge(edge->edge, count, curve);
   });
-  PrimitiveSamples all;
-  for (auto& f : per_curve) {
-    all.points.insert(all.points.end(), f.points.begin(), f.points.end());
-    all.normals.insert(all.normals.end(), f.normals.begin(), f.normals.end());
-    all.primitive.insert(all.primitive.end(), f.primitive.begin(), f.primitive.end());
-  }
-  return all;
+  return concatenateSamples(per_edge);
 }
 
 }  // namespace nvd::cad

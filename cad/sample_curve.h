@@ -1,6 +1,7 @@
 #pragma once
-// Evenly spaced samples along every ground-truth curve, by arc length: a curve of length L
-// gets N = max(1, ceil(points_per_unit_length * L)) points at arc lengths (i + 1/2) L / N,
+// Evenly spaced samples along every ground-truth curve, by arc length: each B-Rep edge of a
+// curve, of length L, gets N = max(1, ceil(points_per_unit_length * L)) points at arc
+// lengths (i + 1/2) L / N (a merged curve has the union of its edges' samples),
 // so the spacing is L/N <= 1/density everywhere on the curve and the two ends are not
 // duplicated between curves sharing a corner. (The authors' GT sampler degenerates to the
 // mesh vertices because of an integer division, reference notes §6; this one does not.)

@@ -118,18 +118,23 @@ PrimitiveSamples sampleFace(const TopoDS_Face& face, size_t count, int primitive
 }
 
 PrimitiveSamples sampleSurfaces(const GroundTruth& gt, double points_per_unit_area, uint64_t seed) {
-  std::vector<PrimitiveSamples> per_face(gt.surfaces.size());
-  tbb::parallel_for(size_t(0), gt.surfaces.size(), [&](size_t s) {
-    const size_t count = std::max<size_t>(1, size_t(std::ceil(points_per_unit_area * gt.surfaces[s].area)));
-    per_face[s] = sampleFace(gt.surfaces[s].face, count, int(s), seed * 1000003ull + s);
+  // Each face is sampled on its own, seeded by its index in the file, so a merged surface
+  // gets exactly the samples its faces get unmerged, tagged with the merged index.
+  const std::vector<SurfaceFace> faces = facesOfSurfaces(gt);
+  std::vector<PrimitiveSamples> per_face(faces.size());
+  tbb::parallel_for(size_t(0), faces.size(), [&](size_t f) {
+    const GtFace& face = *faces[f].face;
+    const size_t count = std::max<size_t>(1, size_t(std::ceil(points_per_unit_area * face.area)));
+    per_face[f] = sampleFace(face.face, count, faces[f].surface, seed * 1000003ull + uint64_t(face.index));
   });
-  PrimitiveSamples all;
-  for (auto& f : per_face) {
-    all.points.insert(all.points.end(), f.points.begin(), f.points.end());
-    all.normals.insert(all.normals.end(), f.normals.begin(), f.normals.end());
-    all.primitive.insert(all.primitive.end(), f.primitive.begin(), f.primitive.end());
-  }
-  return all;
+  return concatenateSamples(per_face);
+}
+
+std::vector<SurfaceFace> facesOfSurfaces(const GroundTruth& gt) {
+  std::vector<SurfaceFace> faces;
+  for (size_t s = 0; s < gt.surfaces.size(); ++s)
+    for (const GtFace& face : gt.surfaces[s].faces) faces.push_back({int(s), &face});
+  return faces;
 }
 
 }  // namespace nvd::cad

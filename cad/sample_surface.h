@@ -1,6 +1,7 @@
 #pragma once
 // Uniform random samples on every ground-truth surface, `points_per_unit_area` per unit of
-// (canonical) area: ceil(density * area) points per face, at least one. Points lie on the
+// (canonical) area: ceil(density * area) points per B-Rep face, at least one (a merged
+// surface gets the points of each of its faces). Points lie on the
 // exact surface: they are drawn in the parameter plane of the face's triangulation
 // (triangles chosen by 3D area, barycentric uniform inside) and evaluated with the
 // surface equation, so they are on the surface to machine precision and uniform up to
@@ -11,6 +12,7 @@
 // BRepClass_FaceClassifier). Deterministic for a given seed. The shape must have been
 // triangulated (triangulateShape) or faces take the slow fallback.
 #include <cstdint>
+#include <vector>
 
 #include "cad/ground_truth.h"
 #include "cad/primitive_samples.h"
@@ -21,5 +23,12 @@ PrimitiveSamples sampleSurfaces(const GroundTruth& gt, double points_per_unit_ar
 
 // Same rule for one face; `count` points exactly (tagged `primitive`).
 PrimitiveSamples sampleFace(const TopoDS_Face& face, size_t count, int primitive, uint64_t seed);
+
+// Every B-Rep face of the ground truth with the index of its surface, in surface order.
+struct SurfaceFace {
+  int surface = 0;
+  const GtFace* face = nullptr;
+};
+std::vector<SurfaceFace> facesOfSurfaces(const GroundTruth& gt);
 
 }  // namespace nvd::cad

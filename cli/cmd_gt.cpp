@@ -1,5 +1,7 @@
 // `nvd gt CAD_FILE -o DIR`: ground truth of a B-Rep in the authors' evaluation layout, plus
-// optional simulated scan (points.ply) and Voronoi labels (nearest.npy, labels.npy).
+// optional simulated scan (points.ply) and Voronoi labels (nearest.npy, labels.npy). The
+// primitives are the faces on one surface and the edges on one curve merged
+// (cad/merge_same_surfaces.h), or the file's own faces and edges with --keep-faces.
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -24,6 +26,7 @@ struct GtOptions {
   size_t points = 0;
   double noise = 0.0;
   bool labels = false;
+  bool keep_faces = false;
   int resolution = 256;
   uint64_t seed = 0;
 };
@@ -67,7 +70,8 @@ void writeLabels(const nvd::cad::GroundTruth& gt, const GtOptions& o) {
 void runGt(const GtOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const TopoDS_Shape shape = nvd::cad::readShape(o.input);
-  const nvd::cad::GroundTruth gt = nvd::cad::extractGroundTruth(shape);
+  const nvd::cad::GroundTruth gt = nvd::cad::extractGroundTruth(
+      shape, nullptr, o.keep_faces ? nvd::cad::GtPrimitives::PerFace : nvd::cad::GtPrimitives::PerPrimitive);
   std::map<std::string, int> surface_types, curve_types;
   for (const auto& s : gt.surfaces) ++surface_types[s.type == nvd::cad::SurfaceType::Other ? "other:" + s.kind : s.kind];
   for (const auto& c : gt.curves) ++curve_types[c.type == nvd::cad::CurveType::Other ? "other:" + c.kind : c.kind];
@@ -75,6 +79,10 @@ void runGt(const GtOptions& o) {
               o.input.c_str(), gt.surfaces.size(), typeHistogram(surface_types).c_str(), gt.curves.size(),
               typeHistogram(curve_types).c_str(), gt.corners.size(), gt.feCount(), gt.evCount(), gt.seam_edges,
               gt.degenerate_edges);
+  if (gt.primitives == nvd::cad::GtPrimitives::PerPrimitive)
+    std::printf("merged: %zu surfaces from %zu faces, %zu curves from %zu edges (%d inside one surface dropped)\n",
+                gt.surfaces.size(), gt.faceCount(), gt.curves.size(), gt.edgeCount() + size_t(gt.inner_edges),
+                gt.inner_edges);
   const nvd::cad::EvaluationLayoutSummary summary = nvd::cad::writeEvaluationLayout(gt, o.output, o.seed, o.input);
   std::printf("%s: vertices.ply curves.ply (%zu samples) surfaces.ply (%zu samples) adj_matrix.txt gt.json, %.2f s\n",
               o.output.c_str(), summary.curve_samples, summary.surface_samples, secondsSince(t0));
@@ -93,6 +101,9 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   cmd->add_flag("--labels", options->labels, "also write DIR/nearest.npy (int32) and DIR/labels.npy (uint8), (R,R,R)");
   cmd->add_option("--resolution", options->resolution, "grid resolution R for --labels")->check(CLI::Range(2, 1024));
   cmd->add_option("--seed", options->seed, "random seed for sampling and noise");
+  cmd->add_flag("--keep-faces", options->keep_faces,
+                "one surface per B-Rep face and one curve per edge, as the file splits them (default: faces on "
+                "one surface and edges on one curve merged into one primitive)");
   cmd->callback([options] {
     if (options->noise > 0.0 && options->points == 0) throw nvd::Error("--noise needs --points");
     runGt(*options);
