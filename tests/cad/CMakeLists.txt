@@ -1,3 +1,4 @@
 nvd_add_test(test_cad_ground_truth SOURCES test_ground_truth.cpp LIBS nvd_cad nvd_io TKFillet)
 nvd_add_test(test_cad_voronoi_labels SOURCES test_voronoi_labels.cpp LIBS nvd_cad TKFillet TKBO)
+nvd_add_test(test_cad_merge_same_surfaces SOURCES test_merge_same_surfaces.cpp LIBS nvd_cad TKBO)
 nvd_add_test(test_cad_fuzz_regressions SOURCES test_fuzz_regressions.cpp LIBS nvd_cad)
