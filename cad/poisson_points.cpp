@@ -65,8 +65,9 @@ PoissonPoints poissonDiskPoints(const GroundTruth& gt, size_t count, uint64_t se
   if (!(total_area > 0.0)) throw Error("shape has no surface area to sample points on");
 
   const size_t oversampled = 10 * count;
-  // Per B-Rep face, seeded by the face's index in the file: merged surfaces get the same
-  // points as their faces unmerged, only their surface index differs.
+  // Per B-Rep face, seeded by the face's index in the file and in the file's order (the
+  // shuffle below depends on it): merged surfaces get the same points as their faces
+  // unmerged, only their surface index differs.
   const std::vector<SurfaceFace> faces = facesOfSurfaces(gt);
   std::vector<PrimitiveSamples> per_face(faces.size());
   tbb::parallel_for(size_t(0), faces.size(), [&](size_t f) {

@@ -118,8 +118,9 @@ PrimitiveSamples sampleFace(const TopoDS_Face& face, size_t count, int primitive
 }
 
 PrimitiveSamples sampleSurfaces(const GroundTruth& gt, double points_per_unit_area, uint64_t seed) {
-  // Each face is sampled on its own, seeded by its index in the file, so a merged surface
-  // gets exactly the samples its faces get unmerged, tagged with the merged index.
+  // Each face is sampled on its own, seeded by its index in the file and in the file's order,
+  // so merged surfaces get exactly the samples their faces get unmerged, tagged with the
+  // merged index.
   const std::vector<SurfaceFace> faces = facesOfSurfaces(gt);
   std::vector<PrimitiveSamples> per_face(faces.size());
   tbb::parallel_for(size_t(0), faces.size(), [&](size_t f) {
@@ -134,6 +135,8 @@ std::vector<SurfaceFace> facesOfSurfaces(const GroundTruth& gt) {
   std::vector<SurfaceFace> faces;
   for (size_t s = 0; s < gt.surfaces.size(); ++s)
     for (const GtFace& face : gt.surfaces[s].faces) faces.push_back({int(s), &face});
+  std::stable_sort(faces.begin(), faces.end(),
+                   [](const SurfaceFace& a, const SurfaceFace& b) { return a.face->index < b.face->index; });
   return faces;
 }
 

@@ -27,5 +27,8 @@ nvd_add_cli_test(cli_limits limits_test.sh)
 if(TARGET nvd_train_dataset)
   nvd_add_cli_test(cli_dataset dataset_test.sh)
 endif()
+# `nvd gt`: faces on one surface merged by default (fuse.brep's 4 sphere faces), the same ids
+# in every file it writes; --keep-faces keeps the file's faces.
+nvd_add_cli_test(cli_gt gt_cli_test.sh)
 # `nvd normals`: a bare box's estimated normals unit and outward, --score, an open sheet, bad input.
 nvd_add_cli_test(cli_normals normals_cli_test.sh)
