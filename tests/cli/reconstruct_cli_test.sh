@@ -84,8 +84,9 @@ else
   bad "run: $(cat "$WORK/rec.stderr")"
 fi
 
-# The STEP file reads back through OCC (nvd gt reads STEP) with the solid's face count.
-if "$NVD" gt "$WORK/rec/model.step" -o "$WORK/readback" > "$WORK/readback.txt" 2>&1; then
+# The STEP file reads back through OCC (nvd gt reads STEP) with the solid's face count
+# (--keep-faces: one surface per face, not per primitive).
+if "$NVD" gt "$WORK/rec/model.step" -o "$WORK/readback" --keep-faces > "$WORK/readback.txt" 2>&1; then
   python3 - "$WORK/rec/model.json" "$WORK/readback/gt.json" <<'PY' && ok "model.step reads back with the solid's faces" || bad "model.step read back differs"
 import json, sys
 m, g = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
