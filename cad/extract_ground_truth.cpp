@@ -268,6 +268,15 @@ size_t GroundTruth::edgeCount() const {
   return n;
 }
 
+std::vector<SurfaceFace> facesOfSurfaces(const GroundTruth& gt) {
+  std::vector<SurfaceFace> faces;
+  for (size_t s = 0; s < gt.surfaces.size(); ++s)
+    for (const GtFace& face : gt.surfaces[s].faces) faces.push_back({int(s), &face});
+  std::stable_sort(faces.begin(), faces.end(),
+                   [](const SurfaceFace& a, const SurfaceFace& b) { return a.face->index < b.face->index; });
+  return faces;
+}
+
 GroundTruth extractGroundTruth(const TopoDS_Shape& shape, const CanonicalFrame* frame, GtPrimitives primitives) {
   if (shape.IsNull()) throw Error("extractGroundTruth: the shape is null");
   try {

@@ -1,7 +1,5 @@
 #include "cad/feature_mesh.h"
 
-#include "cad/sample_surface.h"
-
 #include <BRep_Tool.hxx>
 #include <Poly_PolygonOnTriangulation.hxx>
 #include <Poly_Triangulation.hxx>

@@ -67,7 +67,7 @@ struct GtCurve {
   double radius = 0.0;              // circle; ellipse: major radius
   double minor_radius = 0.0;        // ellipse
   double first = 0.0, last = 0.0;   // trim range in the curve's own parameter (its first edge's)
-  Vec3d start = Vec3d::Zero(), end = Vec3d::Zero();  // merged and open: the chain's two free ends
+  Vec3d start = Vec3d::Zero(), end = Vec3d::Zero();  // merged and open: the chain's two free ends (in pieces: its first edge's)
   double length = 0.0;              // of all its edges
   bool closed = false;
   // Tangent-continuous (G1 or better) between its two faces, e.g. a fillet boundary: still
@@ -108,6 +108,14 @@ struct GroundTruth {
   size_t faceCount() const;      // B-Rep faces behind the surfaces
   size_t edgeCount() const;      // B-Rep edges behind the curves (inner, seam, degenerate ones not counted)
 };
+
+// Every B-Rep face of the ground truth with the index of its surface, in the file's face
+// order (GtFace::index): samples drawn in this order, merged or not, differ only in their tags.
+struct SurfaceFace {
+  int surface = 0;
+  const GtFace* face = nullptr;
+};
+std::vector<SurfaceFace> facesOfSurfaces(const GroundTruth& gt);
 
 // Linear deflection (canonical units) of the triangulation extractGroundTruth stores in the
 // canonical shape: it drives surface sampling weights and the Voronoi-label mesh, and is

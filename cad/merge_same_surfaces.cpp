@@ -36,7 +36,8 @@ std::vector<int> groupSameSurfaces(const std::vector<GtSurface>& surfaces, std::
 }
 
 // Closed when every vertex joins an even number of its edges' ends; open, its start and
-// end are the two vertices used once. A single edge keeps what extraction measured.
+// end are the two vertices used once (a curve in pieces, e.g. a line on both sides of a slot,
+// keeps its first edge's). A single edge keeps what extraction measured.
 void finishMergedCurve(GtCurve& curve) {
   if (curve.edges.size() < 2) return;
   TopTools_IndexedMapOfShape vertices;

@@ -131,13 +131,4 @@ PrimitiveSamples sampleSurfaces(const GroundTruth& gt, double points_per_unit_ar
   return concatenateSamples(per_face);
 }
 
-std::vector<SurfaceFace> facesOfSurfaces(const GroundTruth& gt) {
-  std::vector<SurfaceFace> faces;
-  for (size_t s = 0; s < gt.surfaces.size(); ++s)
-    for (const GtFace& face : gt.surfaces[s].faces) faces.push_back({int(s), &face});
-  std::stable_sort(faces.begin(), faces.end(),
-                   [](const SurfaceFace& a, const SurfaceFace& b) { return a.face->index < b.face->index; });
-  return faces;
-}
-
 }  // namespace nvd::cad

@@ -12,7 +12,6 @@
 // BRepClass_FaceClassifier). Deterministic for a given seed. The shape must have been
 // triangulated (triangulateShape) or faces take the slow fallback.
 #include <cstdint>
-#include <vector>
 
 #include "cad/ground_truth.h"
 #include "cad/primitive_samples.h"
@@ -23,13 +22,5 @@ PrimitiveSamples sampleSurfaces(const GroundTruth& gt, double points_per_unit_ar
 
 // Same rule for one face; `count` points exactly (tagged `primitive`).
 PrimitiveSamples sampleFace(const TopoDS_Face& face, size_t count, int primitive, uint64_t seed);
-
-// Every B-Rep face of the ground truth with the index of its surface, in the file's face
-// order (GtFace::index): samples drawn in this order, merged or not, differ only in their tags.
-struct SurfaceFace {
-  int surface = 0;
-  const GtFace* face = nullptr;
-};
-std::vector<SurfaceFace> facesOfSurfaces(const GroundTruth& gt);
 
 }  // namespace nvd::cad
