@@ -1,6 +1,7 @@
 #pragma once
 // Uniform random samples on every ground-truth surface, `points_per_unit_area` per unit of
-// (canonical) area: ceil(density * area) points per face, at least one. Points lie on the
+// (canonical) area: ceil(density * area) points per B-Rep face, at least one (a merged
+// surface gets the points of each of its faces). Points lie on the
 // exact surface: they are drawn in the parameter plane of the face's triangulation
 // (triangles chosen by 3D area, barycentric uniform inside) and evaluated with the
 // surface equation, so they are on the surface to machine precision and uniform up to
