@@ -10,7 +10,9 @@
 # parts of bench/raw_inputs.sh. Knobs (environment): NVD_COMPLETION_WORK (BUILD_DIR/completion),
 # NVD_COMPLETION_COUNT (12), NVD_COMPLETION_OCCT (the parts), NVD_COMPLETION_R (256),
 # NVD_COMPLETION_INPUTS ("normals": points.ply with true normals; "bare": the same points as
-# .xyz), NVD_COMPLETION_DEFAULT (0). Output: WORK/<variant>/<input>/<part>/ and the table of
+# .xyz; "noise1": bare, with Gaussian noise of 1 % of the diagonal), NVD_COMPLETION_DEFAULT (0;
+# 1: also the default boundary; "only": the default boundary alone). Ground truth per primitive
+# (nvd gt's default). Output: WORK/<variant>/<input>/<part>/ and the tables of
 # bench/completion_report.py on stdout.
 set -euo pipefail
 
@@ -25,7 +27,7 @@ INPUTS=${NVD_COMPLETION_INPUTS:-"normals bare"}
 OCCT=${NVD_COMPLETION_OCCT:-"occ/mal_ecrou.brep occ/mal_tige.brep occ/mal_vis.brep occ/wedge_ok.brep occ/fuse.brep step/screw.step occ/Axis_of_bearing.brep occ/Pump_Nut.brep"}
 die() { echo "completion.sh: error: $*" >&2; exit 1; }
 [[ -x "$NVD" ]] || die "$NVD not found: build first (make build)"
-mkdir -p "$WORK"/{cad,gt,logs}
+mkdir -p "$WORK"/{cad,gt,logs,noisy}
 cp -p "$NVD" "$WORK/nvd" && NVD="$WORK/nvd"
 
 parts=()
@@ -42,10 +44,23 @@ for entry in "${parts[@]}"; do
       { echo "$part: nvd gt failed (logs/gt_$part.log)" >&2; continue; }
   fi
   [[ -s "$gt/points.xyz" ]] || python3 "$REPO/bench/strip_normals.py" "$gt/points.ply" "$gt/points.xyz"
+  noisy="$WORK/noisy/$part"
+  if [[ " $INPUTS " == *" noise1 "* && ! -s "$noisy/points.xyz" ]]; then
+    "$NVD" gt "$cad" -o "$noisy" --points 10000 --noise 0.01 > "$WORK/logs/noisy_$part.log" 2>&1 &&
+      python3 "$REPO/bench/strip_normals.py" "$noisy/points.ply" "$noisy/points.xyz"
+  fi
   for input in $INPUTS; do
-    cloud="$gt/points.ply"; [[ $input == bare ]] && cloud="$gt/points.xyz"
+    case $input in
+      normals) cloud="$gt/points.ply" ;;
+      bare) cloud="$gt/points.xyz" ;;
+      noise1) cloud="$noisy/points.xyz" ;;
+      *) die "unknown input $input" ;;
+    esac
     variants="gt_off:--boundary $gt/labels.npy --no-completion|gt_on:--boundary $gt/labels.npy"
-    [[ ${NVD_COMPLETION_DEFAULT:-0} == 1 ]] && variants+="|default_off:--no-completion|default_on:"
+    case ${NVD_COMPLETION_DEFAULT:-0} in
+      1) variants+="|default_off:--no-completion|default_on:" ;;
+      only) variants="default_off:--no-completion|default_on:" ;;
+    esac
     IFS='|' read -ra list <<< "$variants"
     for v in "${list[@]}"; do
       name=${v%%:*} args=${v#*:} out="$WORK/$name/$input/$part"

@@ -34,7 +34,7 @@ def rows(work):
     out = {}
     for variant in sorted(os.listdir(work)):
         vdir = os.path.join(work, variant)
-        if variant in ("cad", "gt", "logs") or not os.path.isdir(vdir):
+        if variant in ("cad", "gt", "logs", "noisy") or not os.path.isdir(vdir):
             continue
         for inp in sorted(os.listdir(vdir)):
             idir = os.path.join(vdir, inp)
@@ -71,16 +71,16 @@ def main():
                       f" | {sum(bool(b.get('valid')) for b in brep)} | {sum(str(b.get('status', '')).startswith('ok') for b in brep)}"
                       f" | {sum(c.get('added_surfaces', 0) for c in comp)} | {statistics.median(secs) if secs else 0:.2f} |")
     print()
-    print("| input | part | F1 S off -> on | FE off -> on | valid off -> on | added | clusters left (points) |")
-    print("|---|---|---|---|---|---|---|")
-    for inp in sorted({i for _, i in keys}):
+    print("| input | boundary | part | F1 S off -> on | FE off -> on | valid off -> on | added | clusters left (points) |")
+    print("|---|---|---|---|---|---|---|---|")
+    for inp, base in sorted({(i, v.split("_")[0]) for v, i in keys}):
         for p in parts:
-            off, on = data.get(("gt_off", inp, p)), data.get(("gt_on", inp, p))
+            off, on = data.get((base + "_off", inp, p)), data.get((base + "_on", inp, p))
             if not off or not on:
                 continue
             c = on[0].get("completion", {})
             left = c.get("unexplained_clusters", [])
-            print(f"| {inp} | {p} | {fmt(off[1].get('f1_s'))} -> {fmt(on[1].get('f1_s'))} | "
+            print(f"| {inp} | {base} | {p} | {fmt(off[1].get('f1_s'))} -> {fmt(on[1].get('f1_s'))} | "
                   f"{fmt(off[1].get('fe_f1'))} -> {fmt(on[1].get('fe_f1'))} | "
                   f"{off[0].get('brep', {}).get('valid')} -> {on[0].get('brep', {}).get('valid')} | "
                   f"{c.get('added_surfaces', 0)} | {len(left)} ({sum(x['points'] for x in left)}) |")

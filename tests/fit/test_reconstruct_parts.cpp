@@ -14,6 +14,7 @@
 // R = 128 keeps the suite short; the fillets (r = 0.12) are 10 voxels, the holes 5.
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepGProp.hxx>
 #include <GProp_GProps.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -90,6 +91,10 @@ TopoDS_Shape withVerticalEdgesFilleted(const TopoDS_Shape& part, double radius) 
 
 class ReconstructParts : public testing::GpuTest {
  protected:
+  // The ground truth's primitives: the file's faces, or faces on one surface merged (nvd gt's
+  // default), which also gives the boundary its labels.
+  cad::GtPrimitives truth_ = cad::GtPrimitives::PerFace;
+
   // `cut` may add boundary voxels to the ground-truth mask before the cells are extracted (a
   // boundary source that splits a face into several cells).
   // `edit` may change the reconstruction before its solid is built; the completion
@@ -98,7 +103,7 @@ class ReconstructParts : public testing::GpuTest {
                  const std::function<void(BoundaryMask&)>& cut = nullptr,
                  const std::function<void(fit::Reconstruction&, const UdfGrid&)>& edit = nullptr,
                  const fit::CompletionOptions& completion = {}, bool true_normals = false) {
-    const cad::GroundTruth gt = cad::extractGroundTruth(shape);
+    const cad::GroundTruth gt = cad::extractGroundTruth(shape, nullptr, truth_);
     const cad::PoissonPoints poisson = cad::poissonDiskPoints(gt, 10000, 1);
     PointCloud cloud;  // canonical already; no normals, as from a scanner, unless asked for
     for (const auto& p : poisson.samples.points) cloud.points.push_back(p.cast<float>());
@@ -412,6 +417,64 @@ TEST_F(ReconstructParts, ThinSphericalShellIsAShell) {
   EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"sphere", 2}}));
   EXPECT_TRUE(p.solid.valid) << p.solid.status;
   EXPECT_NEAR(p.solid.volume / p.cad_volume, 1.0, 0.02) << p.solid.status;
+}
+
+// A cylinder whose side the CAD file splits at two seams into half cylinders: scored and
+// labelled per primitive (faces on one surface merged), it is one cylinder, two planes and two
+// closed circles, and its solid the cylinder.
+TEST_F(ReconstructParts, CylinderSplitAtItsSeamIsOneCylinder) {
+  truth_ = cad::GtPrimitives::PerPrimitive;
+  const PartResult p = run(cad::test::makeSplitCylinder(), "split_cylinder");
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"cylinder", 1}, {"plane", 2}}));
+  EXPECT_EQ(curveTypes(p.reconstruction), (std::map<std::string, int>{{"circle", 2}}));
+  EXPECT_EQ(p.reconstruction.vertices.size(), 0u);
+  expectScores(p, 0.90);
+  expectSolid(p, 3);
+}
+
+// Issue 29's features, a few voxels each at R = 128 (a voxel is about 0.015 of these parts),
+// with the points' true normals.
+TEST_F(ReconstructParts, PlateWithPocketAndDimple) {
+  truth_ = cad::GtPrimitives::PerPrimitive;
+  TopoDS_Shape plate = cad::test::makeBox(1.2, 0.9, 0.2);
+  plate = BRepAlgoAPI_Cut(plate, BRepPrimAPI_MakeBox(gp_Pnt(0.15, 0.2, 0.12), gp_Pnt(0.55, 0.7, 0.3)).Shape()).Shape();
+  plate = BRepAlgoAPI_Cut(plate, BRepPrimAPI_MakeSphere(gp_Pnt(0.9, 0.45, 0.26), 0.12).Shape()).Shape();
+  const PartResult p = run(plate, "plate_pocket_dimple", nullptr, nullptr, {}, true);
+  // The goal is 11 planes (the box's 6, the pocket's floor and 4 walls) and the dimple's
+  // sphere, 12 faces. Measured: two pairs of pocket walls 5 voxels tall come out as 2 cones,
+  // which explain their points (no cluster is left, the volume is right), so the completion has
+  // nothing to add: the known gap, asserted as measured so a change shows.
+  const auto types = surfaceTypes(p.reconstruction);
+  std::printf("KNOWN GAP plate_pocket_dimple: %d cones for pocket walls (goal: 11 planes, 1 sphere)\n",
+              types.count("cone") ? types.at("cone") : 0);
+  EXPECT_EQ(types, (std::map<std::string, int>{{"cone", 2}, {"plane", 7}, {"sphere", 1}}));
+  EXPECT_TRUE(p.completion.unexplained.empty()) << p.solid.status;
+  EXPECT_TRUE(p.solid.valid) << p.solid.status;
+  EXPECT_NEAR(p.solid.volume / p.cad_volume, 1.0, 0.02);
+}
+
+TEST_F(ReconstructParts, BoxWithThinTab) {
+  truth_ = cad::GtPrimitives::PerPrimitive;
+  TopoDS_Shape part = cad::test::makeBox(0.8, 0.8, 0.6);
+  part = BRepAlgoAPI_Fuse(part, BRepPrimAPI_MakeBox(gp_Pnt(0.8, 0.2, 0.0), gp_Pnt(1.2, 0.6, 0.04)).Shape()).Shape();
+  const PartResult p = run(part, "box_thin_tab", nullptr, nullptr, {}, true);
+  // The box's 6 planes (its bottom the tab's too) and the tab's top and three sides; the tab
+  // is 2.7 voxels thick, and its top and sides come from the completion.
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"plane", 10}}));
+  EXPECT_GE(p.completion.added_surfaces, 1);
+  EXPECT_TRUE(p.completion.unexplained.empty()) << p.solid.status;
+  expectSolid(p, 10);
+}
+
+TEST_F(ReconstructParts, ShaftWithRingGroove) {
+  truth_ = cad::GtPrimitives::PerPrimitive;
+  TopoDS_Shape shaft = cad::test::makeCylinder(0.3, 1.2);
+  const TopoDS_Shape outer = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0.55), gp::DZ()), 0.4, 0.06).Shape();
+  const TopoDS_Shape inner = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0.55), gp::DZ()), 0.25, 0.06).Shape();
+  shaft = BRepAlgoAPI_Cut(shaft, BRepAlgoAPI_Cut(outer, inner).Shape()).Shape();
+  const PartResult p = run(shaft, "shaft_groove", nullptr, nullptr, {}, true);
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"cylinder", 2}, {"plane", 4}}));
+  expectSolid(p, 7);
 }
 
 }  // namespace
