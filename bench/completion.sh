@@ -11,9 +11,12 @@
 # NVD_COMPLETION_COUNT (12), NVD_COMPLETION_OCCT (the parts), NVD_COMPLETION_R (256),
 # NVD_COMPLETION_INPUTS ("normals": points.ply with true normals; "bare": the same points as
 # .xyz; "noise1": bare, with Gaussian noise of 1 % of the diagonal), NVD_COMPLETION_DEFAULT (0;
-# 1: also the default boundary; "only": the default boundary alone). Ground truth per primitive
+# 1: also the default boundary; "only": the default boundary alone), NVD_COMPLETION_BEFORE (an
+# older nvd, e.g. one built before a change: its runs are the "before" variants, with no
+# completion flag). Ground truth per primitive
 # (nvd gt's default). Output: WORK/<variant>/<input>/<part>/ and the tables of
-# bench/completion_report.py on stdout.
+# bench/completion_report.py on stdout. A run that finds a part's model.json and scores keeps them:
+# delete WORK/<variant> (or use a new WORK) after changing the binary.
 set -euo pipefail
 
 BUILD_DIR=${1:-build}
@@ -29,6 +32,11 @@ die() { echo "completion.sh: error: $*" >&2; exit 1; }
 [[ -x "$NVD" ]] || die "$NVD not found: build first (make build)"
 mkdir -p "$WORK"/{cad,gt,logs,noisy}
 cp -p "$NVD" "$WORK/nvd" && NVD="$WORK/nvd"
+BEFORE=""
+if [[ -n ${NVD_COMPLETION_BEFORE:-} ]]; then
+  [[ -x $NVD_COMPLETION_BEFORE ]] || die "$NVD_COMPLETION_BEFORE not found"
+  cp -p "$NVD_COMPLETION_BEFORE" "$WORK/nvd.before" && BEFORE="$WORK/nvd.before"
+fi
 
 parts=()
 if (( COUNT > 0 )); then
@@ -56,17 +64,25 @@ for entry in "${parts[@]}"; do
       noise1) cloud="$noisy/points.xyz" ;;
       *) die "unknown input $input" ;;
     esac
-    variants="gt_off:--boundary $gt/labels.npy --no-completion|gt_on:--boundary $gt/labels.npy"
+    gt_variants="gt_off:--boundary $gt/labels.npy --no-completion|gt_on:--boundary $gt/labels.npy"
+    default_variants="default_off:--no-completion|default_on:"
+    if [[ -n $BEFORE ]]; then
+      gt_variants="gt_before:--boundary $gt/labels.npy|$gt_variants"
+      default_variants="default_before:|$default_variants"
+    fi
     case ${NVD_COMPLETION_DEFAULT:-0} in
-      1) variants+="|default_off:--no-completion|default_on:" ;;
-      only) variants="default_off:--no-completion|default_on:" ;;
+      1) variants="$gt_variants|$default_variants" ;;
+      only) variants="$default_variants" ;;
+      *) variants="$gt_variants" ;;
     esac
     IFS='|' read -ra list <<< "$variants"
     for v in "${list[@]}"; do
-      name=${v%%:*} args=${v#*:} out="$WORK/$name/$input/$part"
+      name=${v%%:*} args=${v#*:} out="$WORK/$name/$input/$part" run="$NVD"
+      [[ $name == *_before ]] && run="$BEFORE"
+      [[ -s "$out.eval.json" && -s "$out/model.json" ]] && continue  # done by an earlier run of this script
       mkdir -p "$(dirname "$out")"
       # shellcheck disable=SC2086
-      if "$NVD" reconstruct "$cloud" -o "$out" --resolution "$R" --no-preview --quiet $args > "$WORK/logs/${name}_${input}_$part.log" 2>&1; then
+      if "$run" reconstruct "$cloud" -o "$out" --resolution "$R" --no-preview --quiet $args > "$WORK/logs/${name}_${input}_$part.log" 2>&1; then
         "$NVD" eval "$out" "$gt" --json > "$out.eval.json" 2> /dev/null || rm -f "$out.eval.json"
       else
         echo "$part $name $input: reconstruct failed (logs/${name}_${input}_$part.log)" >&2

@@ -71,11 +71,12 @@ def main():
                       f" | {sum(bool(b.get('valid')) for b in brep)} | {sum(str(b.get('status', '')).startswith('ok') for b in brep)}"
                       f" | {sum(c.get('added_surfaces', 0) for c in comp)} | {statistics.median(secs) if secs else 0:.2f} |")
     print()
-    print("| input | boundary | part | F1 S off -> on | FE off -> on | valid off -> on | added | clusters left (points) |")
+    print("| input | boundary | part | F1 S before -> on | FE before -> on | valid before -> on | added | clusters left (points) |")
     print("|---|---|---|---|---|---|---|---|")
     for inp, base in sorted({(i, v.split("_")[0]) for v, i in keys}):
         for p in parts:
-            off, on = data.get((base + "_off", inp, p)), data.get((base + "_on", inp, p))
+            off = data.get((base + "_before", inp, p)) or data.get((base + "_off", inp, p))
+            on = data.get((base + "_on", inp, p))
             if not off or not on:
                 continue
             c = on[0].get("completion", {})

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "core/number_text.h"
 #include "fit/find_vertices.h"
@@ -13,6 +14,7 @@
 #include "fit/primitives/fit_tolerances.h"
 #include "fit/ransac_surfaces.h"
 #include "fit/reconstruct_stages.h"
+#include "fit/regularize.h"
 
 namespace nvd::fit {
 
@@ -45,32 +47,35 @@ std::vector<PointCluster> clustersOffFaces(const TopoDS_Shape& shape, const Poin
   return clusterPoints(points.points, off, link, o.min_cluster_points);
 }
 
-// Sequential RANSAC once per type, the simplest first, each pass over what the earlier ones
-// left: counted by inliers alone, a cone through two pocket walls and their corner beats
-// either wall's plane.
-std::vector<FoundSurface> simplestFirstRansac(const FitPoints& points, const FitTolerances& tol, uint64_t seed,
-                                              RansacOptions ro) {
-  std::vector<FoundSurface> found;
-  FitPoints left = points;
-  for (SurfaceType type : {SurfaceType::Plane, SurfaceType::Cylinder, SurfaceType::Sphere, SurfaceType::Cone,
-                           SurfaceType::Torus}) {
-    ro.most_flexible = type;
-    const std::vector<CellSurface> pass = ransacSurfaces(left, tol, seed + uint64_t(type), ro);
-    std::vector<char> taken(left.size(), 0);
-    for (const CellSurface& cs : pass) {
-      FoundSurface f{cs.surface, {}};
-      for (int m : cs.members) f.points.push_back(left.points[m]), taken[m] = 1;
-      found.push_back(std::move(f));
-    }
-    FitPoints rest;
-    for (size_t i = 0; i < left.size(); ++i)
-      if (!taken[i]) {
-        rest.points.push_back(left.points[i]);
-        if (left.hasNormals()) rest.normals.push_back(left.normals[i]);
-      }
-    left = std::move(rest);
+// A found surface with an axis (a plane's normal) must share a direction with the model, onto
+// which it is snapped: mechanical parts are built from aligned features, while a strip of a
+// fillet or chamfer that a tilted cylinder fits (three on the flange of docs/guide.md with its
+// true normals, surface F1 0.67 -> 0.62) shares none. nullopt: no such direction, or the snap
+// raises its error (fit/regularize.h).
+std::optional<Surface> alignedWithModel(const FoundSurface& f, const Reconstruction& model, const UdfGrid& udf,
+                                        const FitTolerances& tol, const CompletionOptions& o) {
+  if (f.surface.type == SurfaceType::Sphere) return f.surface;
+  const ReconstructedSurface* nearest = nullptr;
+  double best = std::cos(o.max_misalignment_degrees * M_PI / 180.0);
+  for (const auto& s : model.surfaces)
+    if (s.surface.type != SurfaceType::Sphere && std::abs(s.surface.axis.dot(f.surface.axis)) >= best)
+      best = std::abs(s.surface.axis.dot(f.surface.axis)), nearest = &s;
+  if (!nearest) return std::nullopt;
+  // The model surface leads the snap: its support (its nodes' feet on it) outweighs the points.
+  FitPoints model_support, found_support;
+  const int R = udf.resolution;
+  const size_t stride = std::max<size_t>(1, nearest->nodes.size() / 2000);
+  for (size_t n = 0; n < nearest->nodes.size(); n += stride) {
+    const size_t v = nearest->nodes[n];
+    model_support.points.push_back(closestSurfacePoint(
+        nearest->surface, udf.position(int(v / (size_t(R) * R)), int((v / R) % R), int(v % R))));
   }
-  return found;
+  if (model_support.size() <= f.points.size()) return f.surface;  // already within the bound; nothing leads
+  found_support.points = f.points;
+  std::vector<Surface> pair{nearest->surface, f.surface};
+  snapAxes(pair, {model_support, found_support}, 0.05 * tol.voxel, o.max_misalignment_degrees);
+  if (std::abs(pair[1].axis.dot(nearest->surface.axis)) < std::cos(0.5 * M_PI / 180.0)) return std::nullopt;
+  return pair[1];
 }
 
 size_t nearestNode(const UdfGrid& udf, const Vec3d& p) {
@@ -91,6 +96,7 @@ std::vector<FoundSurface> surfacesInClusters(const std::vector<PointCluster>& cl
   RansacOptions ro;
   ro.min_inliers = o.min_inliers;
   ro.spacing = spacing;
+  ro.simpler_share = kSimplerShare;
   const std::vector<int32_t> owner = ownerGrid(model, udf.nodeCount());
   const auto surface_of = [&](int32_t s) -> const Surface& { return model.surfaces[s].surface; };
   const double bar = o.off_face_inliers * tol.inlier();
@@ -105,12 +111,18 @@ std::vector<FoundSurface> surfacesInClusters(const std::vector<PointCluster>& cl
       fp.points.push_back(p);
       if (points.hasNormals()) fp.normals.push_back(points.normals[i].cast<double>());
     }
-    for (FoundSurface& f : simplestFirstRansac(fp, tol, seed + 7919 * c, ro)) {
+    for (const CellSurface& cs : ransacSurfaces(fp, tol, seed + 7919 * c, ro)) {
+      FoundSurface f{cs.surface, {}};
+      for (int m : cs.members) f.points.push_back(fp.points[m]);
       const auto explains = [&](const Surface& s) { return meanSurfaceDistance(s, f.points) <= tol.surface(); };
       const bool known = std::any_of(model.surfaces.begin(), model.surfaces.end(),
                                      [&](const ReconstructedSurface& s) { return explains(s.surface); }) ||
                          std::any_of(found.begin(), found.end(), [&](const FoundSurface& g) { return explains(g.surface); });
-      if (!known && int(found.size()) < o.max_new_surfaces) found.push_back(std::move(f));
+      if (known || int(found.size()) >= o.max_new_surfaces) continue;
+      if (auto aligned = alignedWithModel(f, model, udf, tol, o)) {
+        f.surface = *aligned;
+        found.push_back(std::move(f));
+      }
     }
   }
   return found;

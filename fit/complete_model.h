@@ -4,7 +4,10 @@
 // (fit/point_clusters.h, links of a few point spacings); a cluster of at least a few tens of
 // points is a feature the cells missed (a pocket wall, a hole a few voxels deep, a dimple, a
 // fillet strip). Each cluster goes through sequential RANSAC at the points' own spacing
-// (fit/ransac_surfaces.h), its surfaces take the band nodes beside their inliers, the curves
+// (fit/ransac_surfaces.h); a surface found with an axis or normal keeps it only when it is
+// within a few degrees of one of the model's, onto which it is snapped (mechanical parts are
+// aligned; a tilted cylinder along a fillet is not a feature). The surfaces take the band nodes
+// beside their inliers, the curves
 // and vertices are read off the new owners again, and the solid is rebuilt from all the
 // surfaces. The new model is kept when its solid is at least as valid and explains more of
 // the points; rounds repeat while they help. What is left is named in the status: a solid
@@ -30,6 +33,7 @@ struct CompletionOptions {
   size_t min_cluster_points = 20; // smaller groups are noise or slivers along an edge
   size_t min_inliers = 12;        // a new surface's RANSAC inliers, at least
   double min_normal_cos = 0.87;   // a model surface explains a point whose normal is within 30 degrees of its own
+  double max_misalignment_degrees = 10.0;  // a found axis or normal this close to one of the model's is snapped onto it; farther: dropped
   int max_new_surfaces = 24;      // per round, over all clusters
   int max_rounds = 2;
   double max_seconds = 60.0;      // no new round starts past this

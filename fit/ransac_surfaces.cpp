@@ -42,6 +42,31 @@ std::vector<int> connectedInliers(const FitPoints& p, const KdTree& tree, const 
   return members;
 }
 
+// The round's pick (RansacOptions::simpler_share); candidates.size() when none has a member.
+size_t chosenCandidate(const FitPoints& points, const std::vector<std::pair<Surface, std::vector<int>>>& candidates,
+                       double simpler_share) {
+  size_t most = candidates.size();
+  for (size_t i = 0; i < candidates.size(); ++i)
+    if (!candidates[i].second.empty() && (most == candidates.size() || candidates[i].second.size() > candidates[most].second.size()))
+      most = i;
+  if (most == candidates.size() || simpler_share <= 0) return most;
+  const double bar = simpler_share * double(candidates[most].second.size());
+  const auto error = [&](size_t i) {
+    return meanSurfaceDistance(candidates[i].first, gather(points, candidates[i].second).points);
+  };
+  const double most_error = error(most);
+  size_t pick = most;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const auto& [surface, members] = candidates[i];
+    if (double(members.size()) < bar || surfaceSimplicity(surface.type) >= surfaceSimplicity(candidates[most].first.type) ||
+        error(i) > most_error)
+      continue;
+    const int rank = surfaceSimplicity(surface.type), pick_rank = surfaceSimplicity(candidates[pick].first.type);
+    if (rank < pick_rank || (rank == pick_rank && members.size() > candidates[pick].second.size())) pick = i;
+  }
+  return pick;
+}
+
 }  // namespace
 
 std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolerances& tol, uint64_t seed,
@@ -87,14 +112,10 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
       if (!fit || fit->error > tol.surface()) return;
       candidates[it] = {fit->surface, connectedInliers(points, tree, free_point, fit->surface, inlier, step, s)};
     });
-    Surface best_surface;
-    std::vector<int> best_members;
-    for (auto& [surface, members] : candidates)
-      if (members.size() > best_members.size()) {
-        best_members = std::move(members);
-        best_surface = surface;
-      }
-    if (best_members.size() < o.min_inliers) break;
+    const size_t best = chosenCandidate(points, candidates, o.simpler_share);
+    if (best >= candidates.size() || candidates[best].second.size() < o.min_inliers) break;
+    Surface best_surface = candidates[best].first;
+    std::vector<int> best_members = std::move(candidates[best].second);
     // Refit on the members, then take the members of the refit surface.
     if (auto refit = bestSurface(gather(points, best_members), tol.projectedSlack(), most_flexible); refit && refit->error <= tol.surface()) {
       auto members = connectedInliers(points, tree, free_point, refit->surface, inlier, step, best_members[0]);

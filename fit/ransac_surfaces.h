@@ -23,9 +23,21 @@ struct RansacOptions {
   // 10k-point cloud at R = 256 has one every two voxels) need their own spacing here, or a
   // seed's neighbourhood holds too few of them and an inlier step never reaches the next.
   double spacing = 0;
+  // A round keeps, over the candidate with the most members, the simplest type among those
+  // with at least this share of its members that also fit their own members as closely (then
+  // the most members of that type); 0: the most members. Why: counted by members alone, a
+  // 90-degree cone through two perpendicular walls and their corner beats either wall's plane
+  // (pocket walls 5 voxels tall at R = 128); a plane patch of a curved face fits it worse than
+  // the curved surface does, so it does not take the face apart.
+  double simpler_share = 0;
 };
+
+// The share the residue and the completion use: a plane of one wall (N members) against a cone
+// through two (2N), with a margin for their unequal lengths.
+inline constexpr double kSimplerShare = 0.4;
 
 std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolerances& tolerances, uint64_t seed,
                                         const RansacOptions& options = {});
+
 
 }  // namespace nvd::fit

@@ -45,14 +45,15 @@ assert m["finished"] is True
 assert m["frame"]["source"].endswith("gt.json"), m["frame"]["source"]
 assert m["frame"]["scale"] == 1.0 and m["frame"]["center"] == [0.0, 0.0, 0.0]
 # Known gap at this small size (R = 48, 3000 points; goal: the part's 19 surfaces and a solid
-# inside the data, not one reaching the padded box): measured 16 surfaces and a valid closed
-# solid of 35 faces whose status says it touches the padded box. Pinned, so that a change
-# either way shows; when it reaches the goal, assert the goal.
+# of one body that explains every point): measured 9 surfaces (one from the completion) and
+# valid closed solids of two bodies and 13 faces whose status names two clusters of points off
+# their faces. Pinned, so that a change either way shows; when it reaches the goal, assert it.
 print(f"KNOWN GAP flange R=48: {len(m['surfaces'])} surfaces (goal 19), brep {m['brep']['faces']} faces, status: {m['brep']['status']}")
-assert len(m["surfaces"]) == 16, len(m["surfaces"])
-assert m["brep"]["valid"] is True and m["brep"]["closed"] is True and m["brep"]["solids"] == 1, m["brep"]
-assert m["brep"]["faces"] == 35, m["brep"]["faces"]
-assert "the solid touches the padded box" in m["brep"]["status"], m["brep"]["status"]
+assert len(m["surfaces"]) == 9, len(m["surfaces"])
+assert m["brep"]["valid"] is True and m["brep"]["closed"] is True and m["brep"]["solids"] == 2, m["brep"]
+assert m["brep"]["faces"] == 13, m["brep"]["faces"]
+assert m["brep"]["status"].startswith("features missing: 2 clusters"), m["brep"]["status"]
+assert m["completion"]["added_surfaces"] == 1 and len(m["completion"]["unexplained_clusters"]) == 2, m["completion"]
 stages = [t["stage"] for t in m["times"]]
 for s in ["udf", "boundary", "cells", "fit cells", "grow and merge", "residue ransac", "retype and merge", "curves", "vertices"]:
     assert s in stages, s
@@ -64,15 +65,15 @@ assert line["counts"]["surfaces"] == len(m["surfaces"])
 PY
   if grep -q "vulkan validation" "$WORK/rec.stderr"; then bad "validation messages: $(grep -m3 'vulkan validation' "$WORK/rec.stderr")"; else ok "no validation message"; fi
   # The scores, not the exit code. Known gap (goal: surface F1 >= 0.6, what R = 128 reaches in
-  # docs/guide.md): measured at this size surface F1 0.309, curve F1 0.164, FE F1 0.372, each
+  # docs/guide.md): measured at this size surface F1 0.386, curve F1 0.255, FE F1 0.447, each
   # asserted within 0.02.
   if "$NVD" eval "$WORK/rec" "$WORK/gt" --json > "$WORK/eval.json" 2> "$WORK/eval.stderr" &&
     python3 - "$WORK/eval.json" > "$WORK/eval.txt" 2>&1 <<'PY'
 import json, sys
 e = json.load(open(sys.argv[1]))
 print(f"KNOWN GAP flange R=48: surface F1 {e['f1_s']:.3f} (goal >= 0.6), curve F1 {e['f1_c']:.3f}, FE F1 {e['fe_f1']:.3f}")
-assert (e["n_gt_s"], e["n_pred_s"]) == (19, 16), (e["n_gt_s"], e["n_pred_s"])
-for key, measured in (("f1_s", 0.309), ("f1_c", 0.164), ("fe_f1", 0.372)):
+assert (e["n_gt_s"], e["n_pred_s"]) == (19, 9), (e["n_gt_s"], e["n_pred_s"])
+for key, measured in (("f1_s", 0.386), ("f1_c", 0.255), ("fe_f1", 0.447)):
     assert abs(e[key] - measured) <= 0.02, f"{key} {e[key]:.3f}, measured before {measured}"
 PY
   then

@@ -137,6 +137,13 @@ class ReconstructParts : public testing::GpuTest {
     out.ceiling = eval::evaluateShape(resampled, truth);
     std::filesystem::remove_all(dir);
     if (std::getenv("NVD_TEST_VERBOSE"))
+      for (const auto& s : out.reconstruction.surfaces)
+        std::printf("  surface %s at (%.3f %.3f %.3f) axis (%.3f %.3f %.3f) r %.4f angle %.4f nodes %zu error %.5f%s%s\n",
+                    surfaceTypeName(s.surface.type), s.surface.location.x(), s.surface.location.y(),
+                    s.surface.location.z(), s.surface.axis.x(), s.surface.axis.y(), s.surface.axis.z(), s.surface.radius,
+                    s.surface.semi_angle, s.nodes.size(), s.error, s.from_residue ? " residue" : "",
+                    s.from_completion ? " completion" : "");
+    if (std::getenv("NVD_TEST_VERBOSE"))
       for (const auto& c : out.reconstruction.curves)
         std::printf("  curve %s %s surfaces %d-%d (%s/%s) length %.3f inliers %zu error %.4f r %.4f/%.4f vertices %zu\n",
                     curveTypeName(c.curve.type), fit::curveSourceName(c.source), c.surfaces[0], c.surfaces[1],
@@ -440,17 +447,13 @@ TEST_F(ReconstructParts, PlateWithPocketAndDimple) {
   plate = BRepAlgoAPI_Cut(plate, BRepPrimAPI_MakeBox(gp_Pnt(0.15, 0.2, 0.12), gp_Pnt(0.55, 0.7, 0.3)).Shape()).Shape();
   plate = BRepAlgoAPI_Cut(plate, BRepPrimAPI_MakeSphere(gp_Pnt(0.9, 0.45, 0.26), 0.12).Shape()).Shape();
   const PartResult p = run(plate, "plate_pocket_dimple", nullptr, nullptr, {}, true);
-  // The goal is 11 planes (the box's 6, the pocket's floor and 4 walls) and the dimple's
-  // sphere, 12 faces. Measured: two pairs of pocket walls 5 voxels tall come out as 2 cones,
-  // which explain their points (no cluster is left, the volume is right), so the completion has
-  // nothing to add: the known gap, asserted as measured so a change shows.
-  const auto types = surfaceTypes(p.reconstruction);
-  std::printf("KNOWN GAP plate_pocket_dimple: %d cones for pocket walls (goal: 11 planes, 1 sphere)\n",
-              types.count("cone") ? types.at("cone") : 0);
-  EXPECT_EQ(types, (std::map<std::string, int>{{"cone", 2}, {"plane", 7}, {"sphere", 1}}));
-  EXPECT_TRUE(p.completion.unexplained.empty()) << p.solid.status;
-  EXPECT_TRUE(p.solid.valid) << p.solid.status;
-  EXPECT_NEAR(p.solid.volume / p.cad_volume, 1.0, 0.02);
+  // The box's 6 planes, the pocket's floor and 4 walls (5 voxels tall: no cell of their own,
+  // the residue RANSAC finds them) and the dimple's sphere. Before the residue's RANSAC took
+  // the simplest type first, two 90-degree cones each spanned two walls and their corner.
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"plane", 11}, {"sphere", 1}}));
+  EXPECT_EQ(curveTypes(p.reconstruction), (std::map<std::string, int>{{"circle", 1}, {"line", 24}}));
+  expectScores(p, 0.84);  // measured 0.850
+  expectSolid(p, 12);
 }
 
 TEST_F(ReconstructParts, BoxWithThinTab) {
