@@ -44,19 +44,18 @@ std::vector<int32_t> componentsOf(const Grid3<int8_t>& occ, int8_t side, int32_t
   return id;
 }
 
-// The enclosed regions the points' normals look into are cavities (solid_occupancy.h).
-// A probe counts only where the point is the nearest surface it sees (d at the probe about the
-// probe's reach): the inward probe of a shell's outer side crosses the inner side and lands in
-// the cavity, but nearer to the inner side than to its own point.
-void openCavities(Grid3<int8_t>& occ, const UdfGrid& udf, const PointCloud& points, const OccupancyOptions& o) {
-  if (!points.hasNormals()) return;
-  int32_t count = 0;
-  const std::vector<int32_t> id = componentsOf(occ, kInside, count);
-  if (count == 0) return;
+// Per enclosed component (not reaching the border), whether the points' normals look into it
+// (solid_occupancy.h). A probe counts only where the point is the nearest surface it sees (d at
+// the probe about the probe's reach): the inward probe of a shell's outer side crosses the
+// inner side and lands in the cavity, but nearer to the inner side than to its own point.
+std::vector<char> cavities(const Grid3<int8_t>& occ, const std::vector<int32_t>& id,
+                           const std::vector<char>& reaches_border, const UdfGrid& udf, const PointCloud& points,
+                           const OccupancyOptions& o) {
+  const size_t count = reaches_border.size();
   const int R = occ.resolution;
   const double h = gridSpacing(R);
   const double reach = (o.far_voxels + o.probe_voxels) * h;
-  std::vector<size_t> front(size_t(count), 0), back(size_t(count), 0);
+  std::vector<size_t> front(count, 0), back(count, 0);
   const auto component = [&](const Vec3d& q) -> int32_t {
     int c[3];
     for (int a = 0; a < 3; ++a) {
@@ -71,11 +70,10 @@ void openCavities(Grid3<int8_t>& occ, const UdfGrid& udf, const PointCloud& poin
     if (const int32_t c = component(p + reach * normal); c >= 0) ++front[c];
     if (const int32_t c = component(p - reach * normal); c >= 0) ++back[c];
   }
-  std::vector<char> cavity(size_t(count), 0);
-  for (int32_t c = 0; c < count; ++c)
-    cavity[c] = front[c] >= o.min_cavity_probes && double(front[c]) > o.cavity_ratio * double(back[c]);
-  for (size_t n = 0; n < occ.nodeCount(); ++n)
-    if (id[n] >= 0 && cavity[id[n]]) occ.data[n] = kOutside;
+  std::vector<char> cavity(count, 0);
+  for (size_t c = 0; c < count; ++c)
+    cavity[c] = !reaches_border[c] && front[c] >= o.min_cavity_probes && double(front[c]) > o.cavity_ratio * double(back[c]);
+  return cavity;
 }
 
 }  // namespace
@@ -86,32 +84,25 @@ Grid3<int8_t> solidOccupancy(const UdfGrid& udf, const PointCloud& points, const
     throw Error("solid occupancy: the UDF grid is empty or malformed (resolution " + std::to_string(R) + ")");
   const float far = float(options.far_voxels * gridSpacing(R));
   Grid3<int8_t> occ(R, 1, kUnknown);
-  // Far nodes start as inside; a 6-neighbour flood fill from the far border nodes turns
-  // their components outside.
-  std::vector<size_t> stack;
+  // Far nodes start as inside; their 6-connected components that reach the grid's border are
+  // outside.
+  for (size_t n = 0; n < occ.nodeCount(); ++n)
+    if (udf.data[size_t(udf.channels) * n] > far) occ.data[n] = kInside;
+  int32_t count = 0;
+  const std::vector<int32_t> id = componentsOf(occ, kInside, count);
+  std::vector<char> reaches_border(size_t(count), 0);
   for (int i = 0; i < R; ++i)
     for (int j = 0; j < R; ++j)
-      for (int k = 0; k < R; ++k) {
-        if (!(udf.at(i, j, k, 0) > far)) continue;
-        const bool border = i == 0 || j == 0 || k == 0 || i == R - 1 || j == R - 1 || k == R - 1;
-        occ.at(i, j, k) = border ? kOutside : kInside;
-        if (border) stack.push_back(occ.node(i, j, k));
-      }
-  const size_t RR = size_t(R) * R;
-  while (!stack.empty()) {
-    const size_t n = stack.back();
-    stack.pop_back();
-    const int i = int(n / RR), j = int((n / R) % R), k = int(n % R);
-    for (const auto& s : kFaceSteps) {
-      const int a = i + s[0], b = j + s[1], c = k + s[2];
-      if (a < 0 || b < 0 || c < 0 || a >= R || b >= R || c >= R) continue;
-      int8_t& v = occ.at(a, b, c);
-      if (v != kInside) continue;
-      v = kOutside;
-      stack.push_back(occ.node(a, b, c));
-    }
+      for (int k = 0; k < R; ++k)
+        if ((i == 0 || j == 0 || k == 0 || i == R - 1 || j == R - 1 || k == R - 1) && id[occ.node(i, j, k)] >= 0)
+          reaches_border[id[occ.node(i, j, k)]] = 1;
+  std::vector<char> outside = reaches_border;
+  if (points.hasNormals()) {
+    const std::vector<char> cavity = cavities(occ, id, reaches_border, udf, points, options);
+    for (int32_t c = 0; c < count; ++c) outside[c] = outside[c] || cavity[c];
   }
-  openCavities(occ, udf, points, options);
+  for (size_t n = 0; n < occ.nodeCount(); ++n)
+    if (id[n] >= 0 && outside[id[n]]) occ.data[n] = kOutside;
   return occ;
 }
 
