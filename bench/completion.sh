@@ -8,12 +8,12 @@
 #
 # Parts: synthetic test parts `nvd gen --seed 110000 --count 12` and the occt-misc mechanical
 # parts of bench/raw_inputs.sh. Knobs (environment): NVD_COMPLETION_WORK (BUILD_DIR/completion),
-# NVD_COMPLETION_COUNT (12), NVD_COMPLETION_OCCT (the parts), NVD_COMPLETION_R (256),
+# NVD_COMPLETION_COUNT (12), NVD_COMPLETION_OCCT (the parts; "" for none), NVD_COMPLETION_R (256),
 # NVD_COMPLETION_INPUTS ("normals": points.ply with true normals; "bare": the same points as
 # .xyz; "noise1": bare, with Gaussian noise of 1 % of the diagonal), NVD_COMPLETION_DEFAULT (0;
 # 1: also the default boundary; "only": the default boundary alone), NVD_COMPLETION_BEFORE (an
 # older nvd, e.g. one built before a change: its runs are the "before" variants, with no
-# completion flag). Ground truth per primitive
+# completion flag), NVD_COMPLETION_SKIP_OFF (1: no --no-completion runs). Ground truth per primitive
 # (nvd gt's default). Output: WORK/<variant>/<input>/<part>/ and the tables of
 # bench/completion_report.py on stdout. A run that finds a part's model.json and scores keeps them:
 # delete WORK/<variant> (or use a new WORK) after changing the binary.
@@ -27,7 +27,7 @@ WORK=${NVD_COMPLETION_WORK:-"$BUILD_DIR/completion"}
 COUNT=${NVD_COMPLETION_COUNT:-12}
 R=${NVD_COMPLETION_R:-256}
 INPUTS=${NVD_COMPLETION_INPUTS:-"normals bare"}
-OCCT=${NVD_COMPLETION_OCCT:-"occ/mal_ecrou.brep occ/mal_tige.brep occ/mal_vis.brep occ/wedge_ok.brep occ/fuse.brep step/screw.step occ/Axis_of_bearing.brep occ/Pump_Nut.brep"}
+OCCT=${NVD_COMPLETION_OCCT-"occ/mal_ecrou.brep occ/mal_tige.brep occ/mal_vis.brep occ/wedge_ok.brep occ/fuse.brep step/screw.step occ/Axis_of_bearing.brep occ/Pump_Nut.brep"}
 die() { echo "completion.sh: error: $*" >&2; exit 1; }
 [[ -x "$NVD" ]] || die "$NVD not found: build first (make build)"
 mkdir -p "$WORK"/{cad,gt,logs,noisy}
@@ -69,6 +69,10 @@ for entry in "${parts[@]}"; do
     if [[ -n $BEFORE ]]; then
       gt_variants="gt_before:--boundary $gt/labels.npy|$gt_variants"
       default_variants="default_before:|$default_variants"
+    fi
+    if [[ ${NVD_COMPLETION_SKIP_OFF:-0} == 1 ]]; then
+      gt_variants=${gt_variants/gt_off:--boundary $gt\/labels.npy --no-completion|/}
+      default_variants=${default_variants/default_off:--no-completion|/}
     fi
     case ${NVD_COMPLETION_DEFAULT:-0} in
       1) variants="$gt_variants|$default_variants" ;;

@@ -30,6 +30,15 @@ def part_set(name):
     return "synth" if name.isdigit() else "occt"
 
 
+def volume_error(work, part, model):
+    """|solid volume / CAD volume - 1| for a valid solid (gt.json's volume), else None."""
+    gt = load(os.path.join(work, "gt", part, "gt.json"))
+    brep = model.get("brep", {})
+    if not gt or not gt.get("volume") or not brep.get("valid"):
+        return None
+    return abs(brep.get("volume", 0) / gt["volume"] - 1)
+
+
 def rows(work):
     out = {}
     for variant in sorted(os.listdir(work)):
@@ -53,8 +62,8 @@ def main():
     data = rows(work)
     keys = sorted({(v, i) for v, i, _ in data})
     parts = sorted({p for _, _, p in data})
-    print("| set | input | variant | parts | F1 S | F1 C | F1 V | FE | EV | valid | status ok | surfaces added | completion s (median) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| set | input | variant | parts | F1 S | F1 C | F1 V | FE | EV | valid | volume error (median, valid) | status ok | surfaces added | completion s (median) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for s in ("synth", "occt"):
         for inp in sorted({i for _, i in keys}):
             variants = [v for v, i in keys if i == inp]
@@ -66,9 +75,11 @@ def main():
                 brep = [m.get("brep", {}) for m, _ in got]
                 comp = [m.get("completion", {}) for m, _ in got]
                 secs = [c.get("seconds", 0) for c in comp]
+                verr = [e for e in (volume_error(work, p, data[(v, inp, p)][0]) for p in common) if e is not None]
+                verr_text = f"{100 * statistics.median(verr):.1f} %" if verr else "-"
                 print(f"| {s} | {inp} | {v} | {len(got)} | " +
                       " | ".join(fmt(mean([sc.get(k) for _, sc in got])) for k in ("f1_s", "f1_c", "f1_v", "fe_f1", "ev_f1")) +
-                      f" | {sum(bool(b.get('valid')) for b in brep)} | {sum(str(b.get('status', '')).startswith('ok') for b in brep)}"
+                      f" | {sum(bool(b.get('valid')) for b in brep)} | {verr_text} | {sum(str(b.get('status', '')).startswith('ok') for b in brep)}"
                       f" | {sum(c.get('added_surfaces', 0) for c in comp)} | {statistics.median(secs) if secs else 0:.2f} |")
     print()
     print("| input | boundary | part | F1 S before -> on | FE before -> on | valid before -> on | added | clusters left (points) |")
