@@ -485,7 +485,9 @@ SolidResult buildSolidRetried(const std::vector<Surface>& input, const Grid3<int
 void measurePointsOnFaces(SolidResult& solid, const std::vector<Vec3f>& input_points, double within) {
   if (within <= 0 || solid.faces == 0 || input_points.empty()) return;
   const auto t0 = Clock::now();
-  solid.points_on_faces = shareOfPointsOnFaces(solid.shape, input_points, within);
+  solid.on_faces = pointsOnFaces(solid.shape, input_points, within);
+  solid.points_on_faces =
+      double(std::count(solid.on_faces.begin(), solid.on_faces.end(), 1)) / double(input_points.size());
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   solid.stage_seconds.push_back({"points on faces", seconds});
   solid.seconds += seconds;

@@ -89,6 +89,7 @@ struct SolidResult {
   bool reaches_box = false;       // a face lies on the padded box: a surface is missing, the volume is wrong
   double volume = 0;              // canonical units^3 (0 unless a solid came out)
   double points_on_faces = -1;    // share of the input points on its faces (fit/points_on_faces.h); -1: not measured
+  std::vector<char> on_faces;     // per input point, 1 when within points_within of the faces (empty: not measured)
   int faces = 0, edges = 0, vertices = 0;
   int solids = 0;                 // solids in shape (small separate ones dropped)
   int cells = 0, inside_cells = 0, unlabelled_cells = 0;  // unlabelled: no vote reached it

@@ -38,11 +38,15 @@ size_t pointCount(const std::vector<PointCluster>& clusters) {
   return n;
 }
 
-// The clusters of input points that no face of `shape` comes near.
-std::vector<PointCluster> clustersOffFaces(const TopoDS_Shape& shape, const PointCloud& points,
+// The clusters of input points that no face of the solid comes near: the solid's own measure
+// (buildModelSolid measures at the same bar) where it took one, else measured here (the shells
+// of an invalid solid).
+std::vector<PointCluster> clustersOffFaces(const SolidResult& solid, const PointCloud& points,
                                            const FitTolerances& tol, double link, const CompletionOptions& o) {
-  if (!hasFaces(shape) || points.points.empty()) return {};
-  std::vector<char> off = pointsOnFaces(shape, points.points, o.off_face_inliers * tol.inlier());
+  if (!hasFaces(solid.shape) || points.points.empty()) return {};
+  std::vector<char> off = solid.on_faces.size() == points.size()
+                              ? solid.on_faces
+                              : pointsOnFaces(solid.shape, points.points, tol.unexplained());
   for (char& c : off) c = !c;
   return clusterPoints(points.points, off, link, o.min_cluster_points);
 }
@@ -99,7 +103,7 @@ std::vector<FoundSurface> surfacesInClusters(const std::vector<PointCluster>& cl
   ro.simpler_share = kSimplerShare;
   const std::vector<int32_t> owner = ownerGrid(model, udf.nodeCount());
   const auto surface_of = [&](int32_t s) -> const Surface& { return model.surfaces[s].surface; };
-  const double bar = o.off_face_inliers * tol.inlier();
+  const double bar = tol.unexplained();
   for (size_t c = 0; c < clusters.size() && int(found.size()) < o.max_new_surfaces; ++c) {
     FitPoints fp;
     for (int i : clusters[c].points) {
@@ -128,9 +132,9 @@ std::vector<FoundSurface> surfacesInClusters(const std::vector<PointCluster>& cl
   return found;
 }
 
-// The band nodes within `reach` of a found surface's points that lie closer to it than to
-// their owner, as (node, new owner) claims; a node several found surfaces reach goes to the
-// closest.
+// The model's owner grid with the found surfaces' claims: a band node within `reach` of a found
+// surface's points goes to it when it lies closer to it than to its owner (found surfaces
+// numbered after the model's).
 std::vector<int32_t> ownersWithFound(const Reconstruction& model, const std::vector<FoundSurface>& found,
                                      const UdfGrid& udf, float band, double reach, const FitTolerances& tol) {
   std::vector<int32_t> owner = ownerGrid(model, udf.nodeCount());
@@ -219,7 +223,7 @@ Completion completeModel(Reconstruction model, SolidResult solid, const UdfGrid&
   const double link = std::max(o.min_link_voxels * tol.voxel, o.link_spacings * spacing);
   CompletionReport c;
   c.ran = true;
-  c.unexplained = clustersOffFaces(solid.shape, points, tol, link, o);
+  c.unexplained = clustersOffFaces(solid, points, tol, link, o);
   for (int round = 0; o.complete && round < o.max_rounds && !c.unexplained.empty(); ++round) {
     if (std::chrono::duration<double>(Clock::now() - t0).count() > o.max_seconds) break;
     const auto found = surfacesInClusters(c.unexplained, points, model, udf, tol, spacing, fit.seed + round, o);
@@ -228,7 +232,7 @@ Completion completeModel(Reconstruction model, SolidResult solid, const UdfGrid&
     const auto owner = ownersWithFound(model, found, udf, fit.band, std::max(spacing, tol.inlier()), tol);
     Reconstruction next = withFoundSurfaces(model, found, owner, udf, tol);
     SolidResult next_solid = buildModelSolid(next, udf, points);
-    auto next_clusters = clustersOffFaces(next_solid.shape, points, tol, link, o);
+    auto next_clusters = clustersOffFaces(next_solid, points, tol, link, o);
     // Kept only when the solid stays as valid and explains more of the points.
     const bool better = (next_solid.valid || !solid.valid) && pointCount(next_clusters) < pointCount(c.unexplained) &&
                         next_solid.points_on_faces >= solid.points_on_faces;

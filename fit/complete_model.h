@@ -27,7 +27,6 @@ namespace nvd::fit {
 
 struct CompletionOptions {
   bool complete = true;           // false: only find and report the unexplained clusters
-  double off_face_inliers = 2.0;  // a point this many inlier distances from every face is unexplained
   double link_spacings = 2.5;     // cluster links, in the cloud's median point spacing ...
   double min_link_voxels = 2.0;   // ... and at least this many voxels
   size_t min_cluster_points = 20; // smaller groups are noise or slivers along an edge

@@ -28,12 +28,12 @@ SolidResult buildModelSolid(const Reconstruction& r, const UdfGrid& udf, const P
       support.push_back(closestSurfacePoint(s.surface, p));
     }
   }
-  // Twice the inlier distance, the bar the residue uses for points no surface explains.
+  // The bar the residue uses for points no surface explains (FitTolerances::unexplained).
   FitTolerances tol;
   tol.voxel = gridSpacing(udf.resolution);
   tol.noise = r.noise;
   SolidOptions options;
-  options.points_within = 2.0 * tol.inlier();
+  options.points_within = tol.unexplained();
   // The grid's inside and outside, the oriented points and the supports are the solid's first stage.
   const double prepared = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   SolidResult solid = buildSolid(surfaces, occupancy, oriented, options, supports, points.points);

@@ -58,7 +58,7 @@ FitPoints residuePoints(const std::vector<SurfaceInstance>& instances, const std
   // the RANSAC with pieces of many faces.
   const auto& node_points = support.nodePoints();
   const PointCloud& points = support.points();
-  const double point_bar = 2.0 * tol.inlier();
+  const double point_bar = tol.unexplained();
   std::vector<char> point_unexplained(node_points.size(), 0);
   tbb::parallel_for(size_t(0), node_points.size(), [&](size_t n) {
     const Vec3d q = points.points[node_points[n].second].cast<double>();

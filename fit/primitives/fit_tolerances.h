@@ -26,6 +26,10 @@ struct FitTolerances {
   double projectedSlack() const { return 0.1 * voxel; }
   // A point is an inlier of a primitive (RANSAC, growth into the boundary layer) below this.
   double inlier() const { return std::max(0.5 * voxel, 3.0 * noise); }
+  // An input point farther than this from every fitted surface (or solid face) near it is
+  // unexplained: the residue's points, points_on_faces' bar, the completion's clusters. Twice
+  // the inlier distance: fits miss clean samples by a fraction of a voxel, and noise by its spread.
+  double unexplained() const { return 2.0 * inlier(); }
   // A cell whose points all sit this close to their centroid is a vertex.
   double vertexSpread() const { return 1.5 * voxel; }
   // Curve trimming and vertex snapping work at this scale.
