@@ -14,7 +14,7 @@
 #
 # NVD_IDENTITY_JOBS (default 1) runs that many reconstructions at once; the outputs do not
 # depend on it (they do not depend on the thread count either). They do depend on the solid
-# stage's wall-clock budgets (fit/build_solid.h: a failed or poor first try is retried with
+# stage's wall-clock budgets (fit/brep/build_solid.h: a failed or poor first try is retried with
 # whole faces only when it took under max_retry_seconds; OCC's booleans and UnifySameDomain
 # stop at time limits), so on a loaded machine a run can differ from the record for that
 # reason alone: a differing run is run again (NVD_IDENTITY_RERUNS times, default 1) and counts

@@ -8,7 +8,7 @@
 //   one surface, connected or not. The raw-scans notes (§3) suggest OCC's UnifySameDomain,
 //   which merges only faces sharing an edge; disjoint faces are merged here too because a
 //   reconstruction's layout is built that way (one primitive per fitted surface, whatever
-//   faces it bounds: fit/brep_layout), and the authors' GT merges curves by geometry alone,
+//   faces it bounds: fit/output/brep_layout), and the authors' GT merges curves by geometry alone,
 //   connected or not (reference notes §3). Free-form faces are never merged.
 // - Curves: an edge between two faces of one merged surface is dropped (counted in
 //   inner_edges), like a seam. Edges on one curve (onSameCurve) between the same merged

@@ -11,7 +11,7 @@ endif()
 add_executable(nvd ${NVD_CLI_SOURCES})
 set_target_properties(nvd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(nvd PRIVATE nvd_options CLI11::CLI11)
-foreach(lib nvd_core nvd_engine nvd_io nvd_normals nvd_net nvd_grid nvd_cad nvd_synth nvd_eval nvd_fit nvd_pipeline nvd_render
+foreach(lib nvd_core nvd_engine nvd_io nvd_normals nvd_net nvd_grid nvd_cad nvd_synth nvd_eval nvd_fit nvd_fit_output nvd_pipeline nvd_render
     nvd_train_data nvd_train_dataset)
   if(TARGET ${lib})
     target_link_libraries(nvd PRIVATE ${lib})

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cli/batch_inputs.h"
-#include "fit/model_json.h"
+#include "fit/output/model_json.h"
 
 namespace nvd::cli::batch {
 

@@ -1,6 +1,6 @@
 // nvd reconstruct INPUT -o OUTDIR: the whole Split-and-Fit pipeline (pipeline/run_reconstruction.h)
 // on a point cloud, mesh or (R,R,R,4) UDF grid: UDF, boundary, cells, fitting and topology;
-// writes the evaluation layout, model.json and segmentation.ply (fit/write_reconstruction.h)
+// writes the evaluation layout, model.json and segmentation.ply (fit/output/write_reconstruction.h)
 // in the user's units.
 #include <chrono>
 #include <cstdio>
@@ -17,7 +17,7 @@
 #include "cli/progress_display.h"
 #include "core/error.h"
 #include "engine/context.h"
-#include "fit/write_reconstruction.h"
+#include "fit/output/write_reconstruction.h"
 #include "grid/boundary.h"
 #include "io/canonical.h"
 #include "io/input_file.h"

@@ -8,13 +8,13 @@
 #include <optional>
 
 #include "core/number_text.h"
-#include "fit/find_vertices.h"
-#include "fit/model_solid.h"
-#include "fit/points_on_faces.h"
+#include "fit/topology/find_vertices.h"
+#include "fit/brep/model_solid.h"
+#include "fit/brep/points_on_faces.h"
 #include "fit/primitives/fit_tolerances.h"
-#include "fit/ransac_surfaces.h"
+#include "fit/cells/ransac_surfaces.h"
 #include "fit/reconstruct_stages.h"
-#include "fit/regularize.h"
+#include "fit/cells/regularize.h"
 
 namespace nvd::fit {
 
@@ -55,7 +55,7 @@ std::vector<PointCluster> clustersOffFaces(const SolidResult& solid, const Point
 // which it is snapped: mechanical parts are built from aligned features, while a strip of a
 // fillet or chamfer that a tilted cylinder fits (three on the flange of docs/guide.md with its
 // true normals, surface F1 0.67 -> 0.62) shares none. nullopt: no such direction, or the snap
-// raises its error (fit/regularize.h).
+// raises its error (fit/cells/regularize.h).
 std::optional<Surface> alignedWithModel(const FoundSurface& f, const Reconstruction& model, const UdfGrid& udf,
                                         const FitTolerances& tol, const CompletionOptions& o) {
   if (f.surface.type == SurfaceType::Sphere) return f.surface;

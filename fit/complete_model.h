@@ -1,10 +1,10 @@
 #pragma once
 // Completion: what the solid leaves unexplained becomes new surfaces (issue 29). The input
 // points farther than twice the inlier distance from the solid's faces are clustered
-// (fit/point_clusters.h, links of a few point spacings); a cluster of at least a few tens of
+// (fit/cells/point_clusters.h, links of a few point spacings); a cluster of at least a few tens of
 // points is a feature the cells missed (a pocket wall, a hole a few voxels deep, a dimple, a
 // fillet strip). Each cluster goes through sequential RANSAC at the points' own spacing
-// (fit/ransac_surfaces.h); a surface found with an axis or normal keeps it only when it is
+// (fit/cells/ransac_surfaces.h); a surface found with an axis or normal keeps it only when it is
 // within a few degrees of one of the model's, onto which it is snapped (mechanical parts are
 // aligned; a tilted cylinder along a fillet is not a feature). The surfaces take the band nodes
 // beside their inliers, the curves
@@ -18,10 +18,10 @@
 #include "core/frame.h"
 #include "core/geometry.h"
 #include "core/grid.h"
-#include "fit/build_solid.h"
-#include "fit/point_clusters.h"
+#include "fit/brep/build_solid.h"
+#include "fit/cells/point_clusters.h"
 #include "fit/reconstruct.h"
-#include "fit/reconstruction.h"
+#include "fit/model/reconstruction.h"
 
 namespace nvd::fit {
 

@@ -7,13 +7,13 @@
 #include <optional>
 
 #include "core/error.h"
-#include "fit/common_boundaries.h"
-#include "fit/curves_between.h"
-#include "fit/find_vertices.h"
-#include "fit/projected_points.h"
-#include "fit/ransac_surfaces.h"
+#include "fit/cells/common_boundaries.h"
+#include "fit/topology/curves_between.h"
+#include "fit/topology/find_vertices.h"
+#include "fit/cells/projected_points.h"
+#include "fit/cells/ransac_surfaces.h"
 #include "fit/reconstruct_stages.h"
-#include "fit/regularize.h"
+#include "fit/cells/regularize.h"
 #include "normals/estimate_noise.h"
 
 namespace nvd::fit {
@@ -220,18 +220,6 @@ bool explainedByOwnerNear(const std::vector<int32_t>& owner, int R, size_t v, co
       }
   if (owners) *owners = count;
   return false;
-}
-
-std::vector<int32_t> ownerGrid(const Reconstruction& r, size_t nodes) {
-  std::vector<int32_t> owner(nodes, -1);
-  for (size_t s = 0; s < r.surfaces.size(); ++s)
-    for (size_t v : r.surfaces[s].nodes) owner[v] = int32_t(s);
-  return owner;
-}
-
-const char* curveSourceName(CurveSource source) {
-  static const char* names[] = {"intersection", "common_boundary", "cell"};
-  return names[int(source)];
 }
 
 Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const PointCloud& points,

@@ -1,7 +1,7 @@
 #pragma once
 // The Fit half of Split-and-Fit on a UDF grid and its cells (grid/cells.h's labels):
-//   1. projected points of every cell, one fit per cell in parallel (fit/fit_cell.h);
-//   2. surfaces grow into the boundary layer (fit/grow_surfaces.h), and adjacent surfaces of
+//   1. projected points of every cell, one fit per cell in parallel (fit/cells/fit_cell.h);
+//   2. surfaces grow into the boundary layer (fit/cells/grow_surfaces.h), and adjacent surfaces of
 //      the same type that one primitive explains are merged; twice, as grow -> merge;
 //   3. the residue (band nodes no surface took, and input points no surface near them comes
 //      close to) goes through sequential RANSAC, which recovers faces whose cells were lost
@@ -9,13 +9,13 @@
 //   4. FF from where grown surfaces meet; per pair, the intersection curves that run along
 //      the common boundary, or a curve fitted to the boundary where there is none (tangent
 //      joints); curve cells only add evidence;
-//   5. vertices where curves end together (fit/find_vertices.h).
+//   5. vertices where curves end together (fit/topology/find_vertices.h).
 // Everything stays in the canonical frame; the writers map it back to the user's units.
 #include <cstdint>
 
 #include "core/geometry.h"
 #include "core/grid.h"
-#include "fit/reconstruction.h"
+#include "fit/model/reconstruction.h"
 
 namespace nvd::fit {
 

@@ -11,9 +11,9 @@
 #include "core/grid.h"
 #include "fit/primitives/fit_points.h"
 #include "fit/primitives/fit_tolerances.h"
-#include "fit/grow_surfaces.h"
+#include "fit/cells/grow_surfaces.h"
 #include "fit/reconstruct.h"
-#include "fit/reconstruction.h"
+#include "fit/model/reconstruction.h"
 #include "fit/primitives/surface.h"
 
 namespace nvd::fit {
@@ -32,11 +32,11 @@ struct SurfaceInstance {
 // UDF's error).
 class SupportPoints {
  public:
-  // thin: projected points closer than this are thinned (fit/projected_points.h).
+  // thin: projected points closer than this are thinned (fit/cells/projected_points.h).
   SupportPoints(const UdfGrid& udf, const PointCloud& points, bool use_input_points, double thin);
   // `projected` (optional) receives how many of them are projected nodes (they come first).
   FitPoints of(const std::vector<size_t>& nodes, size_t* projected = nullptr) const;
-  // The ones to fit on (fit/fit_cell.h's preferredFitPoints).
+  // The ones to fit on (fit/cells/fit_cell.h's preferredFitPoints).
   FitPoints preferred(const std::vector<size_t>& nodes, bool* from_input = nullptr) const;
   // (nearest node, input point index) of every input point inside the grid, sorted.
   const std::vector<std::pair<size_t, int>>& nodePoints() const { return node_points_; }
@@ -58,7 +58,7 @@ class SupportPoints {
 std::vector<SurfaceInstance> cellInstances(const LabelGrid& labels, const SupportPoints& support,
                                            const FitTolerances& tol, uint64_t seed, Reconstruction& r);
 
-// Stage 2: surfaces grow into the band nodes `claimable` marks (fit/grow_surfaces.h), and
+// Stage 2: surfaces grow into the band nodes `claimable` marks (fit/cells/grow_surfaces.h), and
 // adjacent surfaces whose union one surface explains become that surface.
 class SurfaceGrowth {
  public:

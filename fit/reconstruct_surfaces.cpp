@@ -7,11 +7,11 @@
 #include <numeric>
 #include <optional>
 
-#include "fit/common_boundaries.h"
-#include "fit/fit_cell.h"
-#include "fit/projected_points.h"
+#include "fit/cells/common_boundaries.h"
+#include "fit/cells/fit_cell.h"
+#include "fit/cells/projected_points.h"
 #include "fit/reconstruct_stages.h"
-#include "fit/two_sided_share.h"
+#include "fit/cells/two_sided_share.h"
 
 namespace nvd::fit {
 

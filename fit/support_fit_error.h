@@ -5,7 +5,7 @@
 // Two models of one input, cut on different boundaries, compare on it: a cell cut across two
 // faces leaves a compromise surface or RANSAC facets, which fit their points worse than the
 // faces' own surfaces do (bench/results/network.md, "Both boundaries").
-#include "fit/reconstruction.h"
+#include "fit/model/reconstruction.h"
 
 namespace nvd::fit {
 

@@ -3,7 +3,7 @@
 include(GNUInstallDirs)
 add_library(nvd_pipeline STATIC run_reconstruction.cpp shipped_weights.cpp)
 # nvd_net: the weight file is read once up front (boundaryFromFlag).
-target_link_libraries(nvd_pipeline PUBLIC nvd_grid nvd_fit nvd_options PRIVATE nvd_net)
+target_link_libraries(nvd_pipeline PUBLIC nvd_grid nvd_fit_output nvd_options PRIVATE nvd_net)
 target_compile_definitions(nvd_pipeline PRIVATE
   NVD_INSTALL_WEIGHTS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/nvd/weights"
   NVD_SOURCE_WEIGHTS_DIR="${PROJECT_SOURCE_DIR}/weights")

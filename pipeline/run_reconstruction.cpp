@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "core/number_text.h"
 #include "engine/context.h"
-#include "fit/model_solid.h"
+#include "fit/brep/model_solid.h"
 #include "fit/support_fit_error.h"
 #include "grid/udf.h"
 #include "io/input_file.h"

@@ -4,7 +4,7 @@
 // context between threads can hold it for the first only:
 //   computeCells  GPU: UDF (grid/udf_input.h or grid/udf.h), boundary (grid/boundary.h),
 //                 cells (grid/cells.h);
-//   fitAndSolid   CPU: fitting and topology (fit/reconstruct.h), the B-Rep (fit/model_solid.h).
+//   fitAndSolid   CPU: fitting and topology (fit/reconstruct.h), the B-Rep (fit/brep/model_solid.h).
 // Each stage's time goes into the run's info (model.json's "times") and to `progress`.
 // Reading the input, choosing its frame, and writing or returning the result stay with the
 // caller.
@@ -15,10 +15,10 @@
 #include "core/frame.h"
 #include "core/geometry.h"
 #include "core/grid.h"
-#include "fit/build_solid.h"
+#include "fit/brep/build_solid.h"
 #include "fit/reconstruct.h"
-#include "fit/reconstruction.h"
-#include "fit/write_reconstruction.h"
+#include "fit/model/reconstruction.h"
+#include "fit/output/write_reconstruction.h"
 #include "grid/boundary.h"
 #include "grid/cells.h"
 #include "grid/udf_input.h"

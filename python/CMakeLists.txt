@@ -1,6 +1,6 @@
 # The `nvd` Python module (pybind11 + numpy from Debian). Optional: without pybind11, or
 # without the stages it calls, it is skipped with a message.
-if(NOT (TARGET nvd_grid AND TARGET nvd_fit AND TARGET nvd_io AND TARGET nvd_pipeline))
+if(NOT (TARGET nvd_grid AND TARGET nvd_fit_output AND TARGET nvd_io AND TARGET nvd_pipeline))
   message(STATUS "python: the grid, fit, io and pipeline stages are not all configured; the nvd module is skipped")
   return()
 endif()
@@ -33,7 +33,7 @@ set_target_properties(nvd_python PROPERTIES OUTPUT_NAME nvd LIBRARY_OUTPUT_DIREC
 target_compile_definitions(nvd_python PRIVATE NVD_VERSION="${PROJECT_VERSION}")
 # tests/python runs the module with the interpreter it was built for.
 set_target_properties(nvd_python PROPERTIES NVD_PYTHON_INTERPRETER ${Python3_EXECUTABLE})
-target_link_libraries(nvd_python PRIVATE nvd_options nvd_io nvd_grid nvd_fit nvd_pipeline nvd_engine nvd_net nlohmann_json::nlohmann_json)
+target_link_libraries(nvd_python PRIVATE nvd_options nvd_io nvd_grid nvd_fit nvd_fit_output nvd_pipeline nvd_engine nvd_net nlohmann_json::nlohmann_json)
 # The stage archives are linked in whole; their symbols stay private to the module so they
 # cannot interpose on another extension's copies of the same libraries (Eigen, nlohmann_json).
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")

@@ -11,8 +11,8 @@
 
 #include "core/error.h"
 #include "engine/context.h"
-#include "fit/write_reconstruction.h"
-#include "fit/write_step.h"
+#include "fit/output/write_reconstruction.h"
+#include "fit/output/write_step.h"
 #include "grid/boundary.h"
 #include "grid/udf.h"
 #include "io/canonical.h"

@@ -31,7 +31,7 @@ struct ReconstructRequest {
 };
 
 struct ReconstructResult {
-  nlohmann::json model;  // what model.json holds (fit/write_reconstruction.h), user units
+  nlohmann::json model;  // what model.json holds (fit/output/write_reconstruction.h), user units
   std::string step;      // model.step's bytes; empty without a solid
 };
 

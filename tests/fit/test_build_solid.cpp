@@ -1,6 +1,6 @@
-// The B-Rep solid from fitted surfaces (fit/build_solid.h): exact CAD shapes built with OCC,
+// The B-Rep solid from fitted surfaces (fit/brep/build_solid.h): exact CAD shapes built with OCC,
 // their exact surfaces from the ground truth, an occupancy grid from an exact inside test
-// with an unknown band near the surface (what fit/solid_occupancy.h gives from a UDF).
+// with an unknown band near the surface (what fit/brep/solid_occupancy.h gives from a UDF).
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
@@ -38,11 +38,11 @@
 #include "core/error.h"
 #include "core/kd_tree.h"
 #include "cad/sample_surface.h"
-#include "fit/build_solid.h"
-#include "fit/shape_measures.h"
-#include "fit/solid_occupancy.h"
-#include "fit/write_brep_mesh.h"
-#include "fit/write_step.h"
+#include "fit/brep/build_solid.h"
+#include "fit/brep/shape_measures.h"
+#include "fit/brep/solid_occupancy.h"
+#include "fit/brep/write_brep_mesh.h"
+#include "fit/output/write_step.h"
 #include "io/ply.h"
 
 namespace nvd::fit {

@@ -18,8 +18,8 @@
 #include "fit/primitives/fit_circle.h"
 #include "fit/primitives/fit_ellipse.h"
 #include "fit/primitives/fit_line.h"
-#include "fit/sample_curve_points.h"
-#include "fit/trim_curve.h"
+#include "fit/output/sample_curve_points.h"
+#include "fit/cells/trim_curve.h"
 
 namespace nvd::fit {
 namespace {

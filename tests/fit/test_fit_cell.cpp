@@ -1,4 +1,4 @@
-// The per-cell cascade (fit/fit_cell.h) on the shapes CAD parts are made of, especially the
+// The per-cell cascade (fit/cells/fit_cell.h) on the shapes CAD parts are made of, especially the
 // thin ones where a simpler type comes close: a fillet ring (a quarter tube of small minor
 // radius around a large circle, which a sphere or a plane approximates within a voxel), a
 // narrow 45-degree cone band (a sphere fits it within 1e-4), and curve cells (the wedge
@@ -10,7 +10,7 @@
 #include <cmath>
 #include <random>
 
-#include "fit/fit_cell.h"
+#include "fit/cells/fit_cell.h"
 #include "fit/primitives/fit_plane.h"
 #include "fit/primitives/fit_torus.h"
 #include "fit/primitives/surface.h"

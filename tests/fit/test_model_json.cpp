@@ -7,7 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "fit/model_json.h"
+#include "fit/output/model_json.h"
 
 namespace nvd::fit {
 namespace {

@@ -1,11 +1,11 @@
-// fit/points_on_faces: the share of points within a distance of a shape's faces, on a box
+// fit/brep/points_on_faces: the share of points within a distance of a shape's faces, on a box
 // whose faces are known exactly.
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "fit/points_on_faces.h"
+#include "fit/brep/points_on_faces.h"
 
 namespace nvd::fit {
 namespace {

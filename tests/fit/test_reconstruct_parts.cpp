@@ -7,7 +7,7 @@
 // 0.95, and surface F1 above an absolute floor per part, just under its measured value (the
 // ground truth scored against its own resampling, the metric's "ceiling" of
 // shared/notes/peers-and-data.md §6, is printed beside it but is no bound: one resample,
-// beaten by the prediction on half the parts). The B-Rep (fit/model_solid.h) of each is one
+// beaten by the prediction on half the parts). The B-Rep (fit/brep/model_solid.h) of each is one
 // valid closed solid with the CAD part's face count and a volume within 1 %. The filleted box
 // falls short of these goals; its test asserts what it reaches and prints the gap.
 //
@@ -43,9 +43,9 @@
 #include "eval/evaluation_layout.h"
 #include "eval/metrics.h"
 #include "fit/complete_model.h"
-#include "fit/model_solid.h"
+#include "fit/brep/model_solid.h"
 #include "fit/reconstruct.h"
-#include "fit/write_reconstruction.h"
+#include "fit/output/write_reconstruction.h"
 #include "grid/cells.h"
 #include "grid/udf.h"
 

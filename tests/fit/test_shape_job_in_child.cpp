@@ -1,4 +1,4 @@
-// fit/shape_job_in_child.h: a job's shape comes back; a unit that runs past its limit, a
+// fit/brep/shape_job_in_child.h: a job's shape comes back; a unit that runs past its limit, a
 // job past the total limit, an exception and a job without a result are each reported, with
 // the units finished before.
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -7,8 +7,8 @@
 
 #include <stdexcept>
 
-#include "fit/shape_job_in_child.h"
-#include "fit/shape_measures.h"
+#include "fit/brep/shape_job_in_child.h"
+#include "fit/brep/shape_measures.h"
 
 namespace nvd::fit {
 namespace {

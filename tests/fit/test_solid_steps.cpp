@@ -1,10 +1,10 @@
-// The steps of fit::buildSolid on their own (fit/build_solid.h): the minimum cut, the surfaces
+// The steps of fit::buildSolid on their own (fit/brep/build_solid.h): the minimum cut, the surfaces
 // kept once and snapped, the cells' labelling.
 #include <gtest/gtest.h>
 
-#include "fit/max_flow.h"
-#include "fit/solid_labels.h"
-#include "fit/solid_snap.h"
+#include "fit/brep/max_flow.h"
+#include "fit/brep/solid_labels.h"
+#include "fit/brep/solid_snap.h"
 
 namespace nvd::fit {
 namespace {

@@ -1,4 +1,4 @@
-// fit/step_round_trip: a shape read back from in-memory STEP. The fixture is the merged solid
+// fit/brep/step_round_trip: a shape read back from in-memory STEP. The fixture is the merged solid
 // of synthetic test part 110020's inside cells (ground-truth boundary, R = 256), as the
 // arrangement left it: BRepCheck_Analyzer rejects it, and it checks valid, with the same
 // volume, once read back from STEP (which is how build_solid repairs it).
@@ -9,8 +9,8 @@
 
 #include <filesystem>
 
-#include "fit/build_solid.h"
-#include "fit/step_round_trip.h"
+#include "fit/brep/build_solid.h"
+#include "fit/brep/step_round_trip.h"
 
 namespace nvd::fit {
 namespace {

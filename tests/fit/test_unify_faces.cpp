@@ -1,4 +1,4 @@
-// fit/unify_faces.h: two boxes fused side by side have their top, bottom, front and back
+// fit/brep/unify_faces.h: two boxes fused side by side have their top, bottom, front and back
 // faces split in two (10 faces); unifying gives the 6 faces of one box with the same volume,
 // both directly and through the STEP round trip, and the round trip prints nothing.
 #include <BRepAlgoAPI_Fuse.hxx>
@@ -6,8 +6,8 @@
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <gtest/gtest.h>
 
-#include "fit/shape_measures.h"
-#include "fit/unify_faces.h"
+#include "fit/brep/shape_measures.h"
+#include "fit/brep/unify_faces.h"
 
 namespace nvd::fit {
 namespace {

@@ -1,4 +1,4 @@
-// fit/unify_faces_per_surface.h: a box cut in two and fused back keeps its four side faces
+// fit/brep/unify_faces_per_surface.h: a box cut in two and fused back keeps its four side faces
 // split in two, each pair on the box's own surface; merging surface by surface gives the
 // box's 6 faces, valid, with the same volume. A solid with a void keeps both shells; a part of
 // two bodies stays two solids.
@@ -15,8 +15,8 @@
 #include <gp_Pln.hxx>
 #include <gtest/gtest.h>
 
-#include "fit/shape_measures.h"
-#include "fit/unify_faces_per_surface.h"
+#include "fit/brep/shape_measures.h"
+#include "fit/brep/unify_faces_per_surface.h"
 
 namespace nvd::fit {
 namespace {

@@ -45,11 +45,11 @@ for f in bin/nvd lib/cmake/nvd/nvdConfig.cmake lib/cmake/nvd/nvdConfigVersion.cm
   lib/libnvd_core.a lib/libnvd_shaders.a lib/libnvd_engine.a lib/libnvd_grid.a lib/libnvd_fit.a \
   include/nvd/core/grid.h include/nvd/engine/context.h include/nvd/engine/ops/conv3d_op.h include/nvd/io/canonical.h \
   include/nvd/grid/udf.h include/nvd/grid/boundary.h include/nvd/grid/cells.h include/nvd/net/inference.h \
-  include/nvd/fit/reconstruct.h include/nvd/fit/write_reconstruction.h; do
+  include/nvd/fit/reconstruct.h include/nvd/fit/output/write_reconstruction.h; do
   [[ -e "$PREFIX/$f" ]] || missing="$missing $f"
 done
 if [[ -n "$missing" ]]; then bad "layout: missing$missing"; else ok "layout: CLI, libraries, headers, CMake package"; fi
-# (fit/ransac_surfaces.h is nvd's own RANSAC; the CGAL baseline is bench/ransac, nvd-ransac.)
+# (fit/cells/ransac_surfaces.h is nvd's own RANSAC; the CGAL baseline is bench/ransac, nvd-ransac.)
 leaked=$(find "$PREFIX" -name 'nvd-ransac*' -o -name 'nvd-bench*' -o -path '*/bench*' -o -path '*include/nvd/cli*')
 if [[ -n "$leaked" ]]; then
   bad "bench/CGAL/cli parts were installed: $leaked"

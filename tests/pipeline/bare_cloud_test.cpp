@@ -125,7 +125,7 @@ TEST_F(BareCloud, CylinderWithHoleGivesTheModelOfTrueNormals) {
 TEST_F(BareCloud, FilletedBoxGivesTheModelOfTrueNormals) {
   // Neither model is the part (6 planes, 12 cylinders, 8 spheres: at R = 128 with the analytic
   // boundary its fillets come out as cones and planes with either normals); the count gap went
-  // from 16 to 19 when the residue RANSAC began to prefer the simpler type (fit/ransac_surfaces.h).
+  // from 16 to 19 when the residue RANSAC began to prefer the simpler type (fit/cells/ransac_surfaces.h).
   expectSameModel("filleted box", cad::test::makeFilletedBox(1, 0.15), 0, 19);
 }
 

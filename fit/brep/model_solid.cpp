@@ -1,0 +1,51 @@
+#include "fit/brep/model_solid.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "fit/primitives/fit_tolerances.h"
+#include "fit/brep/solid_occupancy.h"
+#include "fit/primitives/surface.h"
+
+namespace nvd::fit {
+
+SolidResult buildModelSolid(const Reconstruction& r, const UdfGrid& udf, const PointCloud& points) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Grid3<int8_t> occupancy = solidOccupancy(udf, points);
+  const PointCloud oriented = orientedSurfacePoints(udf, occupancy, points);
+  std::vector<Surface> surfaces;
+  std::vector<std::vector<Vec3d>> supports;
+  surfaces.reserve(r.surfaces.size());
+  for (const auto& s : r.surfaces) {
+    surfaces.push_back(s.surface);
+    // The supporting nodes' feet on the surface; a few thousand bound its range well enough.
+    std::vector<Vec3d>& support = supports.emplace_back();
+    const size_t step = std::max<size_t>(1, s.nodes.size() / 4000);
+    const size_t R = size_t(udf.resolution);
+    for (size_t n = 0; n < s.nodes.size(); n += step) {
+      const size_t v = s.nodes[n];
+      const Vec3d p = udf.position(int(v / (R * R)), int((v / R) % R), int(v % R));
+      support.push_back(closestSurfacePoint(s.surface, p));
+    }
+  }
+  // The bar the residue uses for points no surface explains (FitTolerances::unexplained).
+  FitTolerances tol;
+  tol.voxel = gridSpacing(udf.resolution);
+  tol.noise = r.noise;
+  SolidOptions options;
+  options.points_within = tol.unexplained();
+  // The grid's inside and outside, the oriented points and the supports are the solid's first stage.
+  const double prepared = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  SolidResult solid = buildSolid(surfaces, occupancy, oriented, options, supports, points.points);
+  solid.stage_seconds.insert(solid.stage_seconds.begin(), {"occupancy", prepared});
+  solid.seconds += prepared;
+  return solid;
+}
+
+Reconstruction withSolidSurfaces(Reconstruction model, const SolidResult& solid) {
+  if (solid.snapped_surfaces.size() != model.surfaces.size()) return model;
+  for (size_t s = 0; s < model.surfaces.size(); ++s) model.surfaces[s].surface = solid.snapped_surfaces[s];
+  return model;
+}
+
+}  // namespace nvd::fit
