@@ -20,6 +20,12 @@ namespace nvd::fit {
 
 namespace {
 
+// The model surface that leads a snap is sampled at about this many of its nodes.
+constexpr size_t kMaxLeadingPoints = 2000;
+// A found surface that the snap left farther than this (degrees) from the model's direction
+// did not take it (its error rose): it is dropped.
+constexpr double kMaxSnapMissDegrees = 0.5;
+
 using Clock = std::chrono::steady_clock;
 
 // A surface found in a cluster, with the input points it was fitted on.
@@ -67,18 +73,12 @@ std::optional<Surface> alignedWithModel(const FoundSurface& f, const Reconstruct
   if (!nearest) return std::nullopt;
   // The model surface leads the snap: its support (its nodes' feet on it) outweighs the points.
   FitPoints model_support, found_support;
-  const int R = udf.resolution;
-  const size_t stride = std::max<size_t>(1, nearest->nodes.size() / 2000);
-  for (size_t n = 0; n < nearest->nodes.size(); n += stride) {
-    const size_t v = nearest->nodes[n];
-    model_support.points.push_back(closestSurfacePoint(
-        nearest->surface, udf.position(int(v / (size_t(R) * R)), int((v / R) % R), int(v % R))));
-  }
+  model_support.points = supportFeet(*nearest, udf, kMaxLeadingPoints);
   if (model_support.size() <= f.points.size()) return f.surface;  // already within the bound; nothing leads
   found_support.points = f.points;
   std::vector<Surface> pair{nearest->surface, f.surface};
-  snapAxes(pair, {model_support, found_support}, 0.05 * tol.voxel, o.max_misalignment_degrees);
-  if (std::abs(pair[1].axis.dot(nearest->surface.axis)) < std::cos(0.5 * M_PI / 180.0)) return std::nullopt;
+  snapAxes(pair, {model_support, found_support}, kSnapAllowanceVoxels * tol.voxel, o.max_misalignment_degrees);
+  if (std::abs(pair[1].axis.dot(nearest->surface.axis)) < std::cos(kMaxSnapMissDegrees * M_PI / 180.0)) return std::nullopt;
   return pair[1];
 }
 

@@ -171,7 +171,7 @@ void finalSurfaces(const std::vector<SurfaceInstance>& instances, std::vector<in
     surfaces.push_back(s.surface);
   }
   // A twentieth of a voxel: a fraction of a degree on a face, far below what a real tilt costs.
-  r.snapped_axes = snapAxes(surfaces, supports, 0.05 * tol.voxel);
+  r.snapped_axes = snapAxes(surfaces, supports, kSnapAllowanceVoxels * tol.voxel);
   for (size_t s = 0; s < r.surfaces.size(); ++s) {
     r.surfaces[s].surface = surfaces[s];
     r.surfaces[s].error = meanSurfaceDistance(surfaces[s], supports[s].points);

@@ -17,6 +17,14 @@ namespace nvd::fit {
 
 namespace {
 
+// A merged surface explains a part (explains() below) when its mean distance to the part's
+// points is within kMergeErrorGrowth of the part's own surface's, plus an allowance: the
+// fitting slack on input points, kMergeAllowanceVoxels on projected nodes, and at least
+// kSimplerMergeAllowanceVoxels when the union is of the part's type or simpler.
+constexpr double kMergeErrorGrowth = 1.5;
+constexpr double kMergeAllowanceVoxels = 0.05;
+constexpr double kSimplerMergeAllowanceVoxels = 0.1;
+
 // Seeds of every live instance written into a fresh owner grid.
 std::vector<int32_t> seedOwners(size_t nodes, const std::vector<SurfaceInstance>& instances) {
   std::vector<int32_t> owner(nodes, -1);
@@ -204,10 +212,10 @@ int SurfaceGrowth::mergeRound(std::vector<SurfaceInstance>& instances, const std
     // Against the part's own surface on these same points (its recorded error may come
     // from other points: the input points where they were enough, or the cell's).
     const double e_own = meanSurfaceDistance(part.surface, own.points);
-    double allowance = input ? tol.slack() : 0.05 * tol.voxel;
+    double allowance = input ? tol.slack() : kMergeAllowanceVoxels * tol.voxel;
     if (surfaceSimplicity(surface.type) <= surfaceSimplicity(part.surface.type))
-      allowance = std::max(allowance, 0.1 * tol.voxel);
-    return e <= tol.surface() && e <= 1.5 * e_own + allowance;
+      allowance = std::max(allowance, kSimplerMergeAllowanceVoxels * tol.voxel);
+    return e <= tol.surface() && e <= kMergeErrorGrowth * e_own + allowance;
   };
   int merged = 0;
   for (const CommonBoundary* b : order) {

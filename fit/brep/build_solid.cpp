@@ -50,6 +50,20 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// A cell's sample point is looked for this deep inside it (voxels): shallower points sit on
+// a face within OCC's classification tolerance.
+constexpr double kInteriorProbeVoxels = 0.3;
+// Two input surfaces this close (voxels, over their supports) are one face of the arrangement.
+constexpr double kDuplicateSurfaceVoxels = 0.05;
+// The merged solid may differ from its inside cells' volume by this share: more means cells
+// were lost or a solid turned inside out in the merge.
+constexpr double kMaxMergeVolumeChange = 0.01;
+// The fuzzy value (voxels) of the retry after BOPAlgo_MakerVolume failed on almost coincident faces.
+constexpr double kRetryFuzzyVoxels = 0.02;
+// Whole faces replace supported faces only when they put this much larger a share of the
+// points on the solid, so a tie keeps the tighter faces.
+constexpr double kMinWholeFacesGain = 0.05;
+
 gp_Pnt pnt(const Vec3d& v) { return gp_Pnt(v.x(), v.y(), v.z()); }
 Vec3d vec(const gp_Pnt& p) { return Vec3d(p.X(), p.Y(), p.Z()); }
 
@@ -177,7 +191,7 @@ void prepareCells(Arrangement& a, const std::vector<Surface>& surfaces, double h
       late = true;
       return;
     }
-    if (interiorPoint(cell, contexts.local(), 0.3 * h, p)) {
+    if (interiorPoint(cell, contexts.local(), kInteriorProbeVoxels * h, p)) {
       cell.has_point = true;
       cell.key = signKey(surfaces, p);
     }
@@ -371,7 +385,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
   if (!box) return at.finish("the occupancy grid has no inside or unknown node");
   const auto& [lo, hi] = *box;
 
-  DistinctSurfaces d = distinctSurfaces(input, supports, 0.05 * h);
+  DistinctSurfaces d = distinctSurfaces(input, supports, kDuplicateSurfaceVoxels * h);
   result.duplicates = d.duplicates;
   if (o.snap_voxels > 0) result.snapped = snapTangencies(d.surfaces, o.snap_voxels * h, o.snap_angle);
   result.snapped_surfaces = input;
@@ -433,7 +447,7 @@ SolidResult buildSolidOnce(const std::vector<Surface>& input, const Grid3<int8_t
   for (const auto& [volume, shape] : solids) merged_volume += volume;
   for (int c = 0; c < nc; ++c)
     if (inside[c]) cells_volume += a.cells[c].volume;
-  if (std::abs(merged_volume - cells_volume) > 0.01 * cells_volume) {
+  if (std::abs(merged_volume - cells_volume) > kMaxMergeVolumeChange * cells_volume) {
     result.shape = shellsOf(merged);  // never handed out as solids
     return at.finish("the merged cells are not a valid solid: their volume " + numberText(merged_volume) +
                      " is not the inside cells' " + numberText(cells_volume) + note);
@@ -465,7 +479,7 @@ SolidResult buildSolidRetried(const std::vector<Surface>& input, const Grid3<int
   // tolerance of a fiftieth of a voxel lets it merge them.
   if (!second.valid && o.fuzzy <= 0 && second.status.rfind("BOPAlgo_MakerVolume failed", 0) == 0 &&
       first.seconds + second.seconds <= o.max_retry_seconds + o.max_seconds) {
-    whole.fuzzy = 0.02 * gridSpacing(occupancy.resolution);
+    whole.fuzzy = kRetryFuzzyVoxels * gridSpacing(occupancy.resolution);
     SolidResult fuzzy = buildSolidOnce(input, occupancy, points, whole, supports);
     fuzzy.seconds += second.seconds;
     if (fuzzy.valid) fuzzy.status += "; with a fuzzy tolerance of " + numberText(whole.fuzzy);
@@ -511,7 +525,7 @@ SolidResult buildSolid(const std::vector<Surface>& input, const Grid3<int8_t>& o
     SolidResult second = buildSolidOnce(input, occupancy, points, whole, supports);
     measurePointsOnFaces(second, input_points, o.points_within);
     const double seconds = solid.seconds + second.seconds;
-    if (second.valid && second.points_on_faces > solid.points_on_faces + 0.05) {
+    if (second.valid && second.points_on_faces > solid.points_on_faces + kMinWholeFacesGain) {
       second.status += "; whole faces (" + percentText(solid.points_on_faces) +
                        " of the points on the faces bounded to their supports)";
       solid = std::move(second);

@@ -43,8 +43,8 @@ struct SolidOptions {
   double point_weight = 1.0;      // one oriented input point's vote, in voxel votes
   double point_offset_voxels = 0.2;  // inside/outside probes this far from the point's foot
   double min_normal_agreement = 0.85; // |cos| between a point's normal and its surface's, to vote
-  double point_reach_voxels = 2.0;
-  double edge_margin_voxels = 0.25;  // a point as near (within this) to a second surface is ignored   // a point farther than this from every surface is ignored
+  double point_reach_voxels = 2.0;   // a point farther than this from every surface is ignored
+  double edge_margin_voxels = 0.25;  // a point as near (within this) to a second surface is ignored
   double coverage_gain = 1.0;     // covered share of a face = gain * coverage cells * cell area / face area (<= 1)
   size_t max_vote_nodes = 400000; // occupancy nodes used (strided beyond)
   long max_classifications = 40000; // vote points that need point-in-cell tests; past it, points are left out (reported)

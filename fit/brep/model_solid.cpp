@@ -9,6 +9,11 @@
 
 namespace nvd::fit {
 
+namespace {
+// Each surface is bounded in the arrangement by at most this many of its support nodes' feet.
+constexpr size_t kMaxSupportFeet = 4000;
+}  // namespace
+
 SolidResult buildModelSolid(const Reconstruction& r, const UdfGrid& udf, const PointCloud& points) {
   const auto t0 = std::chrono::steady_clock::now();
   const Grid3<int8_t> occupancy = solidOccupancy(udf, points);
@@ -18,15 +23,8 @@ SolidResult buildModelSolid(const Reconstruction& r, const UdfGrid& udf, const P
   surfaces.reserve(r.surfaces.size());
   for (const auto& s : r.surfaces) {
     surfaces.push_back(s.surface);
-    // The supporting nodes' feet on the surface; a few thousand bound its range well enough.
-    std::vector<Vec3d>& support = supports.emplace_back();
-    const size_t step = std::max<size_t>(1, s.nodes.size() / 4000);
-    const size_t R = size_t(udf.resolution);
-    for (size_t n = 0; n < s.nodes.size(); n += step) {
-      const size_t v = s.nodes[n];
-      const Vec3d p = udf.position(int(v / (R * R)), int((v / R) % R), int(v % R));
-      support.push_back(closestSurfacePoint(s.surface, p));
-    }
+    // A few thousand of the supporting nodes' feet bound the surface's range well enough.
+    supports.push_back(supportFeet(s, udf, kMaxSupportFeet));
   }
   // The bar the residue uses for points no surface explains (FitTolerances::unexplained).
   FitTolerances tol;

@@ -73,10 +73,10 @@ SolidCheck checkRepaired(TopoDS_Shape& shape, double h, std::string* repaired) {
   try {
     ShapeFix_Shape fix(shape);
     fix.SetPrecision(Precision::Confusion());
-    fix.SetMaxTolerance(0.05 * h);
+    fix.SetMaxTolerance(kMaxFixToleranceVoxels * h);
     fix.Perform();
     const SolidCheck fixed = checkSolid(fix.Shape());
-    if (fixed.valid && std::abs(fixed.volume - check.volume) <= 1e-3 * check.volume) {
+    if (fixed.valid && std::abs(fixed.volume - check.volume) <= kMaxRepairVolumeChange * check.volume) {
       shape = fix.Shape();
       if (repaired) *repaired = "ShapeFix";
       return fixed;
@@ -87,7 +87,7 @@ SolidCheck checkRepaired(TopoDS_Shape& shape, double h, std::string* repaired) {
   try {
     if (const std::optional<TopoDS_Shape> read = stepRoundTrip(shape)) {
       const SolidCheck back = checkSolid(*read);
-      if (back.valid && std::abs(back.volume - check.volume) <= 1e-3 * check.volume) {
+      if (back.valid && std::abs(back.volume - check.volume) <= kMaxRepairVolumeChange * check.volume) {
         shape = *read;
         if (repaired) *repaired = "a STEP round trip";
         return back;

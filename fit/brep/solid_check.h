@@ -6,6 +6,14 @@
 
 namespace nvd::fit {
 
+// A repaired or merged solid replaces the one it came from only when its volume is within this
+// share of the original's: far below the surfaces' own accuracy (a tenth of a voxel over the
+// part's area is about 1 %), far above nothing; a repair or unify gone wrong changes far more
+// (0.011 % and 0.012 % were measured on valid unified results refused at 1e-4).
+constexpr double kMaxRepairVolumeChange = 1e-3;
+// ShapeFix may raise tolerances up to this (voxels) while repairing a solid.
+constexpr double kMaxFixToleranceVoxels = 0.05;
+
 struct SolidCheck {
   bool valid = false, closed = false, manifold = false;
   int solids = 0, faces = 0, edges = 0, vertices = 0;

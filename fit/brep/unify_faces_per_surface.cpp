@@ -24,6 +24,10 @@ namespace nvd::fit {
 
 namespace {
 
+// A group's merged faces must keep its area within this share: more means UnifySameDomain
+// dropped or doubled a piece.
+constexpr double kMaxMergedAreaChange = 1e-4;
+
 // Outcome bytes of one group, as the child reports them.
 constexpr char kMerged = 'm', kKept = 'k', kRefused = 'r', kSkipped = 's';
 
@@ -80,7 +84,7 @@ std::optional<TopoDS_Shape> mergeGroup(const FaceGroup& group, char& outcome) {
     const int faces = countOf(merged, TopAbs_FACE);
     if (faces == 0 || faces >= int(group.faces.size())) return outcome = kKept, std::nullopt;
     const double before = areaOf(shell), after = areaOf(merged);
-    if (!(std::abs(after - before) <= 1e-4 * before)) return outcome = kRefused, std::nullopt;
+    if (!(std::abs(after - before) <= kMaxMergedAreaChange * before)) return outcome = kRefused, std::nullopt;
     return outcome = kMerged, merged;
   } catch (const Standard_Failure&) {
     return outcome = kRefused, std::nullopt;

@@ -26,10 +26,7 @@ std::optional<std::pair<TopoDS_Shape, SolidCheck>> unifiedChecked(const TopoDS_S
   try {
     SolidCheck uc = checkSolid(*unified);
     const double change = std::abs(uc.volume - check.volume) / std::max(1e-12, std::abs(check.volume));
-    // A thousandth of the volume: far below the surfaces' own accuracy (a tenth of a voxel
-    // over the part's area is about 1 %), far above nothing; a unify gone wrong changes far
-    // more (0.011 % and 0.012 % were measured on valid unified results refused at 1e-4).
-    if (uc.valid && change <= 1e-3) return std::make_pair(*unified, uc);
+    if (uc.valid && change <= kMaxRepairVolumeChange) return std::make_pair(*unified, uc);
     why = "'s result failed the check (" + (uc.valid ? "volume changed by " + numberText(100 * change) + " %" : uc.problem) + ")";
   } catch (const Standard_Failure&) {
     why = " raised";
@@ -53,7 +50,7 @@ bool unifyEachSurface(TopoDS_Shape& solid, SolidCheck& check, const SolidOptions
   if (grouped->merged > 0) {
     const SolidCheck gc = checkSolid(grouped->shape);
     const double change = std::abs(gc.volume - check.volume) / std::max(1e-12, std::abs(check.volume));
-    if (gc.valid && change <= 1e-3) {
+    if (gc.valid && change <= kMaxRepairVolumeChange) {
       solid = grouped->shape;
       check = gc;
       result.merged_surfaces = grouped->merged;

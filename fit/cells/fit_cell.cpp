@@ -24,6 +24,9 @@ namespace {
 constexpr double kSimplerWithin = 1.25;   // a simpler type wins within 25 % of the best error
 constexpr double kSimplerSurfaceWithin = 1.5;
 constexpr size_t kMaxFitPoints = 4000;    // candidates are fitted on a subset this large
+// A one-sided cell (a wedge: a curve or a vertex) holds at most a couple of input points,
+// plus this share of its projected nodes.
+constexpr double kOneSidedInputShare = 0.002;
 
 FitPoints subset(const FitPoints& p, size_t max_points) {
   if (p.size() <= max_points) return p;
@@ -142,7 +145,7 @@ CellFit fitCell(const FitPoints& points, size_t projected, double two_sided, con
   // A wedge lies off the surface, so (almost) no input point has its nearest node there; a
   // thin convex fillet also looks one-sided (its inner nodes are too few) but holds them.
   const size_t input_points = points.size() - projected;
-  const bool one_sided = two_sided < kMaxCurveTwoSided && double(input_points) <= 2.0 + 0.002 * double(projected);
+  const bool one_sided = two_sided < kMaxCurveTwoSided && double(input_points) <= 2.0 + kOneSidedInputShare * double(projected);
   if (one_sided && spread <= tol.vertexSpread()) {
     fit.kind = CellKind::Vertex;
     fit.vertex = centroid;

@@ -11,6 +11,14 @@ namespace nvd::fit {
 
 namespace {
 
+// A candidate is fitted to the free points within one of these radii (in point spacings,
+// taken in turn) of its seed: small ones find narrow faces, large ones keep a curved face's
+// shape measurable; fewer than kMinCandidatePoints are no candidate, and more than
+// kMaxCandidatePoints are thinned evenly, which keeps the fit cheap.
+constexpr double kCandidateRadii[] = {3.0, 6.0, 12.0};
+constexpr size_t kMinCandidatePoints = 12;
+constexpr size_t kMaxCandidatePoints = 300;
+
 FitPoints gather(const FitPoints& p, const std::vector<int>& idx) {
   FitPoints s;
   s.points.reserve(idx.size());
@@ -81,8 +89,7 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
   size_t free_count = points.size();
   std::mt19937_64 rng(seed);
   const double unit = o.spacing > 0 ? o.spacing : tol.voxel;
-  const double radii[] = {3 * unit, 6 * unit, 12 * unit};
-  const double inlier = tol.inlier(), step = 2.0 * unit;
+    const double inlier = tol.inlier(), step = 2.0 * unit;
   const int most_flexible = surfaceSimplicity(o.most_flexible);
   while (int(out.size()) < o.max_surfaces && free_count >= o.min_inliers) {
     std::vector<int> free_idx;
@@ -98,14 +105,14 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
     tbb::parallel_for(size_t(0), seeds.size(), [&](size_t it) {
       const int s = seeds[it];
       std::vector<int> nb;
-      tree.forEachWithin(pf[s], float(radii[it % 3]), [&](int j) {
+      tree.forEachWithin(pf[s], float(kCandidateRadii[it % 3] * unit), [&](int j) {
         if (free_point[j]) nb.push_back(j);
       });
-      if (nb.size() < 12) return;
+      if (nb.size() < kMinCandidatePoints) return;
       std::sort(nb.begin(), nb.end());
-      if (nb.size() > 300) {  // an even subset keeps the fit cheap
+      if (nb.size() > kMaxCandidatePoints) {
         std::vector<int> thin;
-        for (size_t k = 0; k < 300; ++k) thin.push_back(nb[k * nb.size() / 300]);
+        for (size_t k = 0; k < kMaxCandidatePoints; ++k) thin.push_back(nb[k * nb.size() / kMaxCandidatePoints]);
         nb.swap(thin);
       }
       const auto fit = bestSurface(gather(points, nb), tol.projectedSlack(), most_flexible);

@@ -19,6 +19,9 @@
 
 namespace nvd::fit {
 
+// The allowance (voxels) with which the reconstruction and the completion snap axes.
+constexpr double kSnapAllowanceVoxels = 0.05;
+
 // supports[i]: the points surface i was fitted on (for the refits and the error check).
 // Returns how many surfaces changed direction.
 int snapAxes(std::vector<Surface>& surfaces, const std::vector<FitPoints>& supports, double allowance,

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/geometry.h"
+#include "core/grid.h"
 #include "fit/primitives/curve.h"
 #include "fit/primitives/surface.h"
 
@@ -60,5 +62,9 @@ struct Reconstruction {
 
 // Per grid node (of `nodes`), the index of the surface whose support holds it, -1 for none.
 std::vector<int32_t> ownerGrid(const Reconstruction& r, size_t nodes);
+
+// The feet on s.surface of every ceil(n / max_points)-th of its n support nodes: its extent,
+// at a cost bounded by max_points.
+std::vector<Vec3d> supportFeet(const ReconstructedSurface& s, const UdfGrid& udf, size_t max_points);
 
 }  // namespace nvd::fit

@@ -14,6 +14,20 @@ namespace nvd::fit {
 namespace {
 
 constexpr size_t kMinCurveInliers = 10;
+// A candidate set's score is its boundary coverage less these: each curve beyond the first
+// (one curve that explains a joint beats several that explain it as well) and a general
+// intersection curve (an exact line, circle or ellipse is preferred).
+constexpr double kExtraCurveCost = 0.05;
+constexpr double kGeneralCurveCost = 0.1;
+// Both candidate sets below this boundary coverage: the two surfaces do not really meet.
+constexpr double kMinBoundaryCoverage = 0.3;
+// In joint tolerances: an intersection keeps the pieces within kTrimReach of the boundary
+// points, a fitted curve must fit them within kMaxFitError and lie on both surfaces within
+// kOnBothSurfaces on average.
+constexpr double kTrimReach = 0.6;
+constexpr double kMaxFitError = 0.5;
+constexpr double kOnBothSurfaces = 0.25;
+constexpr size_t kMaxFitPoints = 600;
 
 struct CandidateSet {
   std::vector<ReconstructedCurve> curves;
@@ -56,7 +70,7 @@ void score(CandidateSet& set, const std::vector<Vec3d>& boundary, double joint, 
                                   [](const ReconstructedCurve& c) { return c.inliers < kMinCurveInliers; }),
                    set.curves.end());
   set.coverage = double(covered) / double(std::max<size_t>(boundary.size(), 1));
-  set.score = set.curves.empty() ? -1 : set.coverage - 0.05 * double(set.curves.size() - 1) - (general ? 0.1 : 0.0);
+  set.score = set.curves.empty() ? -1 : set.coverage - kExtraCurveCost * double(set.curves.size() - 1) - (general ? kGeneralCurveCost : 0.0);
 }
 
 }  // namespace
@@ -73,7 +87,7 @@ std::vector<ReconstructedCurve> curvesBetween(const Surface& a, const Surface& b
   CandidateSet exact;
   for (Curve candidate : intersectSurfaces(a, b, step)) {
     snapNearCircle(candidate);
-    for (Curve& piece : trimAlongBoundary(candidate, tree, 0.6 * joint, step, 2.0 * tol.voxel, 2.0 * joint)) {
+    for (Curve& piece : trimAlongBoundary(candidate, tree, kTrimReach * joint, step, 2.0 * tol.voxel, 2.0 * joint)) {
       ReconstructedCurve rc;
       rc.curve = std::move(piece);
       rc.source = CurveSource::Intersection;
@@ -93,16 +107,16 @@ std::vector<ReconstructedCurve> curvesBetween(const Surface& a, const Surface& b
       da += surfaceDistance(a, p);
       db += surfaceDistance(b, p);
     }
-    return da / n <= 0.25 * joint && db / n <= 0.25 * joint;
+    return da / n <= kOnBothSurfaces * joint && db / n <= kOnBothSurfaces * joint;
   };
   // The fit needs a few hundred points, not the thousands a long joint has (the ellipse's
   // refinement costs per point); the trim below still sees them all.
   std::vector<Vec3d> fit_points;
-  const size_t stride = std::max<size_t>(1, boundary.size() / 600);
+  const size_t stride = std::max<size_t>(1, boundary.size() / kMaxFitPoints);
   for (size_t i = 0; i < boundary.size(); i += stride) fit_points.push_back(boundary[i]);
-  auto c = bestCurve(fit_points, 0.25 * joint, &error);
+  auto c = bestCurve(fit_points, kOnBothSurfaces * joint, &error);
   if (c) trimCurveToPoints(*c, boundary);
-  if (c && error <= 0.5 * joint && onBoth(*c)) {
+  if (c && error <= kMaxFitError * joint && onBoth(*c)) {
     snapNearCircle(*c);
     ReconstructedCurve rc;
     rc.curve = *c;
@@ -112,7 +126,7 @@ std::vector<ReconstructedCurve> curvesBetween(const Surface& a, const Surface& b
   }
 
   CandidateSet& best = fitted.score > exact.score ? fitted : exact;
-  if (best.curves.empty() || best.coverage < 0.3) return {};
+  if (best.curves.empty() || best.coverage < kMinBoundaryCoverage) return {};
   return best.curves;
 }
 
