@@ -7,9 +7,42 @@
 #include "cad/ground_truth.h"
 #include "cad/sample_curve.h"
 #include "cad/sample_surface.h"
+#include "cad/same_geometry.h"
 #include "core/error.h"
 
 namespace nvd::fit {
+
+namespace {
+
+// The layout's curves: edges between faces of two different primitives, the edges on one
+// curve between the same primitives taken as one (cad::onSameCurve, as the ground truth of
+// primitives merges them: a circle the arrangement split into arcs is one circle). Returns
+// each curve's primitives; curve_of_edge[e] is edge e's curve, -1 for an edge inside one
+// primitive.
+std::vector<std::set<int>> mergedCurves(const cad::GroundTruth& brep, const std::vector<int>& primitive_of_face,
+                                        std::vector<int>& curve_of_edge) {
+  curve_of_edge.assign(brep.curves.size(), -1);
+  std::vector<std::set<int>> curve_surfaces;
+  std::vector<int> first_edge;  // per curve, the edge whose geometry it has
+  std::map<std::set<int>, std::vector<int>> curves_between;
+  for (size_t e = 0; e < brep.curves.size(); ++e) {
+    std::set<int> surfaces;
+    for (int f : brep.curves[e].surfaces)
+      if (primitive_of_face[f] >= 0) surfaces.insert(primitive_of_face[f]);
+    if (surfaces.size() < 2) continue;
+    std::vector<int>& candidates = curves_between[surfaces];
+    for (int c : candidates)
+      if (cad::onSameCurve(brep.curves[first_edge[c]], brep.curves[e])) curve_of_edge[e] = c;
+    if (curve_of_edge[e] >= 0) continue;
+    curve_of_edge[e] = int(curve_surfaces.size());
+    candidates.push_back(curve_of_edge[e]);
+    curve_surfaces.push_back(surfaces);
+    first_edge.push_back(int(e));
+  }
+  return curve_surfaces;
+}
+
+}  // namespace
 
 eval::EvaluationLayout brepLayout(const SolidResult& solid, const CanonicalFrame& frame, uint64_t seed) {
   const CanonicalFrame identity;
@@ -18,6 +51,7 @@ eval::EvaluationLayout brepLayout(const SolidResult& solid, const CanonicalFrame
     throw Error("B-Rep layout: the solid's face map does not match its faces");
   // Fitted surface of each face -> compact primitive index.
   std::map<int, int> primitive_of_surface;
+  std::vector<int> curve_of_edge;
   std::vector<int> primitive_of_face(brep.surfaces.size(), -1);
   for (size_t f = 0; f < brep.surfaces.size(); ++f) {
     const int s = solid.face_surfaces[f];
@@ -33,17 +67,7 @@ eval::EvaluationLayout brepLayout(const SolidResult& solid, const CanonicalFrame
     const int p = primitive_of_face[faces.primitive[i]];
     if (p >= 0) layout.surfaces[p].push_back(user(faces.points[i]));
   }
-  // Curves: edges whose faces lie on two different surfaces.
-  std::vector<int> curve_of_edge(brep.curves.size(), -1);
-  std::vector<std::set<int>> curve_surfaces;
-  for (size_t c = 0; c < brep.curves.size(); ++c) {
-    std::set<int> surfaces;
-    for (int f : brep.curves[c].surfaces)
-      if (primitive_of_face[f] >= 0) surfaces.insert(primitive_of_face[f]);
-    if (surfaces.size() < 2) continue;
-    curve_of_edge[c] = int(curve_surfaces.size());
-    curve_surfaces.push_back(surfaces);
-  }
+  const std::vector<std::set<int>> curve_surfaces = mergedCurves(brep, primitive_of_face, curve_of_edge);
   layout.curves.resize(curve_surfaces.size());
   const cad::PrimitiveSamples edges = cad::sampleCurves(brep, 1000.0);
   for (size_t i = 0; i < edges.size(); ++i) {

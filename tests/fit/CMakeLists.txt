@@ -12,6 +12,7 @@ nvd_add_test(test_fit_support_fit_error SOURCES test_support_fit_error.cpp LIBS 
 foreach(t curve_fitters model_json)
   nvd_add_test(test_fit_${t} SOURCES test_${t}.cpp LIBS nvd_fit_output)
 endforeach()
+nvd_add_test(test_fit_brep_layout SOURCES test_brep_layout.cpp LIBS nvd_fit_output TKPrim TKBO)
 # End to end on CAD parts: GPU UDF and cells under lavapipe, the ground-truth boundary.
 nvd_add_test(test_fit_reconstruct_parts GPU SOURCES test_reconstruct_parts.cpp LIBS nvd_fit_output nvd_grid nvd_cad nvd_eval)
 nvd_add_test(test_fit_build_solid SOURCES test_build_solid.cpp LIBS nvd_fit_output nvd_cad TKFillet TKBO)
