@@ -28,13 +28,16 @@ namespace {
 struct UNetBenchOptions {
   bool json = false;  // the output is always JSON; the flag is accepted for uniform scripts
   int patches = 8;
-  int width = 16;
+  int width = 0;  // 0: the weight file's, or the paper's 16 for random weights
   int batch = 4;
   int repeats = 3;  // timed runs of every fast runner; the best is reported
   int threads = 0;  // 0 = TBB's default concurrency
   uint64_t seed = 1;
   std::string weights_path;
   std::vector<std::string> only;  // runner keys to time (empty: all)
+  // Patches the CPU reference runs and the errors are measured on (0: all). A GPU runs
+  // thousands of patches in the time the reference takes for a few dozen.
+  int reference_patches = 0;
 };
 
 struct Timing {
@@ -107,15 +110,19 @@ void runUNetBench(const UNetBenchOptions& o) {
   const int threads = int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
 
   net::UNetArchitecture arch = net::paperArchitecture();
-  arch.base_width = o.width;
-  const net::UNetWeights weights =
-      o.weights_path.empty() ? net::randomUNetWeights(arch, o.seed) : net::readUNetWeights(o.weights_path, arch);
+  if (o.width > 0) arch.base_width = o.width;
+  // A weight file brings its own architecture (the shipped one is base 8); --width checks it.
+  const net::UNetWeights weights = o.weights_path.empty() ? net::randomUNetWeights(arch, o.seed)
+                                   : o.width > 0          ? net::readUNetWeights(o.weights_path, arch)
+                                                          : net::readUNetWeights(o.weights_path);
+  arch = weights.architecture;
   const net::FoldedUNet folded = net::foldBatchNorm(weights);
   const std::vector<float> inputs = syntheticUdfPatches(o.patches);
   const double load_before = loadAverage1m();
 
+  const int reference_patches = o.reference_patches > 0 ? std::min(o.reference_patches, o.patches) : o.patches;
   net::CpuReferenceBackend reference(folded);
-  const Timing ref = timeBackend(reference, inputs, o.patches, o.batch);
+  const Timing ref = timeBackend(reference, inputs, reference_patches, o.batch);
   double max_abs_logit = 0.0;
   for (float v : ref.logits) max_abs_logit = std::max(max_abs_logit, double(std::abs(v)));
 
@@ -132,7 +139,8 @@ void runUNetBench(const UNetBenchOptions& o) {
   out["repeats"] = o.repeats;
   out["cpu_ref_seconds"] = ref.seconds;
   out["cpu_ref_process_cpu_seconds"] = ref.process_cpu_seconds;
-  out["cpu_ref_patches_per_s"] = o.patches / ref.seconds;
+  out["cpu_ref_patches"] = reference_patches;
+  out["cpu_ref_patches_per_s"] = reference_patches / ref.seconds;
   out["cpu_ref_max_abs_logit"] = max_abs_logit;
 
   // Every runner key gets the same fields; torch and vulkan always appear (null when absent).
@@ -188,7 +196,8 @@ void runUNetBench(const UNetBenchOptions& o) {
     out[r.key + "_seconds_every_round"] = r.seconds;
     out[r.key + "_process_cpu_seconds"] = r.best.process_cpu_seconds;
     out[r.key + "_patches_per_s"] = patches_per_s[r.key] = o.patches / r.best.seconds;
-    out["max_abs_err_" + r.key + "_vs_cpu_ref"] = maxAbsDifference(r.best.logits, ref.logits);
+    // Over the reference's patches, the first ones of the runner's.
+    out["max_abs_err_" + r.key + "_vs_cpu_ref"] = maxAbsDifference(ref.logits, r.best.logits);
   }
   out["max_abs_err_vs_cpu_ref"] = out["max_abs_err_torch_vs_cpu_ref"];
   out["ratio_vs_torch"] = nullptr;
@@ -204,13 +213,17 @@ const Registrar unet_bench([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("unet", "U-Net patches/s: CPU reference vs libtorch (vs Vulkan when plugged in)");
   cmd->add_flag("--json", options->json, "print JSON (always on)");
   cmd->add_option("--patches", options->patches, "number of 32^3 patches")->capture_default_str();
-  cmd->add_option("--width", options->width, "base channel width (16 = the paper's)")->capture_default_str();
+  cmd->add_option("--width", options->width, "base channel width (0: the weight file's, else the paper's 16)")
+      ->capture_default_str();
   cmd->add_option("--batch", options->batch, "patches per backend call")->capture_default_str();
   cmd->add_option("--repeats", options->repeats, "timed rounds, runners taking turns (best kept; the CPU reference runs once)")
       ->capture_default_str();
   cmd->add_option("--threads", options->threads, "CPU threads for every runner (0 = all)")->capture_default_str();
   cmd->add_option("--seed", options->seed, "seed of the random weights")->capture_default_str();
   cmd->add_option("--runners", options->only, "runner keys to time, e.g. torch vulkan (default: all)")->delimiter(',');
+  cmd->add_option("--reference-patches", options->reference_patches,
+                  "patches the CPU reference runs and errors are measured on (0 = all)")
+      ->capture_default_str();
   cmd->add_option("--weights", options->weights_path, "weight file (weights/FORMAT.md) instead of random weights");
   cmd->callback([options] { runUNetBench(*options); });
 });

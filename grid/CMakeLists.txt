@@ -2,6 +2,7 @@
 # connected components and the cell graph. GPU passes live in shaders/{udf,boundary,cells,ccl}_*.
 add_library(nvd_grid STATIC
   gpu_util.cpp
+  device_limits.cpp
   udf.cpp
   udf_reference.cpp
   point_udf_nodes.cpp

@@ -78,14 +78,6 @@ bool networkWantsPcaUdf(const grid::UdfInput& in, const grid::BoundaryOptions& o
 
 }  // namespace
 
-int largestResolution(const gpu::DeviceInfo& device) {
-  const uint64_t limit = std::min<uint64_t>(device.max_texel_buffer_elements, device.max_storage_buffer_range);
-  int largest = int(std::cbrt(double(limit)));
-  while (uint64_t(largest + 1) * (largest + 1) * (largest + 1) <= limit) ++largest;
-  while (largest > 0 && uint64_t(largest) * largest * largest > limit) --largest;
-  return largest;
-}
-
 void checkResolution(int resolution) {
   if (resolution < kMinResolution || resolution > kMaxResolution)
     throw Error("resolution: " + std::to_string(resolution) + " is outside " + std::to_string(kMinResolution) + ".." +

@@ -21,6 +21,7 @@
 #include "fit/write_reconstruction.h"
 #include "grid/boundary.h"
 #include "grid/cells.h"
+#include "grid/device_limits.h"
 #include "grid/udf_input.h"
 
 namespace nvd::gpu {
@@ -30,18 +31,15 @@ struct DeviceInfo;
 
 namespace nvd::pipeline {
 
-// Grid nodes per axis: below 16 no cell survives the band; above 1024 the UDF grid alone is
-// 16 GiB.
-constexpr int kMinResolution = 16;
-constexpr int kMaxResolution = 1024;
+// Grid nodes per axis (grid/device_limits.h says why 16..1024).
+using grid::kMaxResolution;
+using grid::kMinResolution;
 
 // Throws nvd::Error ("resolution: R is outside 16..1024") outside that range.
 void checkResolution(int resolution);
 
-// The largest R a device runs: hole filling and the components bind the whole R^3 grid at
-// once (the UDF works in slabs), its 32-bit values as texel buffers (maxTexelBufferElements)
-// and its byte masks as storage buffers (maxStorageBufferRange). 512 on lavapipe.
-int largestResolution(const gpu::DeviceInfo& device);
+// The largest R a device runs (grid/device_limits.h).
+using grid::largestResolution;
 
 // `--boundary both`: the network's cells and the analytic rule's are both fitted, and the model
 // whose surfaces fit their support more closely (fit::supportWeightedFitError) is kept. Neither

@@ -37,6 +37,11 @@ if(TARGET nvd_engine_unet AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vkunet/CMakeLis
   add_subdirectory(vkunet)
 endif()
 
+# The GPU kit's local run (bench/gpu/): needs nvd-bench-kit and the GPU tests above.
+if(TARGET nvd-bench-kit AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpukit/CMakeLists.txt)
+  add_subdirectory(gpukit)
+endif()
+
 # The nvd executable itself.
 if(TARGET nvd AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)

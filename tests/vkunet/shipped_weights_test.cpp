@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "engine/unet_vulkan.h"
@@ -38,7 +39,10 @@ double worstProbabilityError(net::UNetBackend& backend, const std::vector<float>
 }
 
 TEST_F(ShippedWeights, VulkanAndCpuMatchLibtorch) {
-  const std::string dir = std::string(NVD_SOURCE_DIR) + "/weights/";
+  // NVD_SOURCE_DIR in the environment: the GPU kit runs this binary in another checkout
+  // (bench/gpu/run.sh), where the build's source folder does not exist.
+  const char* source_dir = std::getenv("NVD_SOURCE_DIR");
+  const std::string dir = std::string(source_dir && *source_dir ? source_dir : NVD_SOURCE_DIR) + "/weights/";
   const net::UNetWeights weights = net::readUNetWeights(dir + "nvdnet.nvdw");
   const io::NpyArray inputs = io::readNpy(dir + "nvdnet-parity/inputs.npy");
   const io::NpyArray probabilities = io::readNpy(dir + "nvdnet-parity/probabilities.npy");
