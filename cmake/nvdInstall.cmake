@@ -66,6 +66,11 @@ if(TARGET nvd)
 endif()
 
 # Dependencies that only some stages bring, for nvdConfig.cmake's find_dependency calls.
+if(TARGET nvd_cad OR TARGET nvd_synth OR TARGET nvd_fit)
+  set(NVD_INSTALL_HAS_OCC ON)
+else()
+  set(NVD_INSTALL_HAS_OCC OFF)
+endif()
 if(TARGET nvd_render)
   set(NVD_INSTALL_HAS_RENDER ON)
 else()
