@@ -59,9 +59,11 @@ done | sort -u | while read -r name path; do
   [ -f "$path" ] || die "$name: not found for the kit"
   if [[ "$name" =~ $system_lib ]]; then continue; fi
   if [[ "$name" =~ $compat_lib ]]; then cp -L "$path" "$kit/lib/compat/$name"; else cp -L "$path" "$kit/lib/$name"; fi
+  echo "$name from $(readlink -f "$path")" >> "$kit/lib/SOURCES.txt"
 done
 [ -f "$kit/lib/libvulkan.so.1" ] || die "the binaries do not load libvulkan.so.1: ldd found no Vulkan loader"
 cp "$layer_so" "$kit/lib/"
+echo "libVkLayer_khronos_validation.so from $(readlink -f "$layer_so")" >> "$kit/lib/SOURCES.txt"
 # The manifest names the library relative to itself, so the kit works wherever it is unpacked.
 python3 - "$layer_json" "$kit/layers/VkLayer_khronos_validation.json" <<'PY'
 import json, sys

@@ -103,7 +103,7 @@ if ! "$kit/bin/nvd-bench" --help > "$work/probe" 2>&1; then
   export LD_LIBRARY_PATH="$kit/lib:$kit/lib/compat${LD_LIBRARY_PATH#"$kit/lib"}"
   env_note "the system's libstdc++/libgcc_s do not load the kit ($(head -c 200 "$work/probe" | tr '\n' ' ')): using the kit's lib/compat"
 fi
-env_note "Vulkan loader: the kit's ($(readlink -f "$kit/lib/libvulkan.so.1" | xargs basename)); the system's: $(ldconfig -p 2>/dev/null | grep -m1 -o 'libvulkan.so.1 .*=> .*' || echo none)"
+env_note "Vulkan loader: the kit's ($(grep -m1 '^libvulkan' "$kit/lib/SOURCES.txt" 2>/dev/null || echo lib/libvulkan.so.1)); the system's: $(ldconfig -p 2>/dev/null | grep -m1 -o 'libvulkan.so.1 .*=> .*' || echo none)"
 export VK_LAYER_PATH="$kit/layers"
 env_note "validation layer: $kit/layers (NVD_VALIDATION=1 in the tests)"
 
@@ -165,14 +165,16 @@ for t in test_engine_core test_engine_memory_budget test_grid_udf test_grid_ccl 
 done
 
 # The U-Net: the shipped weights, the same synthetic patches for every runner; the CPU
-# reference only checks the first few (max_abs_err_*_vs_cpu_ref).
+# reference only checks the first few (max_abs_err_*_vs_cpu_ref). The libtorch bench below
+# should time as many patches in batches as large.
 if [ $local_mode = 1 ]; then
-  step unet-vulkan 60 "$bench" unet --weights "$weights" --patches 4 --batch 4 --repeats 1 --reference-patches 1 \
-    --runners vulkan,vulkan_direct
+  unet_patches=4 unet_batch=4 unet_repeats=1 unet_checked=1
 else
-  step unet-vulkan 150 "$bench" unet --weights "$weights" --patches 512 --batch 16 --repeats 3 --reference-patches 4 \
-    --runners vulkan,vulkan_direct
+  unet_patches=512 unet_batch=16 unet_repeats=3 unet_checked=4
 fi
+step unet-vulkan $([ $local_mode = 1 ] && echo 60 || echo 150) "$bench" unet --weights "$weights" \
+  --patches $unet_patches --batch $unet_batch --repeats $unet_repeats --reference-patches $unet_checked \
+  --runners vulkan,vulkan_direct
 if [ -f "$repo/train/gpu/build.sh" ]; then
   step torch-build 240 bash "$repo/train/gpu/build.sh" "$work/torch"
   if [ -x "$work/torch/nvd-torch-unet-bench" ]; then
