@@ -6,7 +6,8 @@
 #   bin/   nvd-bench-kit (as nvd-bench: no libtorch, no OpenCASCADE) and the GPU test binaries
 #   lib/   the shared libraries they need past glibc (TBB, the Vulkan loader), and the Khronos
 #          validation layer; lib/compat/ this machine's libstdc++ and libgcc_s, used there
-#          only when the system's are too old
+#          only when the system's are too old; lib/glvnd/ libGLdispatch, for an NVIDIA driver
+#          without it
 #   layers/ the validation layer's manifest, pointing at lib/
 #   data/  the demo cloud: 10k points of samples/flange-110004.step (`nvd gt`, as make demo)
 # Then prints its size, which must fit the device tool's 64 MiB (with the checkout), and the
@@ -40,7 +41,7 @@ for b in "${bins[@]}"; do [ -x "$b" ] || die "$b is not built: cmake --build $bu
 [ -x "$build/nvd" ] || die "$build/nvd is not built (it samples the demo cloud): cmake --build $build --target nvd"
 
 rm -rf "$kit/bin" "$kit/lib" "$kit/layers"
-mkdir -p "$kit/bin" "$kit/lib/compat" "$kit/layers" "$kit/data"
+mkdir -p "$kit/bin" "$kit/lib/compat" "$kit/lib/glvnd" "$kit/layers" "$kit/data"
 cp "$build/nvd-bench-kit" "$kit/bin/nvd-bench"
 for t in "${tests[@]}"; do cp "$build/tests/$t" "$kit/bin/"; done
 strip --strip-unneeded "$kit"/bin/*
@@ -63,6 +64,12 @@ done | sort -u | while read -r name path; do
 done
 [ -f "$kit/lib/libvulkan.so.1" ] || die "the binaries do not load libvulkan.so.1: ldd found no Vulkan loader"
 cp "$layer_so" "$kit/lib/"
+# The NVIDIA Vulkan driver (libGLX_nvidia) links glvnd's dispatcher; run.sh uses this copy only
+# where the machine has none.
+glvnd=/usr/lib/x86_64-linux-gnu/libGLdispatch.so.0
+[ -f "$glvnd" ] || die "no $glvnd here (Debian: libglvnd0)"
+cp -L "$glvnd" "$kit/lib/glvnd/"
+echo "libGLdispatch.so.0 from $(readlink -f "$glvnd")" >> "$kit/lib/SOURCES.txt"
 echo "libVkLayer_khronos_validation.so from $(readlink -f "$layer_so")" >> "$kit/lib/SOURCES.txt"
 # The manifest names the library relative to itself, so the kit works wherever it is unpacked.
 python3 - "$layer_json" "$kit/layers/VkLayer_khronos_validation.json" <<'PY'

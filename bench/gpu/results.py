@@ -3,11 +3,13 @@
 gpu-results.md tables made from them.
 
   results.py add JSONL --name N --status S [--rc N] [--seconds X] [--stdout F] [--stderr F] [--note T]
+                    [--md FILE --mode gpu|local]   (the tables rewritten after the row)
   results.py md JSONL --mode gpu|local        the Markdown tables on stdout
   results.py check JSONL                      exit 1 unless every step ran and passed
 """
 import argparse
 import json
+import os
 import re
 import sys
 
@@ -65,6 +67,11 @@ def add(args):
         row["stderr_tail"] = "\n".join(read_text(args.stderr).splitlines()[-15:])
     with open(args.jsonl, "a") as f:
         f.write(json.dumps(row) + "\n")
+    if args.md:
+        # Written whole, then renamed: a run cut off mid-write leaves the last complete tables.
+        with open(args.md + ".tmp", "w") as f:
+            f.write(markdown(load(args.jsonl), args.mode) + "\n")
+        os.replace(args.md + ".tmp", args.md)
 
 
 def load(path):
@@ -159,9 +166,8 @@ def md_stages(rows, lines):
     lines += ["", "Round 0 pays for pipeline creation; the analytic rule runs on the CPU, the network on the GPU.", ""]
 
 
-def md(args):
-    rows = load(args.jsonl)
-    lines = [f"# nvd GPU check ({args.mode} mode)", "", "## Environment", ""]
+def markdown(rows, mode):
+    lines = [f"# nvd GPU check ({mode} mode)", "", "## Environment", ""]
     lines += [f"- {r['note']}" for r in rows if r["name"] == "env"]
     lines.append("")
     for r in rows:
@@ -178,7 +184,11 @@ def md(args):
         tail = r.get("stderr_tail", "") if r["status"] not in ("ok", "skipped") else ""
         tail = " / ".join(t.strip() for t in tail.splitlines()[-3:]).replace("|", "\\|")
         lines.append(f"| {r['name']} | {status_cell(r)} | {fmt(r.get('seconds'))} | {tail} |")
-    print("\n".join(lines))
+    return "\n".join(lines)
+
+
+def md(args):
+    print(markdown(load(args.jsonl), args.mode))
 
 
 def check(args):
@@ -223,6 +233,8 @@ def main():
     a.add_argument("--stdout")
     a.add_argument("--stderr")
     a.add_argument("--note")
+    a.add_argument("--md")
+    a.add_argument("--mode", default="gpu")
     m = sub.add_parser("md")
     m.add_argument("jsonl")
     m.add_argument("--mode", default="gpu")

@@ -32,8 +32,10 @@ while [ $# -gt 0 ]; do
     *) die "unknown argument $1" ;;
   esac
 done
-[ -x "$kit/bin/nvd-bench" ] || die "no kit at $kit (bash bench/gpu/prepare.sh builds it)"
-command -v python3 > /dev/null || die "python3 is needed for the results file"
+[ -f "$kit/bin/nvd-bench" ] || die "no kit at $kit (bash bench/gpu/prepare.sh builds it)"
+chmod +x "$kit"/bin/* 2> /dev/null  # a copy may have lost the modes
+# The interpreter itself, not a version manager's shim (pyenv's adds 0.3 s to each of ~40 calls).
+py=$(python3 -c 'import sys; print(sys.executable)' 2> /dev/null) || die "python3 is needed for the results file"
 kit=$(cd "$kit" && pwd)
 mkdir -p "$out" || die "cannot write $out"
 out=$(cd "$out" && pwd)
@@ -51,10 +53,11 @@ mode=$([ $local_mode = 1 ] && echo local || echo gpu)
 # Lines about the machine and the Vulkan setup: the results file's first table.
 env_note() {
   echo "env: $*" >> "$log"
-  python3 "$results" add "$jsonl" --name env --status ok --note "$*"
+  record --name env --status ok --note "$*"
 }
 
-summarize() { python3 "$results" md "$jsonl" --mode "$mode" > "$out/gpu-results.md.tmp" && mv "$out/gpu-results.md.tmp" "$out/gpu-results.md"; }
+# results.py add, rewriting gpu-results.md after the row.
+record() { "$py" "$results" add "$jsonl" --md "$out/gpu-results.md" --mode "$mode" "$@"; }
 
 # step NAME TIMEOUT CMD...: CMD under its timeout (cut to what is left of the budget), its
 # stdout kept for the results, both streams in the log; never stops the run.
@@ -63,8 +66,7 @@ step() {
   shift 2
   local left=$((budget - ($(date +%s) - start) - 10))
   if [ "$left" -lt 5 ]; then
-    python3 "$results" add "$jsonl" --name "$name" --status skipped --note "the ${budget} s budget is spent"
-    summarize
+    record --name "$name" --status skipped --note "the ${budget} s budget is spent"
     return
   fi
   [ "$limit" -le "$left" ] || limit=$left
@@ -81,19 +83,18 @@ step() {
     *) status=failed ;;
   esac
   echo "-- $name: $status (exit $rc)" >> "$log"
-  python3 "$results" add "$jsonl" --name "$name" --status "$status" --rc "$rc" \
-    --seconds "$(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.2f", b - a}')" \
+  record --name "$name" --status "$status" --rc "$rc" --seconds "$(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.2f", b - a}')" \
     --stdout "$work/stdout" --stderr "$work/stderr"
-  summarize
 }
 
 skip() {
   echo "== $1: skipped: $2" >> "$log"
-  python3 "$results" add "$jsonl" --name "$1" --status skipped --note "$2"
-  summarize
+  record --name "$1" --status skipped --note "$2"
 }
 
 # ---- libraries and the Vulkan driver -------------------------------------------------------
+# The ld cache, read once (a grep that stops early would fail a pipe under pipefail).
+ld_cache=$({ command -v ldconfig > /dev/null && ldconfig -p || /sbin/ldconfig -p; } 2> /dev/null)
 export LD_LIBRARY_PATH="$kit/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 env_note "mode $mode; $(uname -srm); $(ldd --version 2>&1 | head -1)"
 env_note "kit: $(sed -n 2p "$kit/MANIFEST.txt" 2>/dev/null), $(du -sh "$kit" | cut -f1)"
@@ -103,14 +104,14 @@ if ! "$kit/bin/nvd-bench" --help > "$work/probe" 2>&1; then
   export LD_LIBRARY_PATH="$kit/lib:$kit/lib/compat${LD_LIBRARY_PATH#"$kit/lib"}"
   env_note "the system's libstdc++/libgcc_s do not load the kit ($(head -c 200 "$work/probe" | tr '\n' ' ')): using the kit's lib/compat"
 fi
-env_note "Vulkan loader: the kit's ($(grep -m1 '^libvulkan' "$kit/lib/SOURCES.txt" 2>/dev/null || echo lib/libvulkan.so.1)); the system's: $(ldconfig -p 2>/dev/null | grep -m1 -o 'libvulkan.so.1 .*=> .*' || echo none)"
+env_note "Vulkan loader: the kit's ($(grep -m1 '^libvulkan' "$kit/lib/SOURCES.txt" 2>/dev/null || echo lib/libvulkan.so.1)); the system's: $(grep -m1 -o 'libvulkan.so.1 .*=> .*' <<< "$ld_cache" || echo none)"
 export VK_LAYER_PATH="$kit/layers"
 env_note "validation layer: $kit/layers (NVD_VALIDATION=1 in the tests)"
 
 # The NVIDIA ICD: its manifest where the loader looks, else one written for libGLX_nvidia.so.0.
 nvidia_library() {
   local p d
-  p=$(ldconfig -p 2>/dev/null | awk '/libGLX_nvidia\.so\.0 .*x86-64/ {print $NF; exit}')
+  p=$(awk '/libGLX_nvidia\.so\.0 .*x86-64/ {print $NF; exit}' <<< "$ld_cache")
   [ -n "$p" ] && { echo "$p"; return; }
   for d in /usr/lib/x86_64-linux-gnu /usr/lib64 /usr/local/nvidia/lib64 /usr/local/nvidia/lib /usr/lib; do
     [ -e "$d/libGLX_nvidia.so.0" ] && { echo "$d/libGLX_nvidia.so.0"; return; }
@@ -123,9 +124,15 @@ setup_nvidia_icd() {
   done
   lib=$(nvidia_library)
   # The driver's own libraries sit beside it, and a folder outside the ld cache is not searched.
-  if [ -n "$lib" ] && ! ldconfig -p 2>/dev/null | grep -q "=> $lib\$"; then
+  if [ -n "$lib" ] && ! grep -q "=> $lib\$" <<< "$ld_cache"; then
     export LD_LIBRARY_PATH="$LD_LIBRARY_PATH:$(dirname "$lib")"
   fi
+  # libGLX_nvidia needs glvnd's libGLdispatch, which a bare image may lack: the kit has Debian's.
+  if [ -n "$lib" ] && ldd "$lib" 2> /dev/null | grep -q 'libGLdispatch.so.0 => not found'; then
+    export LD_LIBRARY_PATH="$LD_LIBRARY_PATH:$kit/lib/glvnd"
+    env_note "libGLdispatch.so.0: not on this machine, the kit's (lib/glvnd)"
+  fi
+  [ -n "$lib" ] && env_note "$lib needs, not found: $(ldd "$lib" 2>&1 | awk '/not found/ {printf "%s ", $1}' | grep . || echo nothing)"
   if [ -n "$icd" ]; then
     env_note "NVIDIA ICD: $icd (library ${lib:-not found by name, as the manifest says})"
   elif [ -n "$lib" ]; then
@@ -154,7 +161,7 @@ cloud="$kit/data/flange-points.ply"
 step devices 60 "$bench" devices
 
 # Local: the tests lavapipe runs in a few seconds each (the suite runs the rest).
-quick='-*BeyondTheStorageBufferRange:*LargestSize257:*WholeGridMatchesCpuBackend:*MatchesCpuReferenceDepth4:*SplitsBatchesIntoChunks:*PairEqualsTheTwoSingleComputations:*LargeCloudsAreThinned:VkUNetWinograd.*:MemoryBudget*'
+quick='-*BeyondTheStorageBufferRange:*LargestSize257:*WholeGridMatchesCpuBackend:*MatchesCpuReferenceDepth4:*SplitsBatchesIntoChunks:*PairEqualsTheTwoSingleComputations:*LargeCloudsAreThinned'
 for t in test_engine_core test_engine_memory_budget test_grid_udf test_grid_ccl test_grid_cells test_vkunet_ops \
          test_vkunet_winograd test_vkunet_network test_vkunet_shipped_weights; do
   if [ $local_mode = 1 ]; then
@@ -196,7 +203,6 @@ else
   step stages-512 200 "$bench" stages --input "$cloud" --weights "$weights" --resolution 512 --boundary analytic,nvd --rounds 1
 fi
 
-python3 "$results" add "$jsonl" --name env --status ok --note "whole run: $(($(date +%s) - start)) s"
-summarize
+env_note "whole run: $(($(date +%s) - start)) s"
 echo "results: $out/gpu-results.md"
-python3 "$results" check "$jsonl"
+"$py" "$results" check "$jsonl"
