@@ -18,7 +18,7 @@ TEST_STEPS = ["test_engine_core", "test_engine_memory_budget", "test_grid_udf", 
 # Steps every run must have (the stages' names carry their resolution, checked apart).
 REQUIRED = ["devices"] + TEST_STEPS + ["unet-vulkan", "unet-torch"]
 # A step allowed to be skipped, with the reason that allows it.
-SKIPPABLE = {"unet-torch": "train/gpu/build.sh not present"}
+SKIPPABLE = {"unet-torch": ("train/gpu/build.sh not present", "local mode (NVD_GPU_LOCAL_TORCH=1 builds and runs it)")}
 
 
 def read_text(path, limit=200000):
@@ -199,7 +199,7 @@ def check(args):
         r = by_name.get(name)
         if r is None:
             problems.append(f"{name}: no row")
-        elif r["status"] == "skipped" and SKIPPABLE.get(name) == r.get("note"):
+        elif r["status"] == "skipped" and r.get("note") in SKIPPABLE.get(name, ()):
             continue
         elif r["status"] != "ok":
             problems.append(f"{name}: {r['status']}")

@@ -95,6 +95,7 @@ skip() {
 # ---- libraries and the Vulkan driver -------------------------------------------------------
 # The ld cache, read once (a grep that stops early would fail a pipe under pipefail).
 ld_cache=$({ command -v ldconfig > /dev/null && ldconfig -p || /sbin/ldconfig -p; } 2> /dev/null)
+system_ld_path="${LD_LIBRARY_PATH:-}"
 export LD_LIBRARY_PATH="$kit/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 env_note "mode $mode; $(uname -srm); $(ldd --version 2>&1 | head -1)"
 env_note "kit: $(sed -n 2p "$kit/MANIFEST.txt" 2>/dev/null), $(du -sh "$kit" | cut -f1)"
@@ -172,7 +173,7 @@ for t in test_engine_core test_engine_memory_budget test_grid_udf test_grid_ccl 
 done
 
 # The U-Net: the shipped weights, the same synthetic patches for every runner; the CPU
-# reference only checks the first few (max_abs_err_*_vs_cpu_ref). The libtorch bench below
+# reference only checks the first few (max_abs_err_*_vs_cpu_ref). The libtorch bench (last)
 # should time as many patches in batches as large.
 if [ $local_mode = 1 ]; then
   unet_patches=4 unet_batch=4 unet_repeats=1 unet_checked=1
@@ -182,17 +183,6 @@ fi
 step unet-vulkan $([ $local_mode = 1 ] && echo 60 || echo 150) "$bench" unet --weights "$weights" \
   --patches $unet_patches --batch $unet_batch --repeats $unet_repeats --reference-patches $unet_checked \
   --runners vulkan,vulkan_direct
-if [ -f "$repo/train/gpu/build.sh" ]; then
-  step torch-build 240 bash "$repo/train/gpu/build.sh" "$work/torch"
-  if [ -x "$work/torch/nvd-torch-unet-bench" ]; then
-    step unet-torch 120 "$work/torch/nvd-torch-unet-bench" --weights "$weights" \
-      --device "$([ $local_mode = 1 ] && echo cpu || echo cuda)" --json
-  else
-    skip unet-torch "train/gpu/build.sh made no nvd-torch-unet-bench"
-  fi
-else
-  skip unet-torch "train/gpu/build.sh not present"
-fi
 
 # The GPU half of a reconstruction on the demo cloud: UDF, boundary (rule, network), cells.
 if [ $local_mode = 1 ]; then
@@ -201,6 +191,23 @@ if [ $local_mode = 1 ]; then
 else
   step stages-256 150 "$bench" stages --input "$cloud" --weights "$weights" --resolution 256 --boundary analytic,nvd --rounds 2
   step stages-512 200 "$bench" stages --input "$cloud" --weights "$weights" --resolution 512 --boundary analytic,nvd --rounds 1
+fi
+
+# libtorch on the same GPU, last: its build may take what is left of the budget. Without the
+# kit's libraries on the path, which are for nvd's binaries. Locally only when asked: a libtorch
+# build would take the test suite's two cores for minutes.
+if [ $local_mode = 1 ] && [ "${NVD_GPU_LOCAL_TORCH:-0}" != 1 ]; then
+  skip unet-torch "local mode (NVD_GPU_LOCAL_TORCH=1 builds and runs it)"
+elif [ -f "$repo/train/gpu/build.sh" ]; then
+  step torch-build 240 env LD_LIBRARY_PATH="$system_ld_path" bash "$repo/train/gpu/build.sh" "$work/torch"
+  if [ -x "$work/torch/nvd-torch-unet-bench" ]; then
+    step unet-torch 120 env LD_LIBRARY_PATH="$system_ld_path" "$work/torch/nvd-torch-unet-bench" --weights "$weights" \
+      --device "$([ $local_mode = 1 ] && echo cpu || echo cuda)" --json
+  else
+    skip unet-torch "train/gpu/build.sh made no nvd-torch-unet-bench"
+  fi
+else
+  skip unet-torch "train/gpu/build.sh not present"
 fi
 
 env_note "whole run: $(($(date +%s) - start)) s"
