@@ -174,9 +174,15 @@ def markdown(rows, mode):
         if r["name"] == "devices":
             lines += ["## Vulkan devices (`nvd-bench devices`, as `nvd devices`)", "", "```",
                       r.get("stdout", "").rstrip() or "(no output)", "```", f"status: {status_cell(r)}", ""]
-    md_tests(rows, lines)
-    md_unet(rows, lines)
-    md_stages(rows, lines)
+    for section in (md_tests, md_unet, md_stages):
+        # A step's JSON without the fields a table reads must not cost the other tables (the
+        # rows keep it all).
+        part = []
+        try:
+            section(rows, part)
+        except (KeyError, TypeError, ValueError, AttributeError) as e:
+            part.append(f"({section.__name__}: the rows lack {e!r}; see gpu-results.jsonl)\n")
+        lines += part
     lines += ["## Steps", "", "| step | status | seconds | last error lines |", "|---|---|---|---|"]
     for r in rows:
         if r["name"] == "env":
