@@ -255,6 +255,10 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
   // The pieces of one face that were given flexible types apart (a chamfer cone split into
   // three tori) are now the same surface, and two coincident faces break the arrangement.
   if (r.simpler_types > 0) owner = growth.mergeAdjacent(instances, r);
+  if (const int disjoint = growth.mergeDisjoint(instances); disjoint > 0) {
+    r.merged_surfaces += disjoint;
+    owner = growth.grown(instances);
+  }
   finalSurfaces(instances, owner, support, tol, r);
   r.times.push_back({"retype and merge", since(t0)});
 

@@ -69,6 +69,11 @@ class SurfaceGrowth {
   // Merge rounds until one merges nothing; the grown owners of the surfaces it leaves.
   // Adds the merges to r.merged_surfaces.
   std::vector<int32_t> mergeAdjacent(std::vector<SurfaceInstance>& instances, Reconstruction& r) const;
+  // Surfaces of one type that share no boundary but lie on one surface (the disjoint patches
+  // of a sphere cut by a box, two coplanar faces apart) merge when their union explains
+  // each, as an adjacent pair's must; returns how many merged. The ground truth of primitives
+  // counts such faces as one surface.
+  int mergeDisjoint(std::vector<SurfaceInstance>& instances) const;
   // Nodes the instances' seeds hold are no longer claimable by growth.
   void claimSeeds(const std::vector<SurfaceInstance>& instances);
   const GrowthOptions& options() const { return growth_; }

@@ -24,6 +24,8 @@ namespace {
 constexpr double kMergeErrorGrowth = 1.5;
 constexpr double kMergeAllowanceVoxels = 0.05;
 constexpr double kSimplerMergeAllowanceVoxels = 0.1;
+// The first look of mergeDisjoint() at a part's points takes about this many.
+constexpr size_t kDisjointFirstLookPoints = 300;
 
 // Seeds of every live instance written into a fresh owner grid.
 std::vector<int32_t> seedOwners(size_t nodes, const std::vector<SurfaceInstance>& instances) {
@@ -177,6 +179,67 @@ std::vector<int32_t> SurfaceGrowth::mergeAdjacent(std::vector<SurfaceInstance>& 
   return grown(instances);
 }
 
+namespace {
+
+// Whether the union of two instances may replace them: each part must stay explained on its
+// own, since a union's mean is dominated by the larger or better-sampled part and would let a
+// fillet vanish into the face beside it. A union of the part's own type or a simpler one may
+// lose up to a tenth of a voxel on a part (a narrow strip's own fit, a torus even more,
+// follows exact samples far closer than the union's can); a more flexible type must explain
+// the part as well as its own surface. Each instance's own support points are gathered once
+// (until it absorbs another: forget()).
+class MergeJudge {
+ public:
+  MergeJudge(const SupportPoints& support, const FitTolerances& tol, const std::vector<SurfaceInstance>& instances)
+      : support_(support), tol_(tol), instances_(instances), own_points_(instances.size()) {}
+
+  const std::pair<FitPoints, bool>& ownPoints(int i) {
+    if (!own_points_[i]) {
+      bool input = false;
+      FitPoints fp = support_.preferred(instances_[i].seeds, &input);
+      own_points_[i].emplace(std::move(fp), input);
+    }
+    return *own_points_[i];
+  }
+
+  bool explains(const Surface& surface, int index) {
+    const SurfaceInstance& part = instances_[index];
+    const auto& [own, input] = ownPoints(index);
+    const double e = meanSurfaceDistance(surface, own.points);
+    // Against the part's own surface on these same points (its recorded error may come
+    // from other points: the input points where they were enough, or the cell's).
+    const double e_own = meanSurfaceDistance(part.surface, own.points);
+    double allowance = input ? tol_.slack() : kMergeAllowanceVoxels * tol_.voxel;
+    if (surfaceSimplicity(surface.type) <= surfaceSimplicity(part.surface.type))
+      allowance = std::max(allowance, kSimplerMergeAllowanceVoxels * tol_.voxel);
+    return e <= tol_.surface() && e <= kMergeErrorGrowth * e_own + allowance;
+  }
+
+  // union_points: the support points of both parts' seeds together.
+  bool accepted(const std::optional<Surface>& s, const FitPoints& union_points, int a, int b) {
+    return s && meanSurfaceDistance(*s, union_points.points) <= tol_.surface() && explains(*s, a) && explains(*s, b);
+  }
+
+  void forget(int i) { own_points_[i].reset(); }
+
+ private:
+  const SupportPoints& support_;
+  const FitTolerances& tol_;
+  const std::vector<SurfaceInstance>& instances_;
+  std::vector<std::optional<std::pair<FitPoints, bool>>> own_points_;
+};
+
+// B joins A (its seeds, cells and the union's surface).
+void absorb(SurfaceInstance& A, SurfaceInstance& B, Surface surface, std::vector<size_t> nodes) {
+  A.surface = std::move(surface);
+  A.seeds = std::move(nodes);
+  A.cells.insert(A.cells.end(), B.cells.begin(), B.cells.end());
+  B.alive = false;
+  B.seeds.clear();
+}
+
+}  // namespace
+
 int SurfaceGrowth::mergeRound(std::vector<SurfaceInstance>& instances, const std::vector<int32_t>& owner) const {
   const FitTolerances& tol = tol_;
   const auto boundaries = commonBoundaries(support_.udf(), owner, growth_.max_step);
@@ -190,33 +253,7 @@ int SurfaceGrowth::mergeRound(std::vector<SurfaceInstance>& instances, const std
     while (root[i] != i) i = root[i] = root[root[i]];
     return i;
   };
-  // Each instance's own support points, gathered once per round (until it absorbs another).
-  std::vector<std::optional<std::pair<FitPoints, bool>>> own_points(instances.size());
-  auto ownPoints = [&](int i) -> const std::pair<FitPoints, bool>& {
-    if (!own_points[i]) {
-      bool input = false;
-      FitPoints fp = support_.preferred(instances[i].seeds, &input);
-      own_points[i].emplace(std::move(fp), input);
-    }
-    return *own_points[i];
-  };
-  // Each part must stay explained on its own: a union's mean is dominated by the larger
-  // or better-sampled part and would let a fillet vanish into the face beside it. A union
-  // of the part's own type or a simpler one may lose up to a tenth of a voxel on a part (a
-  // narrow strip's own fit, a torus even more, follows exact samples far closer than the
-  // union's can); a more flexible type must explain the part as well as its own surface.
-  auto explains = [&](const Surface& surface, int index) {
-    const SurfaceInstance& part = instances[index];
-    const auto& [own, input] = ownPoints(index);
-    const double e = meanSurfaceDistance(surface, own.points);
-    // Against the part's own surface on these same points (its recorded error may come
-    // from other points: the input points where they were enough, or the cell's).
-    const double e_own = meanSurfaceDistance(part.surface, own.points);
-    double allowance = input ? tol.slack() : kMergeAllowanceVoxels * tol.voxel;
-    if (surfaceSimplicity(surface.type) <= surfaceSimplicity(part.surface.type))
-      allowance = std::max(allowance, kSimplerMergeAllowanceVoxels * tol.voxel);
-    return e <= tol.surface() && e <= kMergeErrorGrowth * e_own + allowance;
-  };
+  MergeJudge judge(support_, tol, instances);
   int merged = 0;
   for (const CommonBoundary* b : order) {
     const int ra = find(b->a), rb = find(b->b);
@@ -228,9 +265,6 @@ int SurfaceGrowth::mergeRound(std::vector<SurfaceInstance>& instances, const std
     nodes.insert(nodes.end(), B.seeds.begin(), B.seeds.end());
     bool from_input = false;
     const FitPoints fp = support_.preferred(nodes, &from_input);
-    auto accepted = [&](const std::optional<Surface>& s) {
-      return s && meanSurfaceDistance(*s, fp.points) <= tol.surface() && explains(*s, ia) && explains(*s, ib);
-    };
     // Same type: refit that type. Otherwise (one face split into cells that were fitted
     // apart, e.g. a narrow cone band fitted as two tori), or when that refit does not explain
     // both parts (narrow strips of a wide cylinder, each flat enough to pass as a plane): the
@@ -238,24 +272,54 @@ int SurfaceGrowth::mergeRound(std::vector<SurfaceInstance>& instances, const std
     std::optional<Surface> refit;
     const bool same_type = A.surface.type == B.surface.type;
     if (same_type) refit = fitSurfaceOfType(A.surface.type, fp);
-    if (!accepted(refit)) {
+    if (!judge.accepted(refit, fp, ia, ib)) {
       refit.reset();
       if (b->contacts >= kMinContactsForNewType)
         if (auto best = bestSurface(fp, from_input ? tol.slack() : tol.projectedSlack())) refit = best->surface;
       // Two pieces of one type never become a torus: at coarse grids a ring of holes or
       // bosses (cylinders in contact through the blurred band) fits one.
       if (same_type && refit && refit->type == SurfaceType::Torus) continue;
-      if (!accepted(refit)) continue;
+      if (!judge.accepted(refit, fp, ia, ib)) continue;
     }
-    A.surface = *refit;
-    A.seeds = std::move(nodes);
-    A.cells.insert(A.cells.end(), B.cells.begin(), B.cells.end());
-    B.alive = false;
-    B.seeds.clear();
-    own_points[ia].reset();
-    own_points[ib].reset();
+    absorb(A, B, *refit, std::move(nodes));
+    judge.forget(ia);
+    judge.forget(ib);
     root[ib] = ia;
     ++merged;
+  }
+  return merged;
+}
+
+int SurfaceGrowth::mergeDisjoint(std::vector<SurfaceInstance>& instances) const {
+  MergeJudge judge(support_, tol_, instances);
+  // A first look on a few hundred of each part's points: the other part's surface must pass
+  // near them before the union is fitted.
+  auto near = [&](const Surface& surface, int index) {
+    const std::vector<Vec3d>& points = judge.ownPoints(index).first.points;
+    if (points.empty()) return false;
+    const size_t stride = std::max<size_t>(1, points.size() / kDisjointFirstLookPoints);
+    double sum = 0;
+    size_t n = 0;
+    for (size_t k = 0; k < points.size(); k += stride, ++n) sum += surfaceDistance(surface, points[k]);
+    return sum / double(n) <= tol_.surface();
+  };
+  int merged = 0;
+  for (size_t a = 0; a < instances.size(); ++a) {
+    for (size_t b = a + 1; b < instances.size() && instances[a].alive; ++b) {
+      SurfaceInstance& A = instances[a];
+      SurfaceInstance& B = instances[b];
+      if (!B.alive || A.surface.type != B.surface.type || A.surface.type == SurfaceType::Other) continue;
+      if (!near(A.surface, int(b)) || !near(B.surface, int(a))) continue;
+      std::vector<size_t> nodes = A.seeds;
+      nodes.insert(nodes.end(), B.seeds.begin(), B.seeds.end());
+      const FitPoints fp = support_.preferred(nodes);
+      const std::optional<Surface> refit = fitSurfaceOfType(A.surface.type, fp);
+      if (!judge.accepted(refit, fp, int(a), int(b))) continue;
+      absorb(A, B, *refit, std::move(nodes));
+      judge.forget(int(a));
+      judge.forget(int(b));
+      ++merged;
+    }
   }
   return merged;
 }
