@@ -439,6 +439,19 @@ TEST_F(ReconstructParts, CylinderSplitAtItsSeamIsOneCylinder) {
   expectSolid(p, 3);
 }
 
+// A sphere through a slab shows two caps, apart: one primitive (SurfaceGrowth::mergeDisjoint),
+// as the ground truth of primitives counts it; each cap's own fit gave two spheres.
+TEST_F(ReconstructParts, SphereCapsApartAreOneSphere) {
+  truth_ = cad::GtPrimitives::PerPrimitive;
+  TopoDS_Shape slab = BRepPrimAPI_MakeBox(gp_Pnt(-0.5, -0.5, -0.2), gp_Pnt(0.5, 0.5, 0.2)).Shape();
+  slab = BRepAlgoAPI_Fuse(slab, BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 0), 0.32).Shape()).Shape();
+  const PartResult p = run(slab, "slab_with_sphere_caps");
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"plane", 6}, {"sphere", 1}}));
+  EXPECT_EQ(curveTypes(p.reconstruction).at("circle"), 2);
+  expectScores(p, 0.85);  // measured 0.886
+  expectSolid(p, 8);
+}
+
 // Issue 29's features, a few voxels each at R = 128 (a voxel is about 0.015 of these parts),
 // with the points' true normals.
 TEST_F(ReconstructParts, PlateWithPocketAndDimple) {
