@@ -6,13 +6,31 @@ add_library(nvd_train_data STATIC
 )
 target_link_libraries(nvd_train_data PUBLIC nvd_options nvd_core nvd_net)
 
-# ---- patch builder (nvd_train_dataset) ----
+# ---- patch features and training packs (nvd_train_pack, nvd-unpack) ----
+# What follows from a part's bare scan alone (features, analytic flags) and the packs that carry
+# scans and labels to a machine without OpenCASCADE (train/gpu/ builds the same sources there).
+if(TARGET nvd_grid)
+  find_package(ZLIB REQUIRED)
+  add_library(nvd_train_pack STATIC
+    patch_features.cpp
+    patch_pack.cpp
+  )
+  target_link_libraries(nvd_train_pack PUBLIC nvd_options nvd_train_data nvd_core nvd_grid PRIVATE ZLIB::ZLIB)
+  add_executable(nvd-unpack nvd_unpack.cpp)
+  set_target_properties(nvd-unpack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_link_libraries(nvd-unpack PRIVATE nvd_train_pack CLI11::CLI11)
+endif()
+
+# ---- patch builder (nvd_train_dataset, nvd-pack) ----
 if(TARGET nvd_synth AND TARGET nvd_cad AND TARGET nvd_grid)
   add_library(nvd_train_dataset STATIC
     build_patches.cpp
   )
-  target_link_libraries(nvd_train_dataset PUBLIC nvd_options nvd_train_data nvd_core
+  target_link_libraries(nvd_train_dataset PUBLIC nvd_options nvd_train_data nvd_train_pack nvd_core
     PRIVATE nvd_synth nvd_cad nvd_grid)
+  add_executable(nvd-pack nvd_pack.cpp)
+  set_target_properties(nvd-pack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_link_libraries(nvd-pack PRIVATE nvd_train_dataset nvd_synth CLI11::CLI11)
 endif()
 
 # ---- libtorch trainer (nvd_train_torch, nvd-train) ----
@@ -50,6 +68,10 @@ if(NVD_WITH_TORCH)
     add_executable(nvd-train nvd_train.cpp)
     set_target_properties(nvd-train PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
     target_link_libraries(nvd-train PRIVATE nvd_train_torch CLI11::CLI11)
+    # Forward-pass timing of a weight file per numeric mode (train/gpu/ runs it on a GPU).
+    add_executable(nvd-torch-unet-bench torch_unet_bench.cpp)
+    set_target_properties(nvd-torch-unet-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+    target_link_libraries(nvd-torch-unet-bench PRIVATE nvd_train_torch CLI11::CLI11)
   else()
     message(STATUS "nvd-train: libtorch (or io/, for the parity files) not found, the trainer is not built")
   endif()

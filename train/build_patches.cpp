@@ -13,11 +13,10 @@
 #include "cad/voronoi_labels.h"
 #include "core/error.h"
 #include "core/frame.h"
-#include "core/node_box.h"
-#include "grid/boundary.h"
 #include "grid/point_udf_nodes.h"
 #include "synth/generate_part.h"
 #include "synth/random.h"
+#include "train/patch_features.h"
 
 namespace nvd::train {
 
@@ -30,32 +29,6 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 // Independent random streams of one part, apart from the generator's own attempt seeds.
 enum Stream : uint64_t { kNoiseSigma = 1, kPoints = 2, kNoise = 3, kOrigins = 4 };
 uint64_t streamSeed(uint64_t seed, Stream stream) { return synth::deriveSeed(seed ^ 0x6E76647061746368ull, stream); }
-
-constexpr int kMargin = 1;
-constexpr int kBoxEdge = kPatchEdge + 2 * kMargin;
-constexpr int kCentreFirst = kPatchEdge / 4, kCentreEnd = 3 * kPatchEdge / 4;  // [8, 24)
-
-// The 34^3 box of a patch: its 32^3 nodes and a 1-node margin.
-NodeBox boxOfPatch(const std::array<int, 3>& origin) {
-  return NodeBox{{origin[0] - kMargin, origin[1] - kMargin, origin[2] - kMargin}, kBoxEdge};
-}
-
-bool centreHasBand(const UdfGrid& box, float band) {
-  for (int i = kCentreFirst; i < kCentreEnd; ++i)
-    for (int j = kCentreFirst; j < kCentreEnd; ++j)
-      for (int k = kCentreFirst; k < kCentreEnd; ++k)
-        if (box.at(i + kMargin, j + kMargin, k + kMargin, 0) <= band) return true;
-  return false;
-}
-
-// The inner 32^3 of a box grid, voxel v = (i*32+j)*32+k, channel-major.
-template <class T, class Out>
-void copyInner(const Grid3<T>& box, int channel, Out* out) {
-  for (int i = 0; i < kPatchEdge; ++i)
-    for (int j = 0; j < kPatchEdge; ++j)
-      for (int k = 0; k < kPatchEdge; ++k)
-        out[(i * kPatchEdge + j) * kPatchEdge + k] = Out(box.at(i + kMargin, j + kMargin, k + kMargin, channel));
-}
 
 }  // namespace
 
@@ -117,9 +90,7 @@ PartPatches buildPatchesOfGroundTruth(const cad::GroundTruth& gt, uint64_t seed,
 
   // Features: origins drawn until patches_per_part distinct ones have band voxels in their centre.
   t0 = Clock::now();
-  grid::UdfOptions udf_options;
-  udf_options.use_input_normals = false;
-  const grid::PointUdfNodes udf(cloud, o.resolution, udf_options);
+  const grid::PointUdfNodes udf(cloud, o.resolution, trainingUdfOptions());
   std::set<std::array<int, 3>> seen;
   std::vector<std::array<int, 3>> origins;
   std::vector<UdfGrid> features;
@@ -127,8 +98,8 @@ PartPatches buildPatchesOfGroundTruth(const cad::GroundTruth& gt, uint64_t seed,
   while (int(origins.size()) < o.patches_per_part && out.origin_draws < max_draws) {
     const std::array<int, 3> origin = patchOriginCandidate(cloud, o.resolution, seed, out.origin_draws++);
     if (!seen.insert(origin).second) continue;
-    UdfGrid box = udf.box(boxOfPatch(origin));
-    if (!centreHasBand(box, o.band)) continue;
+    UdfGrid box = udf.box(patchBox(origin));
+    if (!patchCentreHasBand(box, o.band)) continue;
     origins.push_back(origin);
     features.push_back(std::move(box));
   }
@@ -137,27 +108,17 @@ PartPatches buildPatchesOfGroundTruth(const cad::GroundTruth& gt, uint64_t seed,
 
   t0 = Clock::now();
   const cad::VoronoiLabeller labeller(gt);
-  std::vector<BoundaryMask> boundary;
-  for (const auto& origin : origins) boundary.push_back(labeller.label(o.resolution, boxOfPatch(origin)).boundary);
+  std::vector<std::vector<uint8_t>> boundary;
+  for (const auto& origin : origins)
+    boundary.push_back(innerPatchFlags(labeller.label(o.resolution, patchBox(origin)).boundary));
   out.seconds.labels = since(t0);
 
+  // The analytic rule and the copy of the features (train/patch_features.h), as nvd-unpack does.
   t0 = Clock::now();
-  std::vector<BoundaryMask> analytic;
-  for (const UdfGrid& box : features) analytic.push_back(grid::analyticBoundary(box, o.band));
+  for (size_t n = 0; n < origins.size(); ++n)
+    out.file.patches.push_back(assembleTrainingPatch(origins[n], features[n], std::move(boundary[n]), o.band));
   out.seconds.analytic = since(t0);
-
-  for (size_t n = 0; n < origins.size(); ++n) {
-    TrainingPatch patch;
-    patch.origin = {origins[n][0], origins[n][1], origins[n][2]};
-    patch.features.resize(size_t(kFeatureChannels) * kPatchVoxelCount);
-    patch.boundary.resize(kPatchVoxelCount);
-    patch.analytic.resize(kPatchVoxelCount);
-    for (int c = 0; c < kFeatureChannels; ++c)
-      copyInner(features[n], c, patch.features.data() + size_t(c) * kPatchVoxelCount);
-    copyInner(boundary[n], 0, patch.boundary.data());
-    copyInner(analytic[n], 0, patch.analytic.data());
-    out.file.patches.push_back(std::move(patch));
-  }
+  out.cloud = cloud;
   return out;
 }
 

@@ -53,6 +53,7 @@ struct PartPatches {
   PartStageSeconds seconds;
   std::string family;
   int origin_draws = 0;  // origins drawn, duplicates and centres without band voxels included
+  PointCloud cloud;      // the scan of step 2, from which steps 4 and 6 follow (nvd-pack stores it)
 };
 
 // Throws nvd::Error naming the option: resolution outside 32..1024, patches < 1, points < 1,

@@ -1,5 +1,7 @@
 #include "train/torch_device.h"
 
+#include <ATen/Context.h>
+
 #include "core/error.h"
 
 namespace nvd::train {
@@ -11,6 +13,9 @@ torch::Device trainingDevice(const std::string& name) {
     if (!cuda)
       throw Error("--device cuda: this libtorch sees no CUDA device (a CPU-only build, or no GPU visible); use "
                   "--device cpu");
+    // Every convolution of a fit has one of a few fixed shapes (32^3 patches), so letting cuDNN
+    // time its algorithms once per shape pays for itself after the first steps.
+    at::globalContext().setBenchmarkCuDNN(true);
     return torch::Device(torch::kCUDA, 0);
   }
   throw Error("--device must be auto, cpu or cuda, got " + name);

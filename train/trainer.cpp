@@ -1,5 +1,7 @@
 #include "train/trainer.h"
 
+#include <ATen/Parallel.h>
+
 #include <algorithm>
 #include <chrono>
 #include <csignal>
@@ -111,24 +113,34 @@ struct Batch {
   torch::Tensor features, targets, band;  // (B,4,32³), (B,1,32³), (B,1,32³)
 };
 
-// The next `count` samples, each under its random cube symmetry.
+// The next `count` samples, each under its random cube symmetry. The samples are drawn in
+// order, then decoded and transformed on libtorch's threads: on a GPU the one-thread copy took
+// as long as the step it feeds, and each sample fills only its own slice, so the batch is the
+// same at any thread count.
 Batch nextBatch(EpochSampler& sampler, PatchFolder& folder, int count) {
   const int64_t s = kPatchEdge;
   Batch batch{torch::empty({count, kFeatureChannels, s, s, s}, torch::kFloat32),
               torch::empty({count, 1, s, s, s}, torch::kFloat32), torch::empty({count, 1, s, s, s}, torch::kFloat32)};
-  std::vector<float> decoded(size_t(kFeatureChannels) * kPatchVoxelCount);
-  std::vector<uint8_t> boundary(kPatchVoxelCount);
-  for (int n = 0; n < count; ++n) {
-    const Sample sample = sampler.next(folder);
-    const CubeSymmetry symmetry = CubeSymmetry::fromIndex(sample.symmetry);
-    const StoredPatch& patch = folder.patch(sample.patch);
-    float* features = batch.features.data_ptr<float>() + int64_t(n) * kFeatureChannels * kPatchVoxelCount;
-    folder.decodeFeatures(sample.patch, decoded.data());
-    transformPatchFeatures(symmetry, decoded.data(), features);
-    transformPatchFlags(symmetry, patch.boundary.data(), boundary.data());
-    std::copy(boundary.begin(), boundary.end(), batch.targets.data_ptr<float>() + int64_t(n) * kPatchVoxelCount);
-    bandMask(features, patch.band, batch.band.data_ptr<float>() + int64_t(n) * kPatchVoxelCount);
-  }
+  std::vector<Sample> samples;
+  for (int n = 0; n < count; ++n) samples.push_back(sampler.next(folder));
+  float* features_data = batch.features.data_ptr<float>();
+  float* targets_data = batch.targets.data_ptr<float>();
+  float* band_data = batch.band.data_ptr<float>();
+  at::parallel_for(0, count, 1, [&](int64_t first, int64_t end) {
+    std::vector<float> decoded(size_t(kFeatureChannels) * kPatchVoxelCount);
+    std::vector<uint8_t> boundary(kPatchVoxelCount);
+    for (int64_t n = first; n < end; ++n) {
+      const Sample& sample = samples[size_t(n)];
+      const CubeSymmetry symmetry = CubeSymmetry::fromIndex(sample.symmetry);
+      const StoredPatch& patch = folder.patch(sample.patch);
+      float* features = features_data + n * kFeatureChannels * kPatchVoxelCount;
+      folder.decodeFeatures(sample.patch, decoded.data());
+      transformPatchFeatures(symmetry, decoded.data(), features);
+      transformPatchFlags(symmetry, patch.boundary.data(), boundary.data());
+      std::copy(boundary.begin(), boundary.end(), targets_data + n * kPatchVoxelCount);
+      bandMask(features, patch.band, band_data + n * kPatchVoxelCount);
+    }
+  });
   return batch;
 }
 

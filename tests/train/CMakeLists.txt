@@ -19,6 +19,13 @@ if(TARGET nvd_train_torch)
   add_test(NAME cli_train COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_cli_test.sh $<TARGET_FILE:nvd-train>
                                   ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli_train PROPERTIES TIMEOUT 300)
+  # train/gpu/ end to end on the CPU: configure the trainer-only project, pack, unpack, train,
+  # export, evaluate, time and resume (about a minute on two cores).
+  if(TARGET nvd-pack AND TARGET nvd-unpack)
+    add_test(NAME train_gpu_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_run_test.sh ${CMAKE_BINARY_DIR}
+                                        ${CMAKE_SOURCE_DIR})
+    set_tests_properties(train_gpu_run PROPERTIES TIMEOUT 240)
+  endif()
 elseif(NVD_WITH_TORCH)
   # The trainer was asked for and libtorch is missing: its 18 tests and cli_train would vanish
   # from the count without a word, so one failing test says why instead.
