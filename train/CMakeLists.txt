@@ -5,6 +5,12 @@ add_library(nvd_train_data STATIC
   patch_file.cpp
 )
 target_link_libraries(nvd_train_data PUBLIC nvd_options nvd_core nvd_net)
+# A weight file against its parity folder on net/'s CPU reference (for files trained elsewhere).
+if(TARGET nvd_io)
+  add_executable(nvd-parity nvd_parity.cpp)
+  set_target_properties(nvd-parity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_link_libraries(nvd-parity PRIVATE nvd_net nvd_io CLI11::CLI11)
+endif()
 
 # ---- patch features and training packs (nvd_train_pack, nvd-unpack) ----
 # What follows from a part's bare scan alone (features, analytic flags) and the packs that carry

@@ -99,6 +99,47 @@ UNet3D modelFor(const nvd::net::UNetWeights& weights, const Mode& mode, const to
   return model;
 }
 
+// Times one mode and prints its line; `reference` is fp32's probabilities once fp32 has run.
+void benchMode(const BenchOptions& o, const Mode& mode, const nvd::net::UNetWeights& weights,
+               const torch::Device& device, const torch::Tensor& input, torch::Tensor& reference) {
+  const std::string input_kind = o.data.empty() ? "random" : "patches";
+  at::globalContext().setAllowTF32CuDNN(mode.tf32);
+  at::globalContext().setAllowTF32CuBLAS(mode.tf32);
+  UNet3D model = modelFor(weights, mode, device);
+  torch::Tensor x = input.to(mode.type);
+  if (mode.channels_last) x = x.contiguous(torch::MemoryFormat::ChannelsLast3d);
+  torch::NoGradGuard no_grad;
+  torch::Tensor probabilities;
+  for (int warm = 0; warm < 3; ++warm) probabilities = torch::sigmoid(model->forward(x));  // cuDNN's algorithm search
+  synchronize(device);
+  int iterations = 0;
+  const auto start = std::chrono::steady_clock::now();
+  double seconds = 0.0;
+  while (iterations < 3 || seconds < o.seconds) {
+    probabilities = torch::sigmoid(model->forward(x));
+    synchronize(device);
+    ++iterations;
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  const torch::Tensor result = probabilities.to(torch::kCPU, torch::kFloat32).contiguous();
+  if (!reference.defined()) reference = mode.name == "fp32" ? result : torch::Tensor();
+  const double difference =
+      reference.defined() ? (result - reference).abs().max().item<double>() : -1.0;  // -1: no fp32 run first
+  const double ms = 1000.0 * seconds / iterations, rate = double(o.batch) * iterations / seconds;
+  if (o.json)
+    std::printf("{\"tool\":\"nvd-torch-unet-bench\",\"device\":\"%s\",\"mode\":\"%s\",\"batch\":%d,"
+                "\"architecture\":\"%s\",\"input\":\"%s\",\"iterations\":%d,\"seconds\":%.4f,"
+                "\"ms_per_batch\":%.4f,\"patches_per_s\":%.3f,\"max_abs_diff_vs_fp32\":%.3g}\n",
+                device.is_cuda() ? "cuda" : "cpu", mode.name.c_str(), o.batch,
+                weights.architecture.describe().c_str(), input_kind.c_str(), iterations, seconds, ms, rate,
+                difference);
+  else
+    std::printf("%-8s %s batch %d: %.2f ms per batch, %.1f patches/s (%d iterations), max |p - p_fp32| %.3g\n",
+                mode.name.c_str(), nvd::train::describeDevice(device).c_str(), o.batch, ms, rate, iterations,
+                difference);
+  std::fflush(stdout);
+}
+
 void runBench(const BenchOptions& o) {
   if (o.batch < 1) throw nvd::Error("--batch must be at least 1");
   if (!(o.seconds > 0.0)) throw nvd::Error("--seconds must be positive");
@@ -106,44 +147,25 @@ void runBench(const BenchOptions& o) {
   const torch::Device device = nvd::train::trainingDevice(o.device);
   const nvd::net::UNetWeights weights = nvd::net::readUNetWeights(o.weights);
   const torch::Tensor input = benchInput(o).to(device);
-  const std::string input_kind = o.data.empty() ? "random" : "patches";
   torch::Tensor reference;
   for (const Mode& mode : modesFor(device, o.modes)) {
-    at::globalContext().setAllowTF32CuDNN(mode.tf32);
-    at::globalContext().setAllowTF32CuBLAS(mode.tf32);
-    UNet3D model = modelFor(weights, mode, device);
-    torch::Tensor x = input.to(mode.type);
-    if (mode.channels_last) x = x.contiguous(torch::MemoryFormat::ChannelsLast3d);
-    torch::NoGradGuard no_grad;
-    torch::Tensor probabilities;
-    for (int warm = 0; warm < 3; ++warm) probabilities = torch::sigmoid(model->forward(x));  // cuDNN's algorithm search
-    synchronize(device);
-    int iterations = 0;
-    const auto start = std::chrono::steady_clock::now();
-    double seconds = 0.0;
-    while (iterations < 3 || seconds < o.seconds) {
-      probabilities = torch::sigmoid(model->forward(x));
-      synchronize(device);
-      ++iterations;
-      seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // A mode this libtorch lacks (Debian's 1.13 has no bf16 3D max-pooling on the CPU) is
+    // reported in its line and skipped; the others still run.
+    try {
+      benchMode(o, mode, weights, device, input, reference);
+    } catch (const c10::Error& e) {
+      if (mode.name == "fp32") throw;  // the baseline: a real failure
+      const std::string message = e.what_without_backtrace();
+      std::string line = message.substr(0, message.find('\n'));
+      for (char& c : line)
+        if (c == '"' || c == '\\') c = '\'';
+      if (o.json)
+        std::printf("{\"tool\":\"nvd-torch-unet-bench\",\"device\":\"%s\",\"mode\":\"%s\",\"error\":\"%s\"}\n",
+                    device.is_cuda() ? "cuda" : "cpu", mode.name.c_str(), line.c_str());
+      else
+        std::printf("%-8s not available: %s\n", mode.name.c_str(), line.c_str());
+      std::fflush(stdout);
     }
-    const torch::Tensor result = probabilities.to(torch::kCPU, torch::kFloat32).contiguous();
-    if (!reference.defined()) reference = mode.name == "fp32" ? result : torch::Tensor();
-    const double difference =
-        reference.defined() ? (result - reference).abs().max().item<double>() : -1.0;  // -1: no fp32 run first
-    const double ms = 1000.0 * seconds / iterations, rate = double(o.batch) * iterations / seconds;
-    if (o.json)
-      std::printf("{\"tool\":\"nvd-torch-unet-bench\",\"device\":\"%s\",\"mode\":\"%s\",\"batch\":%d,"
-                  "\"architecture\":\"%s\",\"input\":\"%s\",\"iterations\":%d,\"seconds\":%.4f,"
-                  "\"ms_per_batch\":%.4f,\"patches_per_s\":%.3f,\"max_abs_diff_vs_fp32\":%.3g}\n",
-                  device.is_cuda() ? "cuda" : "cpu", mode.name.c_str(), o.batch,
-                  weights.architecture.describe().c_str(), input_kind.c_str(), iterations, seconds, ms, rate,
-                  difference);
-    else
-      std::printf("%-8s %s batch %d: %.2f ms per batch, %.1f patches/s (%d iterations), max |p - p_fp32| %.3g\n",
-                  mode.name.c_str(), nvd::train::describeDevice(device).c_str(), o.batch, ms, rate, iterations,
-                  difference);
-    std::fflush(stdout);
   }
 }
 

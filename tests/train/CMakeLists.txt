@@ -21,7 +21,7 @@ if(TARGET nvd_train_torch)
   set_tests_properties(cli_train PROPERTIES TIMEOUT 300)
   # train/gpu/ end to end on the CPU: configure the trainer-only project, pack, unpack, train,
   # export, evaluate, time and resume (about a minute on two cores).
-  if(TARGET nvd-pack AND TARGET nvd-unpack)
+  if(TARGET nvd-pack AND TARGET nvd-unpack AND TARGET nvd-parity)
     add_test(NAME train_gpu_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_run_test.sh ${CMAKE_BINARY_DIR}
                                         ${CMAKE_SOURCE_DIR})
     set_tests_properties(train_gpu_run PROPERTIES TIMEOUT 240)

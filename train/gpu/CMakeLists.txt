@@ -62,8 +62,10 @@ find_package(TBB QUIET)
 set(nvd_tbb "")
 if(TARGET TBB::tbb)
   set(nvd_tbb TBB::tbb)
+  message(STATUS "nvd train/gpu: libtorch ${Torch_VERSION}, TBB found")
+else()
+  message(STATUS "nvd train/gpu: libtorch ${Torch_VERSION}, no TBB: train/gpu/serial_tbb's tbb::parallel_for")
 endif()
-message(STATUS "nvd train/gpu: libtorch ${Torch_VERSION}, TBB ${TBB_FOUND} (else the serial tbb::parallel_for of train/gpu/serial_tbb)")
 
 # core, net and io: what the trainer, the weight format and the parity files need.
 add_library(nvd_gpu_base STATIC

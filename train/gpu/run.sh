@@ -13,7 +13,7 @@
 #                     is cut to what the budget leaves after building and unpacking, less one
 #                     minute for the export
 #   --out DIR         results ($OUT)
-#   --data DIR        the packs (out/gpu-train)         --work DIR   build, data, run (DATA/work)
+#   --data DIR        the packs (out/gpu-train)    --work DIR   build, data, run (out/gpu-work)
 #   --bin DIR         use nvd-train, nvd-unpack and nvd-torch-unet-bench from DIR, no build
 #   --width W (16) --batch B (16) --lr L (1e-4) --device D (cuda) --threads T (cores/2)
 #   --val-every N (500) --checkpoint-every N (500) --start-files N (64: train files unpacked
@@ -44,19 +44,20 @@ while [[ $# -gt 0 ]]; do
 done
 fail() { echo "train/gpu/run.sh: error: $*" >&2; exit 1; }
 [[ -n $out ]] || fail "no --out folder and \$OUT is not set"
-work=${work:-$data/work}
+work=${work:-$root/out/gpu-work}
 for pack in val.nvdz train.nvdz; do
   [[ -f $data/$pack ]] || fail "$data/$pack not found (train/gpu/pack_data.sh writes it)"
 done
 mkdir -p "$out" "$work"
 exec > >(tee -a "$out/run.log") 2>&1
+tee_pid=$!
 start=$(date +%s)
 elapsed() { echo $(( $(date +%s) - start )); }
 echo "train/gpu/run.sh $(date -u +%FT%TZ): width $width, batch $batch, lr $lr, $minutes minutes on $device, $cores cores"
 
 if [[ -z $bin ]]; then
   bin=$work/build
-  NVD_GPU_DEPS=$data/deps "$root/train/gpu/build.sh" "$bin" > "$work/build.log" 2>&1 ||
+  NVD_GPU_DEPS_ARCHIVE=$data/deps.tar.xz "$root/train/gpu/build.sh" "$bin" > "$work/build.log" 2>&1 ||
     { tail -n 30 "$work/build.log"; fail "the build failed ($work/build.log)"; }
   echo "build: $(elapsed) s"
 fi
@@ -103,3 +104,5 @@ bench_args=(--seconds 2)
 cat "$out/bench.jsonl"
 cp "$work/run/train.csv" "$work/run/val.csv" "$work/fit.log" "$out/"
 echo "train/gpu/run.sh: done in $(elapsed) s; $out holds nvdnet-gpu.nvdw ($which), nvdnet-gpu-parity/, train.csv, val.csv, fit.log, evaluate.txt, bench.jsonl, run.log"
+exec > /dev/null 2>&1
+wait "$tee_pid" || true  # run.log is complete when the command returns
