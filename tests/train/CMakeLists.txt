@@ -1,4 +1,7 @@
 nvd_add_test(test_train_patch_file SOURCES test_patch_file.cpp LIBS nvd_train_data)
+if(TARGET nvd_train_pack)
+  nvd_add_test(test_train_patch_pack SOURCES test_patch_pack.cpp LIBS nvd_train_pack)
+endif()
 
 # ---- patch builder tests ----
 if(TARGET nvd_train_dataset)

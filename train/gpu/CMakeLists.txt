@@ -83,10 +83,13 @@ add_library(nvd_gpu_base STATIC
 target_link_libraries(nvd_gpu_base PUBLIC nvd_gpu_deps)
 
 # nvd-unpack: the point UDF and the analytic rule of grid/, and the pack reader.
+# boundary_network.cpp is there for the symbol boundary.cpp's source switch names: built
+# without NVD_GRID_HAVE_NETWORK, it only reports that the network source is missing.
 add_library(nvd_gpu_pack STATIC
   ${NVD_ROOT}/grid/point_udf_nodes.cpp
   ${NVD_ROOT}/grid/udf_reference.cpp
   ${NVD_ROOT}/grid/boundary.cpp
+  ${NVD_ROOT}/grid/boundary_network.cpp
   ${NVD_ROOT}/train/patch_features.cpp
   ${NVD_ROOT}/train/patch_pack.cpp
 )

@@ -15,7 +15,7 @@
 #   --out DIR         results ($OUT)
 #   --data DIR        the packs (out/gpu-train)    --work DIR   build, data, run (out/gpu-work)
 #   --bin DIR         use nvd-train, nvd-unpack and nvd-torch-unet-bench from DIR, no build
-#   --width W (16) --batch B (16) --lr L (1e-4) --device D (cuda) --threads T (cores/2)
+#   --width W (16) --batch B (16) --lr L (1e-4) --device D (cuda) --threads T (cores/4, at least 2)
 #   --val-every N (500) --checkpoint-every N (500) --start-files N (64: train files unpacked
 #                     before the fit starts)
 #   --local           the two-minute CPU mode of the test suite: width 4, batch 2, 0.4 minutes,
@@ -25,7 +25,9 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 usage() { echo "usage: train/gpu/run.sh [--minutes N] [--budget N] [--out DIR] [--data DIR] [--work DIR] [--bin DIR] [--width W] [--batch B] [--lr L] [--device D] [--threads T] [--val-every N] [--checkpoint-every N] [--start-files N] [--local]" >&2; exit 2; }
 cores=$(nproc 2>/dev/null || echo 2)
 minutes=6 budget=9 out=${OUT:-} data=$root/out/gpu-train work="" bin=""
-width=16 batch=16 lr=1e-4 device=cuda threads=$(( cores > 2 ? cores / 2 : 1 )) val_every=500 checkpoint_every=500
+# The fit's CPU side only assembles batches (a few ms a step on 4 threads); the other cores
+# unpack the train parts meanwhile.
+width=16 batch=16 lr=1e-4 device=cuda threads=$(( cores >= 8 ? cores / 4 : 2 )) val_every=500 checkpoint_every=500
 start_files=64 local_mode=0
 while [[ $# -gt 0 ]]; do
   case $1 in
