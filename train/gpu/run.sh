@@ -100,7 +100,7 @@ which=best
 "$bin/nvd-train" export --run "$work/run" --which "$which" --out "$out/nvdnet-gpu.nvdw" --parity "$out/nvdnet-gpu-parity"
 "$bin/nvd-train" evaluate --weights "$out/nvdnet-gpu.nvdw" --data "$work/data/val" --device "$device" --batch "$batch" \
   --threads "$threads" | tee "$out/evaluate.txt"
-bench_args=(--seconds 2)
+bench_args=(--seconds 2 --batch "$batch")
 [[ $local_mode -eq 1 ]] && bench_args=(--seconds 0.2 --modes fp32 --batch 2)
 "$bin/nvd-torch-unet-bench" --weights "$out/nvdnet-gpu.nvdw" --device "$device" --json "${bench_args[@]}" > "$out/bench.jsonl"
 cat "$out/bench.jsonl"
