@@ -59,8 +59,9 @@ echo "train/gpu/run.sh $(date -u +%FT%TZ): width $width, batch $batch, lr $lr, $
 
 if [[ -z $bin ]]; then
   bin=$work/build
+  # The whole build log comes back with the results when the build fails.
   NVD_GPU_DEPS_ARCHIVE=$data/deps.tar.xz "$root/train/gpu/build.sh" "$bin" > "$work/build.log" 2>&1 ||
-    { tail -n 30 "$work/build.log"; fail "the build failed ($work/build.log)"; }
+    { cp "$work/build.log" "$out/"; tail -n 30 "$work/build.log"; fail "the build failed ($out/build.log)"; }
   echo "build: $(elapsed) s"
 fi
 for tool in nvd-train nvd-unpack nvd-torch-unet-bench; do
