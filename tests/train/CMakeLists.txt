@@ -1,4 +1,7 @@
 nvd_add_test(test_train_patch_file SOURCES test_patch_file.cpp LIBS nvd_train_data)
+if(TARGET nvd_train_pack)
+  nvd_add_test(test_train_patch_pack SOURCES test_patch_pack.cpp LIBS nvd_train_pack)
+endif()
 
 # ---- patch builder tests ----
 if(TARGET nvd_train_dataset)
@@ -19,6 +22,13 @@ if(TARGET nvd_train_torch)
   add_test(NAME cli_train COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_cli_test.sh $<TARGET_FILE:nvd-train>
                                   ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli_train PROPERTIES TIMEOUT 300)
+  # train/gpu/ end to end on the CPU: configure the trainer-only project, pack, unpack, train,
+  # export, evaluate, time and resume (about a minute on two cores).
+  if(TARGET nvd-pack AND TARGET nvd-unpack AND TARGET nvd-parity)
+    add_test(NAME train_gpu_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_run_test.sh ${CMAKE_BINARY_DIR}
+                                        ${CMAKE_SOURCE_DIR})
+    set_tests_properties(train_gpu_run PROPERTIES TIMEOUT 240)
+  endif()
 elseif(NVD_WITH_TORCH)
   # The trainer was asked for and libtorch is missing: its 18 tests and cli_train would vanish
   # from the count without a word, so one failing test says why instead.
