@@ -88,6 +88,9 @@ if [ ! -s "$cloud" ] || [ "$repo/samples/flange-110004.step" -nt "$cloud" ]; the
   cp "$kit/data/gt/points.ply" "$cloud"
   rm -rf "$kit/data/gt" "$kit/data/gt.log"
 fi
+# Eigen, CLI11 and zlib for the libtorch bench's build there (train/gpu/build.sh), which a
+# machine with only PyTorch lacks.
+bash "$repo/train/gpu/pack_deps.sh" "$kit/deps.tar.xz"
 
 {
   echo "nvd GPU kit, prepared $(date -u +%Y-%m-%dT%H:%M:%SZ) on $(uname -srm)"

@@ -139,7 +139,7 @@ def md_unet(rows, lines):
             for m in modes:
                 # The libtorch bench's own field names (train/gpu/): the first of each kind.
                 rate = next((v for k, v in m.items() if k.endswith("patches_per_s")), None)
-                err = next((v for k, v in m.items() if k.startswith("max_abs_err")), None)
+                err = next((v for k, v in m.items() if k.startswith(("max_abs_err", "max_abs_diff"))), None)
                 mode = m.get("mode") or m.get("dtype") or m.get("precision") or "?"
                 lines.append(f"| torch | {mode} | {m.get('device', '—')} | {fmt(rate, 1)} | {fmt(err)} | {status_cell(r)} |")
             if not modes:

@@ -199,10 +199,11 @@ fi
 if [ $local_mode = 1 ] && [ "${NVD_GPU_LOCAL_TORCH:-0}" != 1 ]; then
   skip unet-torch "local mode (NVD_GPU_LOCAL_TORCH=1 builds and runs it)"
 elif [ -f "$repo/train/gpu/build.sh" ]; then
-  step torch-build 240 env LD_LIBRARY_PATH="$system_ld_path" bash "$repo/train/gpu/build.sh" "$work/torch"
+  step torch-build 240 env LD_LIBRARY_PATH="$system_ld_path" NVD_GPU_DEPS_ARCHIVE="$kit/deps.tar.xz" \
+    bash "$repo/train/gpu/build.sh" "$work/torch"
   if [ -x "$work/torch/nvd-torch-unet-bench" ]; then
     step unet-torch 120 env LD_LIBRARY_PATH="$system_ld_path" "$work/torch/nvd-torch-unet-bench" --weights "$weights" \
-      --device "$([ $local_mode = 1 ] && echo cpu || echo cuda)" --json
+      --device "$([ $local_mode = 1 ] && echo cpu || echo cuda)" --batch $unet_batch --json
   else
     skip unet-torch "train/gpu/build.sh made no nvd-torch-unet-bench"
   fi

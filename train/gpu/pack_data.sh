@@ -33,16 +33,7 @@ done
 mkdir -p "$out"
 mib() { awk -v b="$(stat -c %s "$1")" 'BEGIN { printf "%.3f", b / 1048576 }'; }
 
-if [[ ! -f $out/deps.tar.xz ]]; then
-  stage=$(mktemp -d)
-  trap 'rm -rf "$stage"' EXIT
-  mkdir -p "$stage/eigen3" "$stage/CLI11" "$stage/zlib"
-  cp -r /usr/include/eigen3/Eigen "$stage/eigen3/"
-  cp -r /usr/include/CLI "$stage/CLI11/"
-  cp /usr/include/zlib.h /usr/include/zconf.h /usr/lib/x86_64-linux-gnu/libz.a "$stage/zlib/"
-  tar -cJf "$out/deps.tar.xz.tmp" -C "$stage" eigen3 CLI11 zlib
-  mv "$out/deps.tar.xz.tmp" "$out/deps.tar.xz"
-fi
+bash "$(dirname "${BASH_SOURCE[0]}")/pack_deps.sh" "$out/deps.tar.xz"
 echo "deps.tar.xz: $(mib "$out/deps.tar.xz") MiB"
 
 "$build/nvd-pack" --out "$out/val.nvdz" --split val --first 100000 --count "$val_count" --patches-per-part 8 \
