@@ -179,10 +179,11 @@ Reconstruction withFoundSurfaces(const Reconstruction& model, const std::vector<
   for (size_t v = 0; v < owner.size(); ++v)
     if (owner[v] >= 0) next.surfaces[owner[v]].nodes.push_back(v);
   next.curves.clear();
-  next.vertices.clear();
   next.ff.clear();
   curvesAlongBoundaries(udf, owner, boundaryStep(tol), tol, next);
-  findVertices(next, 2.0 * tol.joint());
+  CurveNetwork network = findVertices(std::move(next.curves), 2.0 * tol.joint());
+  next.curves = std::move(network.curves);
+  next.vertices = std::move(network.vertices);
   return next;
 }
 

@@ -267,7 +267,9 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
   r.times.push_back({"curves", since(t0)});
 
   t0 = Clock::now();
-  findVertices(r, 2.0 * tol.joint());
+  CurveNetwork network = findVertices(std::move(r.curves), 2.0 * tol.joint());
+  r.curves = std::move(network.curves);
+  r.vertices = std::move(network.vertices);
   r.times.push_back({"vertices", since(t0)});
   return r;
 }

@@ -55,10 +55,11 @@ std::pair<Vec3d, Vec3d> closestPointsNear(const Curve& a, const Curve& b, const 
   return {pa, pb};
 }
 
-void findVertices(Reconstruction& r, double radius) {
+CurveNetwork findVertices(std::vector<ReconstructedCurve> curves, double radius) {
+  CurveNetwork out;
   std::vector<End> ends;
-  for (size_t c = 0; c < r.curves.size(); ++c) {
-    const Curve& curve = r.curves[c].curve;
+  for (size_t c = 0; c < curves.size(); ++c) {
+    const Curve& curve = curves[c].curve;
     if (curve.closed()) continue;
     ends.push_back({int(c), false, curvePoint(curve, curve.first)});
     ends.push_back({int(c), true, curvePoint(curve, curve.last)});
@@ -72,39 +73,41 @@ void findVertices(Reconstruction& r, double radius) {
   std::vector<std::vector<int>> clusters(ends.size());
   for (size_t i = 0; i < ends.size(); ++i) clusters[findRoot(parent, int(i))].push_back(int(i));
   for (const auto& members : clusters) {
-    std::set<int> curves;
+    std::set<int> joined;
     Vec3d centre = Vec3d::Zero();
     for (int e : members) {
-      curves.insert(ends[e].curve);
+      joined.insert(ends[e].curve);
       centre += ends[e].point;
     }
-    if (curves.size() < 2) continue;
+    if (joined.size() < 2) continue;
     centre /= double(members.size());
     Vec3d sum = Vec3d::Zero();
     int pairs = 0;
-    const std::vector<int> list(curves.begin(), curves.end());
+    const std::vector<int> list(joined.begin(), joined.end());
     for (size_t i = 0; i < list.size(); ++i)
       for (size_t j = i + 1; j < list.size(); ++j) {
-        const auto [pa, pb] = closestPointsNear(r.curves[list[i]].curve, r.curves[list[j]].curve, centre);
+        const auto [pa, pb] = closestPointsNear(curves[list[i]].curve, curves[list[j]].curve, centre);
         if ((pa - pb).norm() > radius || (0.5 * (pa + pb) - centre).norm() > 2 * radius) continue;
         sum += 0.5 * (pa + pb);
         ++pairs;
       }
     ReconstructedVertex v;
     v.position = pairs ? Vec3d(sum / pairs) : centre;
-    const int id = int(r.vertices.size());
+    const int id = int(out.vertices.size());
     std::set<int> surfaces;
     for (int e : members) {
-      ReconstructedCurve& rc = r.curves[ends[e].curve];
+      ReconstructedCurve& rc = curves[ends[e].curve];
       snapEnd(rc.curve, ends[e].last, v.position);
       if (std::find(rc.vertices.begin(), rc.vertices.end(), id) == rc.vertices.end()) rc.vertices.push_back(id);
       surfaces.insert(rc.surfaces.begin(), rc.surfaces.end());
     }
     v.curves = list;
     v.surfaces.assign(surfaces.begin(), surfaces.end());
-    r.vertices.push_back(std::move(v));
+    out.vertices.push_back(std::move(v));
   }
-  for (auto& c : r.curves) std::sort(c.vertices.begin(), c.vertices.end());
+  for (auto& c : curves) std::sort(c.vertices.begin(), c.vertices.end());
+  out.curves = std::move(curves);
+  return out;
 }
 
 }  // namespace nvd::fit

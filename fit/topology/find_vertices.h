@@ -9,7 +9,14 @@
 
 namespace nvd::fit {
 
-void findVertices(Reconstruction& reconstruction, double radius);
+// What the stage adds to the curves: the vertices, and the curves with their ends snapped
+// onto them and their vertex lists (EV).
+struct CurveNetwork {
+  std::vector<ReconstructedCurve> curves;
+  std::vector<ReconstructedVertex> vertices;
+};
+
+CurveNetwork findVertices(std::vector<ReconstructedCurve> curves, double radius);
 
 // The closest pair of points of two curves near `start` (alternating projection).
 std::pair<Vec3d, Vec3d> closestPointsNear(const Curve& a, const Curve& b, const Vec3d& start);
