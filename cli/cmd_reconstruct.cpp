@@ -19,6 +19,7 @@
 #include "engine/context.h"
 #include "fit/output/write_reconstruction.h"
 #include "grid/boundary.h"
+#include "grid/device_limits.h"
 #include "io/canonical.h"
 #include "io/input_file.h"
 #include "io/grid_npy.h"
@@ -208,7 +209,7 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   cmd->add_option("--weights", args->weights, "NVD-Net weight file for --boundary nvd (default: the shipped weights/nvdnet.nvdw, or NVD_WEIGHTS)");
   auto* res = cmd->add_option("--resolution", args->resolution,
                               "grid nodes per axis (default 256, or the --boundary .npy's; ignored for a .npy INPUT)")
-                  ->check(CLI::Range(nvd::pipeline::kMinResolution, nvd::pipeline::kMaxResolution));
+                  ->check(CLI::Range(nvd::grid::kMinResolution, nvd::grid::kMaxResolution));
   cmd->add_option("--frame", args->frame,
                   "JSON with the frame {center, scale} (or gt.json's grid_frame); default: gt.json beside points.ply, "
                   "else the input's bounding box");

@@ -35,7 +35,7 @@ void checkGridBinding(const gpu::Context& context, int resolution) {
   const uint64_t texels = context.info().max_texel_buffer_elements;
   const uint64_t range = context.info().max_storage_buffer_range;
   const uint64_t voxels = uint64_t(resolution) * resolution * resolution;
-  const int largest = largestResolution(context.info());
+  const int largest = grid::largestResolution(context.info());
   if (resolution <= largest) return;
   const bool by_texels = texels <= range;
   throw Error("resolution " + std::to_string(resolution) + ": hole filling and the cells bind the whole " +
@@ -79,9 +79,9 @@ bool networkWantsPcaUdf(const grid::UdfInput& in, const grid::BoundaryOptions& o
 }  // namespace
 
 void checkResolution(int resolution) {
-  if (resolution < kMinResolution || resolution > kMaxResolution)
-    throw Error("resolution: " + std::to_string(resolution) + " is outside " + std::to_string(kMinResolution) + ".." +
-                std::to_string(kMaxResolution));
+  if (resolution < grid::kMinResolution || resolution > grid::kMaxResolution)
+    throw Error("resolution: " + std::to_string(resolution) + " is outside " + std::to_string(grid::kMinResolution) +
+                ".." + std::to_string(grid::kMaxResolution));
 }
 
 bool picksBetweenBoundaries(const std::string& flag) { return flag == kBothBoundariesFlag; }

@@ -31,15 +31,9 @@ struct DeviceInfo;
 
 namespace nvd::pipeline {
 
-// Grid nodes per axis (grid/device_limits.h says why 16..1024).
-using grid::kMaxResolution;
-using grid::kMinResolution;
-
-// Throws nvd::Error ("resolution: R is outside 16..1024") outside that range.
+// Throws nvd::Error ("resolution: R is outside 16..1024", grid::kMinResolution and
+// grid::kMaxResolution of grid/device_limits.h) outside that range.
 void checkResolution(int resolution);
-
-// The largest R a device runs (grid/device_limits.h).
-using grid::largestResolution;
 
 // `--boundary both`: the network's cells and the analytic rule's are both fitted, and the model
 // whose surfaces fit their support more closely (fit::supportWeightedFitError) is kept. Neither
