@@ -3,18 +3,13 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "train/torch_device.h"
 
 namespace nvd::train {
 
 namespace {
 
 constexpr int64_t kRunFileVersion = 1;
-
-// libtorch errors carry a backtrace over many lines; keep the first line of the message.
-std::string firstLine(const c10::Error& e) {
-  const std::string message = e.what_without_backtrace();
-  return message.substr(0, message.find('\n'));
-}
 
 }  // namespace
 
@@ -48,7 +43,7 @@ void writeRunFile(const std::string& path, const UNet3D& model, const torch::opt
   try {
     archive.save_to(temporary);
   } catch (const c10::Error& e) {
-    throw Error("cannot write " + temporary + " (" + firstLine(e) + ")");
+    throw Error("cannot write " + temporary + " (" + torchErrorText(e) + ")");
   }
   std::error_code error;
   std::filesystem::rename(temporary, path, error);
@@ -109,7 +104,7 @@ LoadedRun readRunFile(const std::string& path, bool with_optimizer, const torch:
       run.optimizer->load(optimizer_archive);
     }
   } catch (const c10::Error& e) {
-    throw Error(path + ": not a readable nvd-train checkpoint (" + firstLine(e) + ")");
+    throw Error(path + ": not a readable nvd-train checkpoint (" + torchErrorText(e) + ")");
   }
   return run;
 }

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "train/tool_main.h"
 #include "synth/seed_split.h"
 #include "train/build_patches.h"
 #include "train/patch_pack.h"
@@ -129,17 +130,8 @@ int main(int argc, char** argv) {
   app.add_option("--patches-per-part", o.build.patches_per_part, "32^3 patches per part")->capture_default_str();
   app.add_option("--resolution", o.build.resolution, "grid resolution R")->capture_default_str();
   app.add_option("-j,--jobs", o.jobs, "parts built at once")->capture_default_str();
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "nvd-pack: usage error: " + std::string(e.what()) + " (see nvd-pack --help)\n";
-  });
-  try {
-    app.parse(argc, argv);
+  return nvd::train::runToolMain(app, "nvd-pack", argc, argv, [&] {
     runPack(o);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "nvd-pack: error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

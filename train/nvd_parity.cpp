@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "train/tool_main.h"
 #include "io/npy.h"
 #include "net/backend.h"
 #include "net/folded.h"
@@ -49,21 +50,12 @@ int main(int argc, char** argv) {
   app.add_option("--weights", weights, ".nvdw weight file")->required()->check(CLI::ExistingFile);
   app.add_option("--parity", parity, "parity folder (inputs.npy, probabilities.npy)")->required()->check(CLI::ExistingDirectory);
   app.add_option("--max-error", max_error, "largest accepted |p - p_torch| (weights/FORMAT.md)")->capture_default_str();
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "nvd-parity: usage error: " + std::string(e.what()) + " (see nvd-parity --help)\n";
-  });
-  try {
-    app.parse(argc, argv);
+  return nvd::train::runToolMain(app, "nvd-parity", argc, argv, [&] {
     const double worst = worstParityError(weights, parity);
     if (!(worst <= max_error)) {
       std::fprintf(stderr, "nvd-parity: error: max |p - p_torch| %.3g exceeds --max-error %.3g\n", worst, max_error);
       return 1;
     }
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "nvd-parity: error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -1,6 +1,5 @@
 // nvd-train: trains NVD-Net on `nvd dataset` patches with libtorch and exports the result in
 // nvd's weight format. Sub-commands: fit, export, evaluate, toy-data (train/trainer.h).
-#include <c10/util/Exception.h>
 #include <malloc.h>
 #include <unistd.h>
 
@@ -8,9 +7,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
-#include <new>
 
 #include "core/error.h"
+#include "train/tool_main.h"
+#include "train/torch_device.h"
 #include "train/toy_patches.h"
 #include "train/trainer.h"
 
@@ -166,10 +166,6 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, -1);
   CLI::App app{"nvd-train: trains NVD-Net (libtorch, CPU) on nvd dataset patches and exports nvd weight files"};
   app.require_subcommand(1);
-  // One line for a usage error too, like every other error of nvd-train.
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "nvd-train: usage error: " + std::string(e.what()) + " (see nvd-train --help)\n";
-  });
   app.footer(
       "Exit codes: 0 success; 1 error (one line on stderr, `nvd-train: error: ...`); 100-127 command-line "
       "usage error (CLI11's codes); fit: 128 + signal when stopped by SIGINT/SIGTERM (checkpoint written).");
@@ -182,23 +178,7 @@ int main(int argc, char** argv) {
   addExport(app, export_options);
   addEvaluate(app, evaluate);
   addToyData(app, toy_data);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const nvd::Error& e) {
-    std::fprintf(stderr, "nvd-train: error: %s\n", e.what());
-    return 1;
-  } catch (const c10::Error& e) {
-    const std::string message = e.what_without_backtrace();
-    std::fprintf(stderr, "nvd-train: error: libtorch: %s\n", message.substr(0, message.find('\n')).c_str());
-    return 1;
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "nvd-train: error: out of memory\n");
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "nvd-train: error: %s\n", e.what());
-    return 1;
-  }
-  return exit_code;
+  // The sub-commands run inside the parse (their callbacks); fit sets exit_code on a signal.
+  return nvd::train::runToolMain(
+      app, "nvd-train", argc, argv, [&] { return exit_code; }, nvd::train::torchAwareErrorText);
 }

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "train/tool_main.h"
 #include "train/patch_pack.h"
 
 namespace {
@@ -103,17 +104,8 @@ int main(int argc, char** argv) {
   app.add_option("-j,--jobs", o.jobs, "parts computed at once")->capture_default_str();
   app.add_flag("--require-identical", o.require_identical,
                "fail when a rebuilt part's features differ from those nvd-pack packed (same build)");
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "nvd-unpack: usage error: " + std::string(e.what()) + " (see nvd-unpack --help)\n";
-  });
-  try {
-    app.parse(argc, argv);
+  return nvd::train::runToolMain(app, "nvd-unpack", argc, argv, [&] {
     runUnpack(o);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "nvd-unpack: error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

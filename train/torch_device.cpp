@@ -26,4 +26,14 @@ std::string describeDevice(const torch::Device& device) {
   return "cuda (" + std::to_string(torch::cuda::device_count()) + " visible)";
 }
 
+std::string torchErrorText(const c10::Error& e) {
+  const std::string message = e.what_without_backtrace();
+  return message.substr(0, message.find('\n'));
+}
+
+std::string torchAwareErrorText(const std::exception& e) {
+  if (const auto* torch_error = dynamic_cast<const c10::Error*>(&e)) return "libtorch: " + torchErrorText(*torch_error);
+  return e.what();
+}
+
 }  // namespace nvd::train

@@ -14,4 +14,9 @@ torch::Device trainingDevice(const std::string& name);
 // "cpu", or "cuda (N visible)" for the log.
 std::string describeDevice(const torch::Device& device);
 
+// A libtorch error's message without its backtrace, first line only, for a one-line error.
+std::string torchErrorText(const c10::Error& e);
+// Any error's one-line text: a libtorch error as "libtorch: " + torchErrorText, others what().
+std::string torchAwareErrorText(const std::exception& e);
+
 }  // namespace nvd::train

@@ -19,6 +19,7 @@
 #include "net/weights.h"
 #include "train/patch_store.h"
 #include "train/torch_device.h"
+#include "train/tool_main.h"
 #include "train/torch_unet.h"
 
 namespace {
@@ -155,8 +156,7 @@ void runBench(const BenchOptions& o) {
       benchMode(o, mode, weights, device, input, reference);
     } catch (const c10::Error& e) {
       if (mode.name == "fp32") throw;  // the baseline: a real failure
-      const std::string message = e.what_without_backtrace();
-      std::string line = message.substr(0, message.find('\n'));
+      std::string line = nvd::train::torchErrorText(e);
       for (char& c : line)
         if (c == '"' || c == '\\') c = '\'';
       if (o.json)
@@ -183,21 +183,11 @@ int main(int argc, char** argv) {
   app.add_option("--data", o.data, "folder of .nvdp patches to run (default: random features)");
   app.add_option("--threads", o.threads, "libtorch CPU threads (0: libtorch's default)")->capture_default_str();
   app.add_flag("--json", o.json, "one JSON object per mode and line");
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "nvd-torch-unet-bench: usage error: " + std::string(e.what()) + " (see --help)\n";
-  });
-  try {
-    app.parse(argc, argv);
-    runBench(o);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const c10::Error& e) {
-    const std::string message = e.what_without_backtrace();
-    std::fprintf(stderr, "nvd-torch-unet-bench: error: libtorch: %s\n", message.substr(0, message.find('\n')).c_str());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "nvd-torch-unet-bench: error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  return nvd::train::runToolMain(
+      app, "nvd-torch-unet-bench", argc, argv,
+      [&] {
+        runBench(o);
+        return 0;
+      },
+      nvd::train::torchAwareErrorText);
 }
