@@ -56,18 +56,8 @@ if(NVD_WITH_TORCH)
       endif()
     endforeach()
     message(STATUS "nvd-train: libtorch ${Torch_VERSION} found, the trainer is built")
-    add_library(nvd_train_torch STATIC
-      torch_unet.cpp
-      torch_device.cpp
-      cube_symmetry.cpp
-      patch_store.cpp
-      epoch_sampler.cpp
-      toy_patches.cpp
-      focal_loss.cpp
-      validation.cpp
-      checkpoint.cpp
-      trainer.cpp
-    )
+    include(${CMAKE_CURRENT_SOURCE_DIR}/torch_sources.cmake)
+    add_library(nvd_train_torch STATIC ${NVD_TRAIN_TORCH_SOURCES})
     # nvd_io for the parity folder's .npy writer only (nvd_io needs nothing beyond core).
     target_link_libraries(nvd_train_torch PUBLIC nvd_options nvd_net nvd_train_data ${TORCH_LIBRARIES}
                                           PRIVATE nvd_io)

@@ -98,18 +98,9 @@ if(NOT nvd_tbb)
   target_include_directories(nvd_gpu_pack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/serial_tbb)
 endif()
 
-add_library(nvd_gpu_torch STATIC
-  ${NVD_ROOT}/train/torch_unet.cpp
-  ${NVD_ROOT}/train/torch_device.cpp
-  ${NVD_ROOT}/train/cube_symmetry.cpp
-  ${NVD_ROOT}/train/patch_store.cpp
-  ${NVD_ROOT}/train/epoch_sampler.cpp
-  ${NVD_ROOT}/train/toy_patches.cpp
-  ${NVD_ROOT}/train/focal_loss.cpp
-  ${NVD_ROOT}/train/validation.cpp
-  ${NVD_ROOT}/train/checkpoint.cpp
-  ${NVD_ROOT}/train/trainer.cpp
-)
+include(${NVD_ROOT}/train/torch_sources.cmake)
+list(TRANSFORM NVD_TRAIN_TORCH_SOURCES PREPEND ${NVD_ROOT}/train/)
+add_library(nvd_gpu_torch STATIC ${NVD_TRAIN_TORCH_SOURCES})
 target_link_libraries(nvd_gpu_torch PUBLIC nvd_gpu_base ${TORCH_LIBRARIES})
 
 add_executable(nvd-train ${NVD_ROOT}/train/nvd_train.cpp)
