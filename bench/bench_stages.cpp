@@ -93,9 +93,7 @@ nlohmann::ordered_json runRound(gpu::Context& ctx, const StagesBenchOptions& o, 
 void runStagesBench(const StagesBenchOptions& o) {
   if (o.input.empty()) throw Error("stages bench: --input is required");
   if (o.rounds < 1) throw Error("stages bench: --rounds must be >= 1");
-  if (o.resolution < grid::kMinResolution || o.resolution > grid::kMaxResolution)
-    throw Error("stages bench: --resolution must be in " + std::to_string(grid::kMinResolution) + ".." +
-                std::to_string(grid::kMaxResolution));
+  grid::checkResolution(o.resolution);
   std::vector<grid::BoundaryOptions> boundaries;
   for (const std::string& flag : o.boundaries) boundaries.push_back(boundaryOptions(flag, o));
   auto ctx = gpu::Context::create(gpu::ContextOptions{});

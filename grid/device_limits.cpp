@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/error.h"
 #include "engine/context.h"
 
 namespace nvd::grid {
@@ -27,6 +28,12 @@ void printDeviceTable(std::FILE* out) {
                  d.subgroup_size, (std::to_string(d.max_storage_buffer_range >> 20) + " MiB").c_str(),
                  std::min(largestResolution(d), kMaxResolution), d.driver.c_str());
   std::fprintf(out, "choose one with --device N or NVD_DEVICE=N (default: discrete > integrated > CPU)\n");
+}
+
+void checkResolution(int resolution) {
+  if (resolution < kMinResolution || resolution > kMaxResolution)
+    throw Error("resolution: " + std::to_string(resolution) + " is outside " + std::to_string(kMinResolution) + ".." +
+                std::to_string(kMaxResolution));
 }
 
 }  // namespace nvd::grid

@@ -15,6 +15,10 @@ namespace nvd::grid {
 constexpr int kMinResolution = 16;
 constexpr int kMaxResolution = 1024;
 
+// Throws nvd::Error ("resolution: R is outside 16..1024") outside that range: what
+// `nvd reconstruct --resolution`, the Python module and `nvd-bench stages` accept.
+void checkResolution(int resolution);
+
 // The largest R a device runs: hole filling and the components bind the whole R^3 grid at
 // once (the UDF works in slabs), its 32-bit values as texel buffers (maxTexelBufferElements)
 // and its byte masks as storage buffers (maxStorageBufferRange). 512 on lavapipe.

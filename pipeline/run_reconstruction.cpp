@@ -78,12 +78,6 @@ bool networkWantsPcaUdf(const grid::UdfInput& in, const grid::BoundaryOptions& o
 
 }  // namespace
 
-void checkResolution(int resolution) {
-  if (resolution < grid::kMinResolution || resolution > grid::kMaxResolution)
-    throw Error("resolution: " + std::to_string(resolution) + " is outside " + std::to_string(grid::kMinResolution) +
-                ".." + std::to_string(grid::kMaxResolution));
-}
-
 bool picksBetweenBoundaries(const std::string& flag) { return flag == kBothBoundariesFlag; }
 
 std::string defaultBoundaryFlag(const std::string& weights, int resolution) {

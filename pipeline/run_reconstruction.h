@@ -31,10 +31,6 @@ struct DeviceInfo;
 
 namespace nvd::pipeline {
 
-// Throws nvd::Error ("resolution: R is outside 16..1024", grid::kMinResolution and
-// grid::kMaxResolution of grid/device_limits.h) outside that range.
-void checkResolution(int resolution);
-
 // `--boundary both`: the network's cells and the analytic rule's are both fitted, and the model
 // whose surfaces fit their support more closely (fit::supportWeightedFitError) is kept. Neither
 // boundary wins everywhere (the rule on occt-misc's mechanical parts, the network on many

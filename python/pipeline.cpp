@@ -16,6 +16,7 @@
 #include "grid/boundary.h"
 #include "grid/udf.h"
 #include "io/canonical.h"
+#include "grid/device_limits.h"
 #include "pipeline/run_reconstruction.h"
 
 namespace nvd::python {
@@ -63,7 +64,7 @@ std::string stepBytes(const fit::SolidResult& solid, const CanonicalFrame& frame
 
 }  // namespace
 
-void checkResolution(int resolution) { pipeline::checkResolution(resolution); }
+void checkResolution(int resolution) { grid::checkResolution(resolution); }
 
 PointCloud canonicalPoints(PointCloud points, const std::string& source, CanonicalFrame& frame) {
   frame = io::canonicalize(points, source);

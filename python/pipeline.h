@@ -35,7 +35,7 @@ struct ReconstructResult {
   std::string step;      // model.step's bytes; empty without a solid
 };
 
-// pipeline::checkResolution: the range `nvd reconstruct --resolution` accepts too.
+// grid::checkResolution: the range `nvd reconstruct --resolution` accepts too.
 void checkResolution(int resolution);
 
 // The whole pipeline on canonical points (canonicalPoints) and their frame: UDF, boundary,
