@@ -3,6 +3,7 @@
 #include <string>
 
 #include "cli/command.h"
+#include "core/error.h"
 #include "eval/evaluate_directories.h"
 
 namespace {
@@ -12,6 +13,7 @@ struct EvalArguments {
   std::string truth_dir;
   bool json = false;
   bool reference_integer_costs = false;
+  bool matches = false;
 };
 
 nvd::cli::Registrar registrar([](CLI::App& app) {
@@ -21,9 +23,12 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
   cmd->add_option("PRED_DIR", args->predicted_dir, "prediction layout, or folder of <name>/ (or <name>/eval/)")
       ->required();
   cmd->add_option("GT_DIR", args->truth_dir, "ground-truth layout, or folder with one subfolder per shape")->required();
-  cmd->add_flag("--json", args->json, "print JSON instead of a table");
+  auto* json = cmd->add_flag("--json", args->json, "print JSON instead of a table");
   cmd->add_flag("--reference-int-costs", args->reference_integer_costs,
                 "match on int(1e4*cost) like the reference code instead of the double costs");
+  cmd->add_flag("--matches", args->matches,
+                "also list each predicted primitive's matched ground-truth index and cost (one shape, table only)")
+      ->excludes(json);
   cmd->callback([args] {
     nvd::eval::EvaluationOptions options;
     options.reference_integer_costs = args->reference_integer_costs;
@@ -36,6 +41,10 @@ nvd::cli::Registrar registrar([](CLI::App& app) {
                         : nvd::eval::shapeTable(result.shapes.front().metrics);
     else
       text = args->json ? nvd::eval::folderJson(result.shapes) : nvd::eval::folderTable(result.shapes);
+    if (args->matches) {
+      if (!result.single_shape) throw nvd::Error("--matches lists one shape; PRED_DIR and GT_DIR hold several");
+      text += nvd::eval::matchTable(result.shapes.front().metrics);
+    }
     std::fputs(text.c_str(), stdout);
     if (!text.empty() && text.back() != '\n') std::fputc('\n', stdout);
   });

@@ -150,4 +150,21 @@ std::string folderTable(const std::vector<NamedShapeMetrics>& shapes) {
   return out;
 }
 
+std::string matchTable(const ShapeMetrics& metrics) {
+  std::string out = "kind     predicted  truth      cost\n";
+  const std::pair<const char*, const CategoryMetrics*> categories[] = {
+      {"vertex", &metrics.vertices}, {"curve", &metrics.curves}, {"surface", &metrics.surfaces}};
+  char buffer[128];
+  for (const auto& [kind, category] : categories)
+    for (size_t i = 0; i < category->match.size(); ++i) {
+      const int truth = category->match[i];
+      if (truth >= 0)
+        std::snprintf(buffer, sizeof buffer, "%-8s %9zu %6d %9.4f\n", kind, i, truth, category->matched_cost[i]);
+      else
+        std::snprintf(buffer, sizeof buffer, "%-8s %9zu %6s %9s\n", kind, i, "-", "-");
+      out += buffer;
+    }
+  return out;
+}
+
 }  // namespace nvd::eval

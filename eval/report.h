@@ -31,4 +31,9 @@ std::string folderJson(const std::vector<NamedShapeMetrics>& shapes);
 std::string shapeTable(const ShapeMetrics& metrics);
 std::string folderTable(const std::vector<NamedShapeMetrics>& shapes);
 
+// One line per predicted primitive: category, its index in the prediction, the ground-truth
+// index it was matched to (or -) and the match's cost, so a user sees which primitives are
+// extra or misplaced rather than only the means.
+std::string matchTable(const ShapeMetrics& metrics);
+
 }  // namespace nvd::eval
