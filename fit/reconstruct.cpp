@@ -259,6 +259,10 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
     r.merged_surfaces += disjoint;
     owner = growth.grown(instances);
   }
+  if (const int absorbed = absorbFragments(instances, owner, support, tol); absorbed > 0) {
+    r.absorbed_fragments = absorbed;
+    owner = growth.grown(instances);
+  }
   finalSurfaces(instances, owner, support, tol, r);
   r.times.push_back({"retype and merge", since(t0)});
 

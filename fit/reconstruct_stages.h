@@ -120,6 +120,14 @@ void addResidueSurfaces(std::vector<SurfaceInstance>& instances, const std::vect
 int simplerTypes(std::vector<SurfaceInstance>& instances, const std::vector<int32_t>& owner,
                  const SupportPoints& support, const FitTolerances& tol);
 
+// Stage 4b: a surface with fewer than kMinInputPoints input points of its own, or at least
+// 90 % of whose input points the surfaces owning nodes beside it pass within the inlier
+// distance of, adds nothing the input shows (at noise: the spurious cells along edges and
+// corners); it goes, and its nodes seed the neighbour closest to each. Smallest first;
+// returns how many went. The owners must be those the instances grew to.
+int absorbFragments(std::vector<SurfaceInstance>& instances, const std::vector<int32_t>& owner,
+                    const SupportPoints& support, const FitTolerances& tol);
+
 // Stage 5: the live instances as the model's surfaces, renumbered (owner too), with their
 // nodes, axes snapped and errors measured on their supports.
 void finalSurfaces(const std::vector<SurfaceInstance>& instances, std::vector<int32_t>& owner,

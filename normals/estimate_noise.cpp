@@ -28,13 +28,27 @@ struct Residuals {
   double median_radius = 0;     // of the sampled neighbourhoods
 };
 
+// The k nearest neighbours of point i; with normals, only those whose normal agrees with its
+// own in sign (from the 2k nearest): the two sides of a wall thinner than the neighbourhood
+// face apart, and one quadric between them would read half the wall as noise (a 1.5-voxel
+// spherical shell read 0.095, six times its thickness).
+std::vector<std::pair<float, int>> sameSideNeighbours(const PointCloud& cloud, const KdTree& tree, size_t i, int k) {
+  if (!cloud.hasNormals()) return tree.nearestK(cloud.points[i], k, int(i));
+  auto nb = tree.nearestK(cloud.points[i], 2 * k, int(i));
+  const Vec3f& n = cloud.normals[i];
+  nb.erase(std::remove_if(nb.begin(), nb.end(), [&](const auto& e) { return cloud.normals[e.second].dot(n) < 0; }),
+           nb.end());
+  if (int(nb.size()) > k) nb.resize(size_t(k));
+  return nb;
+}
+
 Residuals quadricResiduals(const PointCloud& cloud, const KdTree& tree, int k, size_t samples) {
   Residuals out;
   std::vector<double> radii;
   samples = std::min(cloud.size(), samples);
   for (size_t s = 0; s < samples; ++s) {
     const size_t i = s * cloud.size() / samples;
-    const auto nb = tree.nearestK(cloud.points[i], k, int(i));
+    const auto nb = sameSideNeighbours(cloud, tree, i, k);
     if (int(nb.size()) < k) continue;
     Vec3d mean = Vec3d::Zero();
     for (const auto& [d2, j] : nb) mean += cloud.points[j].cast<double>();

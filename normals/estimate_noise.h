@@ -10,7 +10,8 @@
 // clean Axis_of_bearing, 1.7 voxels at R = 256; the 10 % quantile reads 0.0005). Where the
 // noise is large against the neighbourhood, the quadric follows the noise and the estimate
 // falls short (0.013 for a true 0.016): k grows until the neighbourhood's radius is several
-// sigmas.
+// sigmas. With normals, a point's neighbourhood holds only points whose normals agree with its
+// own in sign, so the other side of a thin wall is not read as noise.
 #include "core/geometry.h"
 
 namespace nvd::normals {

@@ -54,6 +54,7 @@ struct Reconstruction {
   // Diagnostics.
   int cells = 0, vertex_cells = 0, curve_cells = 0, surface_cells = 0, unfit_cells = 0, ransac_cells = 0;
   int merged_surfaces = 0, residue_surfaces = 0, snapped_axes = 0;
+  int absorbed_fragments = 0;  // surfaces the ones beside them explained (fit/absorb_fragments.cpp)
   int simpler_types = 0;   // surfaces given a simpler type after growing over their face
   int residue_points = 0;  // input points no surface near them explained, given to the residue RANSAC
   double noise = 0;                     // estimated input noise

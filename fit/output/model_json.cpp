@@ -137,6 +137,7 @@ nlohmann::json reconstructionJson(const Reconstruction& r, const ReconstructionI
   j["cells"] = {{"total", r.cells},          {"surface", r.surface_cells}, {"curve", r.curve_cells},
                 {"vertex", r.vertex_cells},  {"unfit", r.unfit_cells},     {"ransac_split", r.ransac_cells}};
   j["merged_surfaces"] = r.merged_surfaces;
+  j["absorbed_fragments"] = r.absorbed_fragments;
   j["residue_surfaces"] = r.residue_surfaces;
   j["residue_points"] = r.residue_points;
   j["simpler_types"] = r.simpler_types;

@@ -32,6 +32,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <random>
 #include <string>
 
 #include "../cad/cad_test_shapes.h"
@@ -94,6 +95,8 @@ class ReconstructParts : public testing::GpuTest {
   // The ground truth's primitives: the file's faces, or faces on one surface merged (nvd gt's
   // default), which also gives the boundary its labels.
   cad::GtPrimitives truth_ = cad::GtPrimitives::PerFace;
+  // Gaussian noise on the points, as a share of the canonical diagonal (1.6), seeded.
+  double noise_ = 0;
 
   // `cut` may add boundary voxels to the ground-truth mask before the cells are extracted (a
   // boundary source that splits a face into several cells).
@@ -106,7 +109,10 @@ class ReconstructParts : public testing::GpuTest {
     const cad::GroundTruth gt = cad::extractGroundTruth(shape, nullptr, truth_);
     const cad::PoissonPoints poisson = cad::poissonDiskPoints(gt, 10000, 1);
     PointCloud cloud;  // canonical already; no normals, as from a scanner, unless asked for
-    for (const auto& p : poisson.samples.points) cloud.points.push_back(p.cast<float>());
+    std::mt19937 random(7);
+    std::normal_distribution<double> gauss(0.0, noise_ * 1.6);
+    for (const auto& p : poisson.samples.points)
+      cloud.points.push_back((p + Vec3d(gauss(random), gauss(random), gauss(random))).cast<float>());
     if (true_normals)
       for (const auto& n : poisson.samples.normals) cloud.normals.push_back(n.cast<float>());
     const UdfGrid udf = grid::computePointUdf(context(), cloud, kResolution);
@@ -491,6 +497,40 @@ TEST_F(ReconstructParts, ShaftWithRingGroove) {
   const PartResult p = run(shaft, "shaft_groove", nullptr, nullptr, {}, true);
   EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"cylinder", 2}, {"plane", 4}}));
   expectSolid(p, 7);
+}
+
+// At noise the boundary cuts cells across edges, and each gets a surface of its own that the
+// faces beside it explain (fit/absorb_fragments.cpp). Here the ground truth's boundary
+// around each vertical edge of a box is replaced by a tube 6 voxels out, so the nodes around
+// the edge form one cell across it; at 1 % noise it is fitted as its own surface (measured
+// without the absorption: 12 surfaces, F1 S 0.53; with it 0.80). Absorbed, the box is 6 planes again.
+TEST_F(ReconstructParts, EdgeCellsAtNoiseAreAbsorbedByTheFaces) {
+  noise_ = 0.01;
+  const TopoDS_Shape box = cad::test::makeBox(1.0, 0.8, 0.6);
+  const CanonicalFrame frame = cad::extractGroundTruth(box).frame;
+  std::vector<Vec3d> edges;  // (x, y) of the vertical edges, canonical
+  for (double x : {0.0, 1.0})
+    for (double y : {0.0, 0.8}) edges.push_back(frame.toCanonical(Vec3d(x, y, 0.3)));
+  const PartResult p = run(box, "box_edge_cells", [&](BoundaryMask& mask) {
+    const int R = mask.resolution;
+    const double voxel = 2.0 / (R - 1);
+    for (int i = 0; i < R; ++i)
+      for (int j = 0; j < R; ++j) {
+        const double x = -1.0 + i * voxel, y = -1.0 + j * voxel;
+        double nearest = 1e9;
+        for (const Vec3d& e : edges) nearest = std::min(nearest, std::hypot(x - e.x(), y - e.y()));
+        if (nearest > 7 * voxel) continue;
+        for (int k = 0; k < R; ++k) {
+          const double z = -1.0 + k * voxel;
+          const bool inside_height = z > edges[0].z() - 0.28 * frame.scale && z < edges[0].z() + 0.28 * frame.scale;
+          if (inside_height) mask.data[(size_t(i) * R + j) * R + k] = nearest > 6 * voxel;
+        }
+      }
+  });
+  EXPECT_GE(p.reconstruction.absorbed_fragments, 1);
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"plane", 6}}));
+  EXPECT_TRUE(p.solid.valid) << p.solid.status;
+  EXPECT_NEAR(p.solid.volume / p.cad_volume, 1.0, 0.02);
 }
 
 }  // namespace

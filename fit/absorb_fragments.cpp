@@ -1,0 +1,135 @@
+// Stage 4b of fit::reconstruct (fit/reconstruct_stages.h): fragments the surfaces around them
+// already explain are absorbed.
+//
+// Why: at scanner noise the boundary cuts spurious cells along edges and corners, and each
+// gets a surface of its own (a thin cylinder along a convex edge, a sliver plane across a
+// corner). Their points lie within the inlier distance (3 sigma of the noise) of the faces
+// beside them, so the data cannot tell them from noise on those faces. The merges do not
+// catch them: the fragment is often of another type, and a union's refit is not what is asked;
+// the question is whether the fragment adds anything the neighbours do not already say.
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "fit/cells/fit_cell.h"
+#include "fit/cells/projected_points.h"
+#include "fit/reconstruct_stages.h"
+
+namespace nvd::fit {
+
+namespace {
+
+// Each owned node looks this many nodes along each axis for a neighbouring surface.
+constexpr int kNeighbourReach = 3;
+// A fragment's share of points within the inlier distance of its neighbours for it to go.
+constexpr double kAbsorbedShare = 0.9;
+// The neighbours' mean distance may exceed the fragment's own by this share of the bar.
+constexpr double kOwnMarginOfBar = 0.5;
+// Its points are sampled down to this many for the test.
+constexpr size_t kMaxTestPoints = 2000;
+
+// For every surface, the other surfaces owning a node within kNeighbourReach of one of its nodes.
+std::vector<std::vector<int32_t>> neighbourSurfaces(const std::vector<int32_t>& owner, int R, size_t surface_count) {
+  std::vector<std::vector<int32_t>> neighbours(surface_count);
+  const int64_t strides[3] = {int64_t(R) * R, R, 1};
+  for (size_t v = 0; v < owner.size(); ++v) {
+    const int32_t s = owner[v];
+    if (s < 0) continue;
+    const int coordinate[3] = {int(v / (size_t(R) * R)), int((v / R) % R), int(v % R)};
+    for (int axis = 0; axis < 3; ++axis)
+      for (int step = -kNeighbourReach; step <= kNeighbourReach; ++step) {
+        const int c = coordinate[axis] + step;
+        if (step == 0 || c < 0 || c >= R) continue;
+        const int32_t t = owner[size_t(int64_t(v) + step * strides[axis])];
+        auto& list = neighbours[s];
+        if (t >= 0 && t != s && std::find(list.begin(), list.end(), t) == list.end()) list.push_back(t);
+      }
+  }
+  return neighbours;
+}
+
+// The input points whose nearest node the fragment owns, evenly thinned: exact samples of
+// what it claims to be. Its projected nodes would not do: where a cell holds almost no input
+// point (a wedge outside a corner fitted as a plane) they lie on no face at all.
+std::vector<Vec3d> inputPointsOf(int32_t s, const std::vector<int32_t>& owner, const SupportPoints& support) {
+  std::vector<Vec3d> points;
+  for (const auto& [v, i] : support.nodePoints())
+    if (owner[v] == s) points.push_back(support.points().points[i].cast<double>());
+  if (points.size() <= kMaxTestPoints) return points;
+  std::vector<Vec3d> thinned;
+  const double step = double(points.size()) / double(kMaxTestPoints);
+  for (size_t k = 0; k < kMaxTestPoints; ++k) thinned.push_back(points[size_t(double(k) * step)]);
+  return thinned;
+}
+
+// The live neighbour whose surface passes closest to q within `bar` (-1 if none), and that
+// distance (`bar` if none).
+std::pair<int32_t, double> closestExplaining(const std::vector<SurfaceInstance>& instances,
+                                             const std::vector<int32_t>& neighbours, const Vec3d& q, double bar) {
+  std::pair<int32_t, double> best{-1, bar};
+  for (int32_t t : neighbours) {
+    if (!instances[t].alive) continue;
+    const double d = surfaceDistance(instances[t].surface, q);
+    if (d <= best.second) best = {t, d};
+  }
+  return best;
+}
+
+// Whether the neighbours explain a fragment's points: at least kAbsorbedShare of them within
+// `bar`, and on average not farther than the fragment's own surface by more than half of
+// it. The second test keeps the other side of a wall thinner than the bar: each side's
+// points lie within it of the other side's surface, but their own pass through them.
+bool neighboursExplain(const std::vector<SurfaceInstance>& instances, size_t s, const std::vector<int32_t>& neighbours,
+                       const std::vector<Vec3d>& points, double bar) {
+  size_t explained = 0;
+  double neighbour_sum = 0, own_sum = 0;
+  for (const Vec3d& p : points) {
+    const auto [t, d] = closestExplaining(instances, neighbours, p, bar);
+    explained += t >= 0;
+    neighbour_sum += d;
+    own_sum += surfaceDistance(instances[s].surface, p);
+  }
+  const double n = double(points.size());
+  return double(explained) >= kAbsorbedShare * n && neighbour_sum <= own_sum + kOwnMarginOfBar * bar * n;
+}
+
+}  // namespace
+
+int absorbFragments(std::vector<SurfaceInstance>& instances, const std::vector<int32_t>& owner,
+                    const SupportPoints& support, const FitTolerances& tol) {
+  const UdfGrid& udf = support.udf();
+  std::vector<std::vector<size_t>> owned(instances.size());
+  for (size_t v = 0; v < owner.size(); ++v)
+    if (owner[v] >= 0) owned[owner[v]].push_back(v);
+  const auto neighbours = neighbourSurfaces(owner, udf.resolution, instances.size());
+  std::vector<std::vector<Vec3d>> points(instances.size());
+  tbb::parallel_for(size_t(0), instances.size(), [&](size_t s) {
+    if (instances[s].alive && !owned[s].empty()) points[s] = inputPointsOf(int32_t(s), owner, support);
+  });
+  // Smallest first: a fragment that goes explains nothing after, and the large faces it
+  // leaves to are the last to be judged.
+  std::vector<size_t> order(instances.size());
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return owned[a].size() < owned[b].size(); });
+  const double bar = tol.inlier();
+  int absorbed = 0;
+  for (size_t s : order) {
+    if (!instances[s].alive || owned[s].empty()) continue;
+    // Fewer input points than a surface fit needs: the input does not show it (a speck with
+    // no neighbour goes too). Else its points must be the neighbours'.
+    if (points[s].size() >= kMinInputPoints &&
+        (neighbours[s].empty() || !neighboursExplain(instances, s, neighbours[s], points[s], bar)))
+      continue;
+    instances[s].alive = false;
+    // Its nodes seed the neighbours that explain them: they were its cells' or claimed, so
+    // growth alone would leave them to nobody.
+    for (size_t v : owned[s])
+      if (const int32_t t = closestExplaining(instances, neighbours[s], projectedPoint(udf, v), bar).first; t >= 0)
+        instances[t].seeds.push_back(v);
+    ++absorbed;
+  }
+  return absorbed;
+}
+
+}  // namespace nvd::fit
