@@ -24,8 +24,6 @@ namespace {
 constexpr int kNeighbourReach = 3;
 // A fragment's share of points within the inlier distance of its neighbours for it to go.
 constexpr double kAbsorbedShare = 0.9;
-// The neighbours' mean distance may exceed the fragment's own by this share of the bar.
-constexpr double kOwnMarginOfBar = 0.5;
 // Its points are sampled down to this many for the test.
 constexpr size_t kMaxTestPoints = 2000;
 
@@ -77,11 +75,14 @@ std::pair<int32_t, double> closestExplaining(const std::vector<SurfaceInstance>&
 }
 
 // Whether the neighbours explain a fragment's points: at least kAbsorbedShare of them within
-// `bar`, and on average not farther than the fragment's own surface by more than half of
-// it. The second test keeps the other side of a wall thinner than the bar: each side's
-// points lie within it of the other side's surface, but their own pass through them.
+// the inlier distance, and on average as closely as a surface must to explain a cell
+// (FitTolerances::surface, 2 sigma at noise) or as its own surface does. The second test
+// keeps the other side of a wall thinner than the inlier distance, and a clean fillet a
+// voxel or two in radius: each lies within it of the faces beside it, but its own surface
+// passes through its points.
 bool neighboursExplain(const std::vector<SurfaceInstance>& instances, size_t s, const std::vector<int32_t>& neighbours,
-                       const std::vector<Vec3d>& points, double bar) {
+                       const std::vector<Vec3d>& points, const FitTolerances& tol) {
+  const double bar = tol.inlier();
   size_t explained = 0;
   double neighbour_sum = 0, own_sum = 0;
   for (const Vec3d& p : points) {
@@ -91,7 +92,7 @@ bool neighboursExplain(const std::vector<SurfaceInstance>& instances, size_t s, 
     own_sum += surfaceDistance(instances[s].surface, p);
   }
   const double n = double(points.size());
-  return double(explained) >= kAbsorbedShare * n && neighbour_sum <= own_sum + kOwnMarginOfBar * bar * n;
+  return double(explained) >= kAbsorbedShare * n && neighbour_sum <= std::max(own_sum, tol.surface() * n);
 }
 
 }  // namespace
@@ -119,7 +120,7 @@ int absorbFragments(std::vector<SurfaceInstance>& instances, const std::vector<i
     // Fewer input points than a surface fit needs: the input does not show it (a speck with
     // no neighbour goes too). Else its points must be the neighbours'.
     if (points[s].size() >= kMinInputPoints &&
-        (neighbours[s].empty() || !neighboursExplain(instances, s, neighbours[s], points[s], bar)))
+        (neighbours[s].empty() || !neighboursExplain(instances, s, neighbours[s], points[s], tol)))
       continue;
     instances[s].alive = false;
     // Its nodes seed the neighbours that explain them: they were its cells' or claimed, so

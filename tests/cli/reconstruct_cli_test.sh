@@ -45,15 +45,18 @@ assert m["finished"] is True
 assert m["frame"]["source"].endswith("gt.json"), m["frame"]["source"]
 assert m["frame"]["scale"] == 1.0 and m["frame"]["center"] == [0.0, 0.0, 0.0]
 # Known gap at this small size (R = 48, 3000 points; goal: the part's 19 surfaces and a solid
-# of one body that explains every point): measured 9 surfaces (one from the completion) and
-# valid closed solids of two bodies and 13 faces whose status names two clusters of points off
-# their faces. Pinned, so that a change either way shows; when it reaches the goal, assert it.
+# of one body that explains every point): measured 9 surfaces (three from the completion, two
+# fitted ones absorbed by their neighbours, fit/absorb_fragments.cpp) and a valid closed solid
+# of one body and 6 faces whose status names one cluster of points off its faces (51 % of the
+# points on them; before the absorption two bodies, 13 faces, two clusters, 94 %). Pinned, so
+# that a change either way shows; when it reaches the goal, assert it.
 print(f"KNOWN GAP flange R=48: {len(m['surfaces'])} surfaces (goal 19), brep {m['brep']['faces']} faces, status: {m['brep']['status']}")
 assert len(m["surfaces"]) == 9, len(m["surfaces"])
-assert m["brep"]["valid"] is True and m["brep"]["closed"] is True and m["brep"]["solids"] == 2, m["brep"]
-assert m["brep"]["faces"] == 13, m["brep"]["faces"]
-assert m["brep"]["status"].startswith("features missing: 2 clusters"), m["brep"]["status"]
-assert m["completion"]["added_surfaces"] == 1 and len(m["completion"]["unexplained_clusters"]) == 2, m["completion"]
+assert m["absorbed_fragments"] == 2, m["absorbed_fragments"]
+assert m["brep"]["valid"] is True and m["brep"]["closed"] is True and m["brep"]["solids"] == 1, m["brep"]
+assert m["brep"]["faces"] == 6, m["brep"]["faces"]
+assert m["brep"]["status"].startswith("features missing: 1 cluster"), m["brep"]["status"]
+assert m["completion"]["added_surfaces"] == 3 and len(m["completion"]["unexplained_clusters"]) == 1, m["completion"]
 stages = [t["stage"] for t in m["times"]]
 for s in ["udf", "boundary", "cells", "fit cells", "grow and merge", "residue ransac", "retype and merge", "curves", "vertices"]:
     assert s in stages, s
@@ -65,15 +68,15 @@ assert line["counts"]["surfaces"] == len(m["surfaces"])
 PY
   if grep -q "vulkan validation" "$WORK/rec.stderr"; then bad "validation messages: $(grep -m3 'vulkan validation' "$WORK/rec.stderr")"; else ok "no validation message"; fi
   # The scores, not the exit code. Known gap (goal: surface F1 >= 0.6, what R = 128 reaches in
-  # docs/guide.md): measured at this size surface F1 0.386, curve F1 0.255, FE F1 0.447, each
-  # asserted within 0.02.
+  # docs/guide.md): measured at this size surface F1 0.386, curve F1 0.286, FE F1 0.429 (0.255
+  # and 0.447 before the absorption), each asserted within 0.02.
   if "$NVD" eval "$WORK/rec" "$WORK/gt" --json > "$WORK/eval.json" 2> "$WORK/eval.stderr" &&
     python3 - "$WORK/eval.json" > "$WORK/eval.txt" 2>&1 <<'PY'
 import json, sys
 e = json.load(open(sys.argv[1]))
 print(f"KNOWN GAP flange R=48: surface F1 {e['f1_s']:.3f} (goal >= 0.6), curve F1 {e['f1_c']:.3f}, FE F1 {e['fe_f1']:.3f}")
 assert (e["n_gt_s"], e["n_pred_s"]) == (19, 9), (e["n_gt_s"], e["n_pred_s"])
-for key, measured in (("f1_s", 0.386), ("f1_c", 0.255), ("fe_f1", 0.447)):
+for key, measured in (("f1_s", 0.386), ("f1_c", 0.286), ("fe_f1", 0.429)):
     assert abs(e[key] - measured) <= 0.02, f"{key} {e[key]:.3f}, measured before {measured}"
 PY
   then
@@ -81,6 +84,19 @@ PY
   else
     bad "nvd eval: $(cat "$WORK/eval.stderr" "$WORK/eval.txt")"
   fi
+  # --matches lists every predicted surface once, with the truth it matched or "-".
+  if "$NVD" eval "$WORK/rec" "$WORK/gt" --matches > "$WORK/matches.txt" 2>&1 &&
+    python3 - "$WORK/matches.txt" "$WORK/eval.json" <<'PY'
+import json, sys
+rows = [l.split() for l in open(sys.argv[1]) if l.startswith("surface ")]
+e = json.load(open(sys.argv[2]))
+assert [int(r[1]) for r in rows] == list(range(e["n_pred_s"])), rows
+matched = [r for r in rows if r[2] != "-"]
+assert all(0 <= int(r[2]) < e["n_gt_s"] and float(r[3]) >= 0 for r in matched), matched
+assert sum(float(r[3]) < 0.01 for r in matched) == e["n_good_s"], (matched, e["n_good_s"])
+PY
+  then ok "nvd eval --matches: one row per predicted surface, its good matches n_good_s"; else bad "nvd eval --matches: $(head -5 "$WORK/matches.txt")"; fi
+  "$NVD" eval "$WORK/rec" "$WORK/gt" --matches --json > /dev/null 2>&1 && bad "--matches --json accepted" || ok "--matches excludes --json"
 else
   bad "run: $(cat "$WORK/rec.stderr")"
 fi
