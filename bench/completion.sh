@@ -10,7 +10,8 @@
 # parts of bench/raw_inputs.sh. Knobs (environment): NVD_COMPLETION_WORK (BUILD_DIR/completion),
 # NVD_COMPLETION_COUNT (12), NVD_COMPLETION_OCCT (the parts; "" for none), NVD_COMPLETION_R (256),
 # NVD_COMPLETION_INPUTS ("normals": points.ply with true normals; "bare": the same points as
-# .xyz; "noise1": bare, with Gaussian noise of 1 % of the diagonal), NVD_COMPLETION_DEFAULT (0;
+# .xyz; "noise1": bare, with Gaussian noise of 1 % of the diagonal; "noise05": the same at
+# 0.5 %), NVD_COMPLETION_DEFAULT (0;
 # 1: also the default boundary; "only": the default boundary alone), NVD_COMPLETION_BEFORE (an
 # older nvd, e.g. one built before a change: its runs are the "before" variants, with no
 # completion flag), NVD_COMPLETION_SKIP_OFF (1: no --no-completion runs). Ground truth per primitive
@@ -30,7 +31,7 @@ INPUTS=${NVD_COMPLETION_INPUTS:-"normals bare"}
 OCCT=${NVD_COMPLETION_OCCT-"occ/mal_ecrou.brep occ/mal_tige.brep occ/mal_vis.brep occ/wedge_ok.brep occ/fuse.brep step/screw.step occ/Axis_of_bearing.brep occ/Pump_Nut.brep"}
 die() { echo "completion.sh: error: $*" >&2; exit 1; }
 [[ -x "$NVD" ]] || die "$NVD not found: build first (make build)"
-mkdir -p "$WORK"/{cad,gt,logs,noisy}
+mkdir -p "$WORK"/{cad,gt,logs,noisy,noisy05}
 cp -p "$NVD" "$WORK/nvd" && NVD="$WORK/nvd"
 BEFORE=""
 if [[ -n ${NVD_COMPLETION_BEFORE:-} ]]; then
@@ -52,16 +53,20 @@ for entry in "${parts[@]}"; do
       { echo "$part: nvd gt failed (logs/gt_$part.log)" >&2; continue; }
   fi
   [[ -s "$gt/points.xyz" ]] || python3 "$REPO/bench/strip_normals.py" "$gt/points.ply" "$gt/points.xyz"
-  noisy="$WORK/noisy/$part"
-  if [[ " $INPUTS " == *" noise1 "* && ! -s "$noisy/points.xyz" ]]; then
-    "$NVD" gt "$cad" -o "$noisy" --points 10000 --noise 0.01 > "$WORK/logs/noisy_$part.log" 2>&1 &&
-      python3 "$REPO/bench/strip_normals.py" "$noisy/points.ply" "$noisy/points.xyz"
-  fi
+  noisy="$WORK/noisy/$part" noisy05="$WORK/noisy05/$part"
+  for entry_noise in "noise1:$noisy:0.01" "noise05:$noisy05:0.005"; do
+    IFS=: read -r name dir sigma <<< "$entry_noise"
+    if [[ " $INPUTS " == *" $name "* && ! -s "$dir/points.xyz" ]]; then
+      "$NVD" gt "$cad" -o "$dir" --points 10000 --noise "$sigma" > "$WORK/logs/${name}_$part.log" 2>&1 &&
+        python3 "$REPO/bench/strip_normals.py" "$dir/points.ply" "$dir/points.xyz"
+    fi
+  done
   for input in $INPUTS; do
     case $input in
       normals) cloud="$gt/points.ply" ;;
       bare) cloud="$gt/points.xyz" ;;
       noise1) cloud="$noisy/points.xyz" ;;
+      noise05) cloud="$noisy05/points.xyz" ;;
       *) die "unknown input $input" ;;
     esac
     gt_variants="gt_off:--boundary $gt/labels.npy --no-completion|gt_on:--boundary $gt/labels.npy"

@@ -43,7 +43,7 @@ def rows(work):
     out = {}
     for variant in sorted(os.listdir(work)):
         vdir = os.path.join(work, variant)
-        if variant in ("cad", "gt", "logs", "noisy") or not os.path.isdir(vdir):
+        if variant in ("cad", "gt", "logs", "noisy", "noisy05") or not os.path.isdir(vdir):
             continue
         for inp in sorted(os.listdir(vdir)):
             idir = os.path.join(vdir, inp)
