@@ -117,10 +117,13 @@ int absorbFragments(std::vector<SurfaceInstance>& instances, const std::vector<i
   int absorbed = 0;
   for (size_t s : order) {
     if (!instances[s].alive || owned[s].empty()) continue;
-    // Fewer input points than a surface fit needs: the input does not show it (a speck with
-    // no neighbour goes too). Else its points must be the neighbours'.
-    if (points[s].size() >= kMinInputPoints &&
-        (neighbours[s].empty() || !neighboursExplain(instances, s, neighbours[s], points[s], tol)))
+    // A surface no input point lies on goes (a speck with no neighbour too), and at noise one
+    // with fewer than a surface fit needs. Else it stays unless the neighbours explain its
+    // points, however few: a clean hole a voxel or two in radius shows in a handful of exact
+    // samples, and a noisy corner's sliver plane in a handful of stray ones.
+    const bool unsupported =
+        points[s].empty() || (tol.noiseSetsInlier() && points[s].size() < kMinInputPoints);
+    if (!unsupported && (neighbours[s].empty() || !neighboursExplain(instances, s, neighbours[s], points[s], tol)))
       continue;
     instances[s].alive = false;
     // Its nodes seed the neighbours that explain them: they were its cells' or claimed, so

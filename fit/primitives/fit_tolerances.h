@@ -26,6 +26,9 @@ struct FitTolerances {
   double projectedSlack() const { return 0.1 * voxel; }
   // A point is an inlier of a primitive (RANSAC, growth into the boundary layer) below this.
   double inlier() const { return std::max(0.5 * voxel, 3.0 * noise); }
+  // Whether the noise, not the grid, sets the inlier distance: then a handful of points cannot
+  // show a surface of their own, where a handful of exact samples can.
+  bool noiseSetsInlier() const { return 3.0 * noise > 0.5 * voxel; }
   // An input point farther than this from every fitted surface (or solid face) near it is
   // unexplained: the residue's points, points_on_faces' bar, the completion's clusters. Twice
   // the inlier distance: fits miss clean samples by a fraction of a voxel, and noise by its spread.
