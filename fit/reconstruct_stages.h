@@ -120,11 +120,12 @@ void addResidueSurfaces(std::vector<SurfaceInstance>& instances, const std::vect
 int simplerTypes(std::vector<SurfaceInstance>& instances, const std::vector<int32_t>& owner,
                  const SupportPoints& support, const FitTolerances& tol);
 
-// Stage 4b: a surface with fewer than kMinInputPoints input points of its own, or at least
-// 90 % of whose input points the surfaces owning nodes beside it pass within the inlier
-// distance of, adds nothing the input shows (at noise: the spurious cells along edges and
-// corners); it goes, and its nodes seed the neighbour closest to each. Smallest first;
-// returns how many went. The owners must be those the instances grew to.
+// Stage 4b: a surface whose input points the surfaces owning nodes beside it explain (90 % of
+// them within the inlier distance, and on average within FitTolerances::surface or as close
+// as its own surface) adds nothing the input shows; so does one with no input point, and at
+// noise one with fewer than kMinInputPoints (at the spurious cells along edges and corners).
+// It goes, and its nodes seed the neighbour closest to each. Smallest first; returns how many
+// went. The owners must be those the instances grew to.
 int absorbFragments(std::vector<SurfaceInstance>& instances, const std::vector<int32_t>& owner,
                     const SupportPoints& support, const FitTolerances& tol);
 
