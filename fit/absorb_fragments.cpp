@@ -7,27 +7,25 @@
 // beside them, so the data cannot tell them from noise on those faces. The merges do not
 // catch them: the fragment is often of another type, and a union's refit is not what is asked;
 // the question is whether the fragment adds anything the neighbours do not already say.
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <numeric>
 
 #include "fit/cells/fit_cell.h"
 #include "fit/cells/projected_points.h"
+#include "fit/primitives/fit_plane.h"
 #include "fit/reconstruct_stages.h"
 
 namespace nvd::fit {
 
 namespace {
 
-// Each owned node looks this many nodes along each axis for a neighbouring surface.
-constexpr int kNeighbourReach = 3;
 // A fragment's share of points within the inlier distance of its neighbours for it to go.
 constexpr double kAbsorbedShare = 0.9;
 // Its points are sampled down to this many for the test.
 constexpr size_t kMaxTestPoints = 2000;
 
-// For every surface, the other surfaces owning a node within kNeighbourReach of one of its nodes.
+// For every surface, the other surfaces owning a node within kExplainReach along an axis of one
+// of its nodes.
 std::vector<std::vector<int32_t>> neighbourSurfaces(const std::vector<int32_t>& owner, int R, size_t surface_count) {
   std::vector<std::vector<int32_t>> neighbours(surface_count);
   const int64_t strides[3] = {int64_t(R) * R, R, 1};
@@ -36,7 +34,7 @@ std::vector<std::vector<int32_t>> neighbourSurfaces(const std::vector<int32_t>& 
     if (s < 0) continue;
     const int coordinate[3] = {int(v / (size_t(R) * R)), int((v / R) % R), int(v % R)};
     for (int axis = 0; axis < 3; ++axis)
-      for (int step = -kNeighbourReach; step <= kNeighbourReach; ++step) {
+      for (int step = -kExplainReach; step <= kExplainReach; ++step) {
         const int c = coordinate[axis] + step;
         if (step == 0 || c < 0 || c >= R) continue;
         const int32_t t = owner[size_t(int64_t(v) + step * strides[axis])];
@@ -47,18 +45,21 @@ std::vector<std::vector<int32_t>> neighbourSurfaces(const std::vector<int32_t>& 
   return neighbours;
 }
 
-// The input points whose nearest node the fragment owns, evenly thinned: exact samples of
+// Per surface, the input points whose nearest node it owns, evenly thinned: exact samples of
 // what it claims to be. Its projected nodes would not do: where a cell holds almost no input
 // point (a wedge outside a corner fitted as a plane) they lie on no face at all.
-std::vector<Vec3d> inputPointsOf(int32_t s, const std::vector<int32_t>& owner, const SupportPoints& support) {
-  std::vector<Vec3d> points;
+std::vector<std::vector<Vec3d>> inputPointsOfEach(const std::vector<int32_t>& owner, size_t count,
+                                                  const SupportPoints& support) {
+  std::vector<std::vector<Vec3d>> points(count);
   for (const auto& [v, i] : support.nodePoints())
-    if (owner[v] == s) points.push_back(support.points().points[i].cast<double>());
-  if (points.size() <= kMaxTestPoints) return points;
-  std::vector<Vec3d> thinned;
-  const double step = double(points.size()) / double(kMaxTestPoints);
-  for (size_t k = 0; k < kMaxTestPoints; ++k) thinned.push_back(points[size_t(double(k) * step)]);
-  return thinned;
+    if (owner[v] >= 0) points[owner[v]].push_back(support.points().points[i].cast<double>());
+  for (auto& list : points) {
+    if (list.size() <= kMaxTestPoints) continue;
+    std::vector<Vec3d> thinned;
+    for (size_t k : strideSubsample(list.size(), kMaxTestPoints)) thinned.push_back(list[k]);
+    list = std::move(thinned);
+  }
+  return points;
 }
 
 // The live neighbour whose surface passes closest to q within `bar` (-1 if none), and that
@@ -100,14 +101,9 @@ bool neighboursExplain(const std::vector<SurfaceInstance>& instances, size_t s, 
 int absorbFragments(std::vector<SurfaceInstance>& instances, const std::vector<int32_t>& owner,
                     const SupportPoints& support, const FitTolerances& tol) {
   const UdfGrid& udf = support.udf();
-  std::vector<std::vector<size_t>> owned(instances.size());
-  for (size_t v = 0; v < owner.size(); ++v)
-    if (owner[v] >= 0) owned[owner[v]].push_back(v);
+  const std::vector<std::vector<size_t>> owned = nodesOfEachSurface(owner, instances.size());
   const auto neighbours = neighbourSurfaces(owner, udf.resolution, instances.size());
-  std::vector<std::vector<Vec3d>> points(instances.size());
-  tbb::parallel_for(size_t(0), instances.size(), [&](size_t s) {
-    if (instances[s].alive && !owned[s].empty()) points[s] = inputPointsOf(int32_t(s), owner, support);
-  });
+  const auto points = inputPointsOfEach(owner, instances.size(), support);
   // Smallest first: a fragment that goes explains nothing after, and the large faces it
   // leaves to are the last to be judged.
   std::vector<size_t> order(instances.size());

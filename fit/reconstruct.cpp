@@ -122,9 +122,7 @@ void addResidueSurfaces(std::vector<SurfaceInstance>& instances, const std::vect
 // to choose again by bestSurface's rule among the types up to the one it has.
 int simplerTypes(std::vector<SurfaceInstance>& instances, const std::vector<int32_t>& owner,
                  const SupportPoints& support, const FitTolerances& tol) {
-  std::vector<std::vector<size_t>> owned(instances.size());
-  for (size_t v = 0; v < owner.size(); ++v)
-    if (owner[v] >= 0) owned[owner[v]].push_back(v);
+  std::vector<std::vector<size_t>> owned = nodesOfEachSurface(owner, instances.size());
   std::vector<std::optional<Surface>> simpler(instances.size());
   tbb::parallel_for(size_t(0), instances.size(), [&](size_t s) {
     const SurfaceInstance& inst = instances[s];
@@ -198,6 +196,13 @@ void curvesAlongBoundaries(const UdfGrid& udf, const std::vector<int32_t>& owner
       r.curves.push_back(std::move(c));
     }
   }
+}
+
+std::vector<std::vector<size_t>> nodesOfEachSurface(const std::vector<int32_t>& owner, size_t count) {
+  std::vector<std::vector<size_t>> nodes(count);
+  for (size_t v = 0; v < owner.size(); ++v)
+    if (owner[v] >= 0) nodes[owner[v]].push_back(v);
+  return nodes;
 }
 
 bool explainedByOwnerNear(const std::vector<int32_t>& owner, int R, size_t v, const Vec3d& q, double bar,

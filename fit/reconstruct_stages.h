@@ -105,6 +105,9 @@ bool explainedByOwnerNear(const std::vector<int32_t>& owner, int R, size_t v, co
                           const std::function<const Surface&(int32_t)>& surface_of, int* owners = nullptr,
                           const Vec3d* normal = nullptr, double min_cos = 0);
 
+// The nodes each surface owns (owner: per node, a surface index below `count` or -1).
+std::vector<std::vector<size_t>> nodesOfEachSurface(const std::vector<int32_t>& owner, size_t count);
+
 // Adjacent surfaces merge only where they meet at this many nodes.
 inline constexpr int64_t kMinContacts = 3;
 
