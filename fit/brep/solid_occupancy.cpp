@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/kd_tree.h"
+#include "fit/brep/depth_flood.h"
 
 namespace nvd::fit {
 
@@ -44,14 +45,12 @@ std::vector<int32_t> componentsOf(const Grid3<int8_t>& occ, int8_t side, int32_t
   return id;
 }
 
-// Per enclosed component (not reaching the border), whether the points' normals look into it
+// Per inside component (all enclosed by now), whether the points' normals look into it
 // (solid_occupancy.h). A probe counts only where the point is the nearest surface it sees (d at
 // the probe about the probe's reach): the inward probe of a shell's outer side crosses the
 // inner side and lands in the cavity, but nearer to the inner side than to its own point.
-std::vector<char> cavities(const Grid3<int8_t>& occ, const std::vector<int32_t>& id,
-                           const std::vector<char>& reaches_border, const UdfGrid& udf, const PointCloud& points,
-                           const OccupancyOptions& o) {
-  const size_t count = reaches_border.size();
+std::vector<char> cavities(const Grid3<int8_t>& occ, const std::vector<int32_t>& id, size_t count,
+                           const UdfGrid& udf, const PointCloud& points, const OccupancyOptions& o) {
   const int R = occ.resolution;
   const double h = gridSpacing(R);
   const double reach = (o.far_voxels + o.probe_voxels) * h;
@@ -72,8 +71,20 @@ std::vector<char> cavities(const Grid3<int8_t>& occ, const std::vector<int32_t>&
   }
   std::vector<char> cavity(count, 0);
   for (size_t c = 0; c < count; ++c)
-    cavity[c] = !reaches_border[c] && front[c] >= o.min_cavity_probes && double(front[c]) > o.cavity_ratio * double(back[c]);
+    cavity[c] = front[c] >= o.min_cavity_probes && double(front[c]) > o.cavity_ratio * double(back[c]);
   return cavity;
+}
+
+// The far nodes on the grid's border: the outside's seeds.
+std::vector<std::pair<size_t, int8_t>> borderSeeds(const UdfGrid& udf, float far) {
+  const int R = udf.resolution;
+  std::vector<std::pair<size_t, int8_t>> seeds;
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < R; ++j)
+      for (int k = 0; k < R; ++k)
+        if ((i == 0 || j == 0 || k == 0 || i == R - 1 || j == R - 1 || k == R - 1) && udf.at(i, j, k, 0) > far)
+          seeds.emplace_back(udf.node(i, j, k), kOutside);
+  return seeds;
 }
 
 }  // namespace
@@ -82,27 +93,37 @@ Grid3<int8_t> solidOccupancy(const UdfGrid& udf, const PointCloud& points, const
   const int R = udf.resolution;
   if (R < 2 || udf.channels < 1 || udf.data.size() != udf.nodeCount() * size_t(udf.channels))
     throw Error("solid occupancy: the UDF grid is empty or malformed (resolution " + std::to_string(R) + ")");
-  const float far = float(options.far_voxels * gridSpacing(R));
+  const double h = gridSpacing(R);
+  const float far = float(options.far_voxels * h);
+  const double level = options.depth_level_voxels * h;
+  const std::vector<std::pair<size_t, int8_t>> border = borderSeeds(udf, far);
+  // Inside seeds: far nodes the border's flood never reaches (enclosed), and those it reaches
+  // only through a neck much shallower than they are deep (a leak through a gap in the shell).
+  const DepthFlood open = floodByDepth(udf, far, border, level);
+  const auto basin_depth = uint16_t(std::lround(options.basin_depth_voxels / options.depth_level_voxels));
   Grid3<int8_t> occ(R, 1, kUnknown);
-  // Far nodes start as inside; their 6-connected components that reach the grid's border are
-  // outside.
-  for (size_t n = 0; n < occ.nodeCount(); ++n)
-    if (udf.data[size_t(udf.channels) * n] > far) occ.data[n] = kInside;
+  std::vector<std::pair<size_t, int8_t>> seeds = border;
+  size_t leaks = 0;
+  for (size_t n = 0; n < udf.nodeCount(); ++n) {
+    const float d = udf.data[size_t(udf.channels) * n];
+    if (!(d > far)) continue;
+    const bool enclosed = open.label[n] == 0, behind_neck = !enclosed && open.levelOf(d) > open.pass[n] + basin_depth;
+    occ.data[n] = enclosed ? kInside : open.label[n];
+    if (enclosed || behind_neck) seeds.emplace_back(n, kInside);
+    leaks += behind_neck;
+  }
+  // Each far node goes to the side whose flood reaches it first, deepest first: a leak's neck
+  // is split where the two floods meet. Without a leak the border's flood already says it.
+  if (leaks > 0) {
+    const DepthFlood sides = floodByDepth(udf, far, seeds, level);
+    for (size_t n = 0; n < occ.nodeCount(); ++n) occ.data[n] = sides.label[n];
+  }
+  if (!points.hasNormals()) return occ;
   int32_t count = 0;
   const std::vector<int32_t> id = componentsOf(occ, kInside, count);
-  std::vector<char> reaches_border(size_t(count), 0);
-  for (int i = 0; i < R; ++i)
-    for (int j = 0; j < R; ++j)
-      for (int k = 0; k < R; ++k)
-        if ((i == 0 || j == 0 || k == 0 || i == R - 1 || j == R - 1 || k == R - 1) && id[occ.node(i, j, k)] >= 0)
-          reaches_border[id[occ.node(i, j, k)]] = 1;
-  std::vector<char> outside = reaches_border;
-  if (points.hasNormals()) {
-    const std::vector<char> cavity = cavities(occ, id, reaches_border, udf, points, options);
-    for (int32_t c = 0; c < count; ++c) outside[c] = outside[c] || cavity[c];
-  }
+  const std::vector<char> cavity = cavities(occ, id, size_t(count), udf, points, options);
   for (size_t n = 0; n < occ.nodeCount(); ++n)
-    if (id[n] >= 0 && outside[id[n]]) occ.data[n] = kOutside;
+    if (id[n] >= 0 && cavity[id[n]]) occ.data[n] = kOutside;
   return occ;
 }
 

@@ -3,7 +3,12 @@
 // The UDF says how far a node is from the surface but not on which side. Away from the
 // surface the side is topological: the region {d > far} splits into connected components;
 // those that reach the grid border are outside (the part sits well inside [-1,1]^3), the
-// enclosed ones are inside the material. Nodes with d <= far (the band, where the UDF's
+// enclosed ones are inside the material. A sampled shell is not always closed at the band's
+// depth: on a noisy scan the points leave gaps a little wider than 2 far, and the interior
+// leaks through them. Such a leak is a neck far shallower than the region behind it, so the
+// far region is flooded deepest first (fit/brep/depth_flood.h): a region whose only way to
+// the border passes a neck basin_depth shallower than itself is inside, and the neck is split
+// where the outside's and the inside's floods meet. Nodes with d <= far (the band, where the UDF's
 // noise and the unknown wall thickness make the side uncertain) stay unknown. Thin walls
 // (thinner than 2 far) have no inside node at all: a signed term from oriented points
 // (buildSolid's point votes) has to cover them, and the UDF gives such points itself: the
@@ -27,6 +32,10 @@ enum Occupancy : int8_t { kOutside = -1, kUnknown = 0, kInside = 1 };
 
 struct OccupancyOptions {
   double far_voxels = 2.5;  // d > far_voxels * grid spacing is "away from the surface"
+  // A far node whose way out passes a neck this much shallower than the node is inside. Open
+  // space drains outward with d growing; the noisy UDF's ripples stay well below this.
+  double basin_depth_voxels = 1.5;
+  double depth_level_voxels = 0.1;  // the flood's depth quantum
   double probe_voxels = 1.5;   // the normals' probes land this far beyond the band
   double cavity_ratio = 4.0;   // front probes over back probes that make an enclosed region a cavity
   size_t min_cavity_probes = 20;
