@@ -29,10 +29,32 @@ FitPoints gather(const FitPoints& p, const std::vector<int>& idx) {
   return s;
 }
 
+// Each point's neighbours within one inlier step, found once: every candidate of every round
+// floods over the same steps, and the searches were most of the RANSAC's time.
+struct StepGraph {
+  std::vector<size_t> first;  // point i's neighbours are next[first[i] .. first[i + 1])
+  std::vector<int> next;
+};
+
+StepGraph stepGraph(const std::vector<Vec3f>& points, const KdTree& tree, double step) {
+  std::vector<std::vector<int>> near(points.size());
+  tbb::parallel_for(size_t(0), points.size(), [&](size_t i) {
+    tree.forEachWithin(points[i], float(step), [&](int j) {
+      if (size_t(j) != i) near[i].push_back(j);
+    });
+  });
+  StepGraph g;
+  g.first.assign(points.size() + 1, 0);
+  for (size_t i = 0; i < points.size(); ++i) g.first[i + 1] = g.first[i] + near[i].size();
+  g.next.reserve(g.first.back());
+  for (const auto& n : near) g.next.insert(g.next.end(), n.begin(), n.end());
+  return g;
+}
+
 // Inliers of `surface` among the free points that are reachable from `seed` through inlier
-// steps no longer than `step` (a surface's far-away coincidental inliers are not its own).
-std::vector<int> connectedInliers(const FitPoints& p, const KdTree& tree, const std::vector<char>& free_point,
-                                  const Surface& surface, double inlier, double step, int seed) {
+// steps (a surface's far-away coincidental inliers are not its own).
+std::vector<int> connectedInliers(const FitPoints& p, const StepGraph& steps, const std::vector<char>& free_point,
+                                  const Surface& surface, double inlier, int seed) {
   std::vector<char> seen(p.size(), 0);
   std::vector<int> members, stack{seed};
   seen[seed] = 1;
@@ -40,11 +62,12 @@ std::vector<int> connectedInliers(const FitPoints& p, const KdTree& tree, const 
     const int i = stack.back();
     stack.pop_back();
     members.push_back(i);
-    tree.forEachWithin(p.points[i].cast<float>(), float(step), [&](int j) {
-      if (seen[j] || !free_point[j]) return;
+    for (size_t e = steps.first[i]; e < steps.first[i + 1]; ++e) {
+      const int j = steps.next[e];
+      if (seen[j] || !free_point[j]) continue;
       seen[j] = 1;
       if (surfaceDistance(surface, p.points[j]) < inlier) stack.push_back(j);
-    });
+    }
   }
   std::sort(members.begin(), members.end());
   return members;
@@ -89,7 +112,8 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
   size_t free_count = points.size();
   std::mt19937_64 rng(seed);
   const double unit = o.spacing > 0 ? o.spacing : tol.voxel;
-    const double inlier = tol.inlier(), step = 2.0 * unit;
+  const double inlier = tol.inlier();
+  const StepGraph steps = stepGraph(pf, tree, 2.0 * unit);
   const int most_flexible = surfaceSimplicity(o.most_flexible);
   while (int(out.size()) < o.max_surfaces && free_count >= o.min_inliers) {
     std::vector<int> free_idx;
@@ -117,7 +141,7 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
       }
       const auto fit = bestSurface(gather(points, nb), tol.projectedSlack(), most_flexible);
       if (!fit || fit->error > tol.surface()) return;
-      candidates[it] = {fit->surface, connectedInliers(points, tree, free_point, fit->surface, inlier, step, s)};
+      candidates[it] = {fit->surface, connectedInliers(points, steps, free_point, fit->surface, inlier, s)};
     });
     const size_t best = chosenCandidate(points, candidates, o.simpler_share);
     if (best >= candidates.size() || candidates[best].second.size() < o.min_inliers) break;
@@ -125,7 +149,7 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
     std::vector<int> best_members = std::move(candidates[best].second);
     // Refit on the members, then take the members of the refit surface.
     if (auto refit = bestSurface(gather(points, best_members), tol.projectedSlack(), most_flexible); refit && refit->error <= tol.surface()) {
-      auto members = connectedInliers(points, tree, free_point, refit->surface, inlier, step, best_members[0]);
+      auto members = connectedInliers(points, steps, free_point, refit->surface, inlier, best_members[0]);
       if (members.size() >= best_members.size()) {
         best_members = std::move(members);
         best_surface = refit->surface;
