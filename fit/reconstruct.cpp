@@ -235,6 +235,7 @@ Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const Po
   FitTolerances tol;
   tol.voxel = gridSpacing(udf.resolution);
   tol.noise = o.noise >= 0 ? o.noise : normals::estimateNoise(points);
+  tol.denoised = o.denoised;
   r.noise = tol.noise;
 
   auto t0 = Clock::now();

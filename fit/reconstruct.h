@@ -22,6 +22,7 @@ namespace nvd::fit {
 struct ReconstructOptions {
   float band = 0.07f;           // the UDF band of the cells (grid/cells.h)
   double noise = -1;            // input noise sigma; < 0: estimated from the input points
+  bool denoised = false;        // the points were denoised (FitTolerances::denoised)
   bool residue_ransac = true;
   bool use_input_points = true;  // fit on the input points of each node set too
   int merge_rounds = 2;

@@ -249,6 +249,7 @@ void fitAndSolid(ReconstructionRun& run, const ReconstructionRequest& request, c
   // for independent noise do not model. Measured on occt-misc's wedge_ok at 0.5 % noise:
   // with the spread left (0.37 sigma) as the noise, 24 planes for its 6; with the input's, 7.
   if (fit_options.noise < 0 && run.input.denoise.applied) fit_options.noise = run.input.denoise.noise_before;
+  fit_options.denoised = run.input.denoise.applied;
   if (!run.analytic_cells) {
     run.model = fit::reconstruct(run.input.udf, run.cells.labels, run.input.points, fit_options);
   } else {

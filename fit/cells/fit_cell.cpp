@@ -163,7 +163,7 @@ CellFit fitCell(const FitPoints& points, size_t projected, double two_sided, con
       return fit;
     }
   }
-  if (auto best = bestSurface(surface_points, slack); best && best->error <= tol.surface()) {
+  if (auto best = bestSurface(surface_points, slack); best && best->error <= tol.cellSurface()) {
     fit.kind = CellKind::Surface;
     std::vector<int> all(points.size());
     for (size_t i = 0; i < all.size(); ++i) all[i] = int(i);
@@ -171,7 +171,9 @@ CellFit fitCell(const FitPoints& points, size_t projected, double two_sided, con
     fit.error = best->error;
     return fit;
   }
-  fit.surfaces = ransacSurfaces(points, tol, seed);
+  RansacOptions split;
+  split.inlier = tol.cellInlier();
+  fit.surfaces = ransacSurfaces(points, tol, seed, split);
   fit.ransac = true;
   if (!fit.surfaces.empty()) {
     fit.kind = CellKind::Surface;

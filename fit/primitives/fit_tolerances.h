@@ -15,8 +15,17 @@ inline constexpr double kMaxPrimitiveSize = 100.0;
 struct FitTolerances {
   double voxel = 2.0 / 255;   // grid spacing h
   double noise = 0.0;         // estimated noise of the input (std. dev.), 0 for clean data
+  // The points were moved onto their local surfaces (normals/denoise_points.h); `noise` stays
+  // the input's.
+  bool denoised = false;
   // A primitive explains a cell when its mean distance to the cell's points is below this.
   double surface() const { return std::max(0.2 * voxel, 2.0 * noise); }
+  // ... and one primitive alone explains a whole cell (else RANSAC splits it) below this. The
+  // denoised points of one face sit 0.15-0.25 sigma from its fit (the faces of occt-misc parts
+  // at 0.5 and 1 % noise), while a torus through a cell that holds two faces (a plane and a
+  // sphere; a slot's flat sides and round ends) misses them by 0.55-0.75 sigma, which the 2
+  // sigma of surface() lets pass for one surface.
+  double cellSurface() const { return denoised ? std::max(0.2 * voxel, 0.4 * noise) : surface(); }
   double curve() const { return std::max(1.0 * voxel, 2.0 * noise); }
   // A simpler surface type wins when its error exceeds the best one's by at most 1.5x + this
   // (the factor covers noise; this only ties exact fits).
@@ -26,6 +35,12 @@ struct FitTolerances {
   double projectedSlack() const { return 0.1 * voxel; }
   // A point is an inlier of a primitive (RANSAC, growth into the boundary layer) below this.
   double inlier() const { return std::max(0.5 * voxel, 3.0 * noise); }
+  // The inlier distance of RANSAC where it splits a cell that one primitive does not explain.
+  // A denoised face's points sit within about a sigma of it, and 3 sigma lets a plane take 40
+  // degrees of a cylinder it is tangent to, or a cone through both faces win by its members.
+  // The residue and the completion keep inlier(): at 1.5 sigma a noisy cube's residue gave 7
+  // to 13 fragments, and some of its edges came out as ellipses along the cells' boundaries.
+  double cellInlier() const { return denoised ? std::max(0.5 * voxel, 1.5 * noise) : inlier(); }
   // Whether the noise, not the grid, sets the inlier distance: then a handful of points cannot
   // show a surface of their own, where a handful of exact samples can.
   bool noiseSetsInlier() const { return 3.0 * noise > 0.5 * voxel; }

@@ -3,11 +3,13 @@
 // radius around a large circle, which a sphere or a plane approximates within a voxel), a
 // narrow 45-degree cone band (a sphere fits it within 1e-4), and curve cells (the wedge
 // outside a convex edge). Also: a cell holding two planes goes to the RANSAC fallback and
-// yields both.
+// yields both, as does a denoised noisy cell over a plane and the cylinder it is tangent to.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <random>
 
 #include "fit/cells/fit_cell.h"
@@ -106,6 +108,51 @@ TEST(FitCell, TwoPlanesInOneCellGoToRansacAndYieldBoth) {
     EXPECT_GT(s.members.size(), 1200u);
     EXPECT_GT(std::max(std::abs(s.surface.axis.z()), std::abs(s.surface.axis.x())), 0.999);
   }
+}
+
+TEST(FitCell, DenoisedCellOfTwoFacesIsSplit) {
+  // One cell over a slot's flat side and its round end (a plane tangent to a half cylinder),
+  // as a noisy boundary leaves it. The input's noise is 1 % of the diagonal; the denoised
+  // points keep a fifth of it. One cone bends through both faces well within surface()'s
+  // 2 sigma, but not within what the denoised points of one face show (cellSurface()); and
+  // RANSAC at the input's 3 sigma lets a cone through both win again (cellInlier()).
+  FitTolerances t = tolerances256();
+  t.noise = 0.016;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::normal_distribution<double> G(0, 0.2 * t.noise);
+  FitPoints fp;
+  for (int i = 0; i < 3000; ++i) {
+    const double z = -0.06 + 0.12 * U(rng);
+    Vec3d p, n;
+    if (i % 2 == 0) {
+      p = Vec3d(-0.3 + 0.6 * U(rng), 0.2, z);
+      n = Vec3d::UnitY();
+    } else {
+      const double a = M_PI * (U(rng) - 0.5);
+      n = Vec3d(std::cos(a), std::sin(a), 0);
+      p = Vec3d(0.3, 0, z) + 0.2 * n;
+    }
+    fp.points.push_back(p + Vec3d(G(rng), G(rng), G(rng)));
+    fp.normals.push_back(n);
+  }
+  const CellFit one = fitCell(fp, fp.size(), 1.0, t, 7);
+  ASSERT_EQ(one.surfaces.size(), 1u);
+  EXPECT_FALSE(one.ransac);
+  EXPECT_GT(one.error, 0.4 * t.noise);
+  EXPECT_LE(one.error, t.surface());
+  t.denoised = true;
+  const CellFit split = fitCell(fp, fp.size(), 1.0, t, 7);
+  EXPECT_TRUE(split.ransac);
+  std::map<SurfaceType, int> types;
+  for (const auto& s : split.surfaces) ++types[s.surface.type];
+  std::printf("slot cell: one %s (error %.4f); split into", surfaceTypeName(one.surfaces[0].surface.type), one.error);
+  for (const auto& s : split.surfaces) std::printf(" %s (%zu points, r %.3f)", surfaceTypeName(s.surface.type), s.members.size(), s.surface.radius);
+  std::printf("\n");
+  EXPECT_EQ(types[SurfaceType::Plane], 1);
+  EXPECT_EQ(types[SurfaceType::Cylinder], 1);
+  for (const auto& s : split.surfaces)
+    if (s.surface.type == SurfaceType::Cylinder) EXPECT_NEAR(s.surface.radius, 0.2, 0.01);
 }
 
 TEST(FitCell, CurveCellMustBeOneSided) {
