@@ -35,11 +35,11 @@ struct FitTolerances {
   double projectedSlack() const { return 0.1 * voxel; }
   // A point is an inlier of a primitive (RANSAC, growth into the boundary layer) below this.
   double inlier() const { return std::max(0.5 * voxel, 3.0 * noise); }
-  // The inlier distance of RANSAC where it splits a cell that one primitive does not explain.
-  // A denoised face's points sit within about a sigma of it, and 3 sigma lets a plane take 40
-  // degrees of a cylinder it is tangent to, or a cone through both faces win by its members.
-  // The residue and the completion keep inlier(): at 1.5 sigma a noisy cube's residue gave 7
-  // to 13 fragments, and some of its edges came out as ellipses along the cells' boundaries.
+  // The inlier distance of RANSAC where it splits a cell that one primitive does not explain,
+  // and in the residue. A denoised face's points sit within about a sigma of it, and 3 sigma
+  // lets a plane take 40 degrees of a cylinder it is tangent to, or a cone through both faces
+  // win by its members. (The completion keeps inlier(): its tolerances do not know whether the
+  // points were denoised.)
   double cellInlier() const { return denoised ? std::max(0.5 * voxel, 1.5 * noise) : inlier(); }
   // Whether the noise, not the grid, sets the inlier distance: then a handful of points cannot
   // show a surface of their own, where a handful of exact samples can.

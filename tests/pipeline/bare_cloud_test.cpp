@@ -6,10 +6,11 @@
 // type that the true normals give, and the run's info says they were estimated. The cube and
 // the cylinder meet it, clean and at 0.5 % noise, and both models are the part (at 0.5 % the
 // estimated normals gave the cube 8 planes and the cylinder 3 extra planes until noisy
-// fragments along edges were absorbed, fit/absorb_fragments.cpp). Where the goal is not met
-// yet, the test asserts the measured count difference (the sum over types of |estimated -
-// true|) so that it cannot grow, and prints the goal of 0 beside it: the filleted box's
-// curves, and the cube at 1 % noise (6 planes with either normals; 14 lines against 13).
+// fragments along edges were absorbed, fit/absorb_fragments.cpp). At 1 % the cube meets it too
+// since two planes meet only in their intersection line (fit/topology/curves_between.cpp; it
+// was 14 lines against 13). Where the goal is not met yet, the test asserts the measured count
+// difference (the sum over types of |estimated - true|) so that it cannot grow, and prints the
+// goal of 0 beside it: the filleted box's curves.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -116,7 +117,7 @@ TEST_F(BareCloud, CubeGivesTheModelOfTrueNormals) {
   const std::string cube = "plane=6 | line=12 | vertices 8";
   EXPECT_EQ(expectSameModel("cube", cad::test::makeBox(1, 1, 1), 0, 0), cube);
   EXPECT_EQ(expectSameModel("cube, 0.5 % noise", cad::test::makeBox(1, 1, 1), 0.005, 0), cube);
-  expectSameModel("cube, 1 % noise", cad::test::makeBox(1, 1, 1), 0.01, 1);
+  EXPECT_EQ(expectSameModel("cube, 1 % noise", cad::test::makeBox(1, 1, 1), 0.01, 0), cube);
 }
 
 TEST_F(BareCloud, CylinderWithHoleGivesTheModelOfTrueNormals) {
@@ -129,9 +130,10 @@ TEST_F(BareCloud, FilletedBoxGivesTheModelOfTrueNormals) {
   // Neither model is the part (6 planes, 12 cylinders, 8 spheres: at R = 128 with the analytic
   // boundary its fillets come out as cones and planes with either normals); the count gap went
   // from 16 to 19 when the residue RANSAC began to prefer the simpler type (fit/cells/ransac_surfaces.h),
-  // and to 24 with the absorption of fragments (fit/absorb_fragments.cpp): the estimated
-  // normals' model lost a plane and 4 lines (13 surfaces for the part's 26 either way).
-  expectSameModel("filleted box", cad::test::makeFilletedBox(1, 0.15), 0, 24);
+  // to 24 with the absorption of fragments (fit/absorb_fragments.cpp): the estimated normals'
+  // model lost a plane and 4 lines (13 surfaces for the part's 26 either way), and to 19 when
+  // two planes could meet only in a line.
+  expectSameModel("filleted box", cad::test::makeFilletedBox(1, 0.15), 0, 19);
 }
 
 }  // namespace
