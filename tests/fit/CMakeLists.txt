@@ -5,7 +5,7 @@ foreach(t surface_fitters levenberg_marquardt)
 endforeach()
 # The other tests link the stage they test (fit/<stage>/, docs/architecture.md).
 nvd_add_test(test_fit_fit_cell SOURCES test_fit_cell.cpp LIBS nvd_fit_cells)
-foreach(t unify_faces unify_faces_per_surface shape_job_in_child points_on_faces step_round_trip solid_steps)
+foreach(t unify_faces unify_faces_per_surface shape_job_in_child points_on_faces step_round_trip solid_steps solid_occupancy)
   nvd_add_test(test_fit_${t} SOURCES test_${t}.cpp LIBS nvd_fit_brep)
 endforeach()
 nvd_add_test(test_fit_support_fit_error SOURCES test_support_fit_error.cpp LIBS nvd_fit)
