@@ -92,7 +92,6 @@ void addResidueSurfaces(std::vector<SurfaceInstance>& instances, const std::vect
   // rim: its cylinder, fillet and chamfer). A missing fillet ring is rare by comparison.
   ro.most_flexible = SurfaceType::Cone;
   ro.simpler_share = kSimplerShare;
-  ro.inlier = tol.cellInlier();
   const auto found = ransacSurfaces(fp, tol, seed ^ 0x9e3779b97f4a7c15ULL, ro);
   for (const auto& cs : found) {
     std::vector<size_t> nodes;

@@ -101,20 +101,22 @@ Grid3<int8_t> solidOccupancy(const UdfGrid& udf, const PointCloud& points, const
   // only through a neck much shallower than they are deep (a leak through a gap in the shell).
   const DepthFlood open = floodByDepth(udf, far, border, level);
   const auto basin_depth = uint16_t(std::lround(options.basin_depth_voxels / options.depth_level_voxels));
+  const auto behindNeck = [&](size_t n) {
+    return open.label[n] != 0 && open.levelOf(udf.data[size_t(udf.channels) * n]) > open.pass[n] + basin_depth;
+  };
   Grid3<int8_t> occ(R, 1, kUnknown);
-  std::vector<std::pair<size_t, int8_t>> seeds = border;
-  size_t leaks = 0;
-  for (size_t n = 0; n < udf.nodeCount(); ++n) {
-    const float d = udf.data[size_t(udf.channels) * n];
-    if (!(d > far)) continue;
-    const bool enclosed = open.label[n] == 0, behind_neck = !enclosed && open.levelOf(d) > open.pass[n] + basin_depth;
-    occ.data[n] = enclosed ? kInside : open.label[n];
-    if (enclosed || behind_neck) seeds.emplace_back(n, kInside);
-    leaks += behind_neck;
-  }
+  bool leak = false;
+  for (size_t n = 0; n < udf.nodeCount(); ++n)
+    if (udf.data[size_t(udf.channels) * n] > far) {
+      occ.data[n] = open.label[n] == 0 ? kInside : kOutside;
+      leak = leak || behindNeck(n);
+    }
   // Each far node goes to the side whose flood reaches it first, deepest first: a leak's neck
   // is split where the two floods meet. Without a leak the border's flood already says it.
-  if (leaks > 0) {
+  if (leak) {
+    std::vector<std::pair<size_t, int8_t>> seeds = border;
+    for (size_t n = 0; n < occ.nodeCount(); ++n)
+      if (occ.data[n] == kInside || behindNeck(n)) seeds.emplace_back(n, kInside);
     const DepthFlood sides = floodByDepth(udf, far, seeds, level);
     for (size_t n = 0; n < occ.nodeCount(); ++n) occ.data[n] = sides.label[n];
   }

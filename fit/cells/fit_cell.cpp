@@ -171,9 +171,7 @@ CellFit fitCell(const FitPoints& points, size_t projected, double two_sided, con
     fit.error = best->error;
     return fit;
   }
-  RansacOptions split;
-  split.inlier = tol.cellInlier();
-  fit.surfaces = ransacSurfaces(points, tol, seed, split);
+  fit.surfaces = ransacSurfaces(points, tol, seed);
   fit.ransac = true;
   if (!fit.surfaces.empty()) {
     fit.kind = CellKind::Surface;

@@ -112,7 +112,7 @@ std::vector<CellSurface> ransacSurfaces(const FitPoints& points, const FitTolera
   size_t free_count = points.size();
   std::mt19937_64 rng(seed);
   const double unit = o.spacing > 0 ? o.spacing : tol.voxel;
-  const double inlier = o.inlier > 0 ? o.inlier : tol.inlier();
+  const double inlier = tol.ransacInlier();
   const StepGraph steps = stepGraph(pf, tree, 2.0 * unit);
   const int most_flexible = surfaceSimplicity(o.most_flexible);
   while (int(out.size()) < o.max_surfaces && free_count >= o.min_inliers) {

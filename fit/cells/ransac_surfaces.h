@@ -30,7 +30,6 @@ struct RansacOptions {
   // (pocket walls 5 voxels tall at R = 128); a plane patch of a curved face fits it worse than
   // the curved surface does, so it does not take the face apart.
   double simpler_share = 0;
-  double inlier = 0;  // the inlier distance; 0: FitTolerances::inlier()
 };
 
 // The share the residue and the completion use: a plane of one wall (N members) against a cone

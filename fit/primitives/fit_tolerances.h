@@ -35,12 +35,12 @@ struct FitTolerances {
   double projectedSlack() const { return 0.1 * voxel; }
   // A point is an inlier of a primitive (RANSAC, growth into the boundary layer) below this.
   double inlier() const { return std::max(0.5 * voxel, 3.0 * noise); }
-  // The inlier distance of RANSAC where it splits a cell that one primitive does not explain,
-  // and in the residue. A denoised face's points sit within about a sigma of it, and 3 sigma
-  // lets a plane take 40 degrees of a cylinder it is tangent to, or a cone through both faces
-  // win by its members. (The completion keeps inlier(): its tolerances do not know whether the
-  // points were denoised.)
-  double cellInlier() const { return denoised ? std::max(0.5 * voxel, 1.5 * noise) : inlier(); }
+  // RANSAC's inlier distance (a cell one primitive does not explain, the residue, the
+  // completion's clusters). A denoised face's points sit within about a sigma of it, and 3
+  // sigma lets a plane take 40 degrees of a cylinder it is tangent to, or a cone through both
+  // faces win by its members. (The completion's tolerances do not know whether the points were
+  // denoised, so it gets inlier().)
+  double ransacInlier() const { return denoised ? std::max(0.5 * voxel, 1.5 * noise) : inlier(); }
   // Whether the noise, not the grid, sets the inlier distance: then a handful of points cannot
   // show a surface of their own, where a handful of exact samples can.
   bool noiseSetsInlier() const { return 3.0 * noise > 0.5 * voxel; }

@@ -115,7 +115,7 @@ TEST(FitCell, DenoisedCellOfTwoFacesIsSplit) {
   // as a noisy boundary leaves it. The input's noise is 1 % of the diagonal; the denoised
   // points keep a fifth of it. One cone bends through both faces well within surface()'s
   // 2 sigma, but not within what the denoised points of one face show (cellSurface()); and
-  // RANSAC at the input's 3 sigma lets a cone through both win again (cellInlier()).
+  // RANSAC at the input's 3 sigma lets a cone through both win again (ransacInlier()).
   FitTolerances t = tolerances256();
   t.noise = 0.016;
   std::mt19937 rng(3);
@@ -151,8 +151,11 @@ TEST(FitCell, DenoisedCellOfTwoFacesIsSplit) {
   std::printf("\n");
   EXPECT_EQ(types[SurfaceType::Plane], 1);
   EXPECT_EQ(types[SurfaceType::Cylinder], 1);
-  for (const auto& s : split.surfaces)
-    if (s.surface.type == SurfaceType::Cylinder) EXPECT_NEAR(s.surface.radius, 0.2, 0.01);
+  for (const auto& s : split.surfaces) {
+    if (s.surface.type == SurfaceType::Cylinder) {
+      EXPECT_NEAR(s.surface.radius, 0.2, 0.01);
+    }
+  }
 }
 
 TEST(FitCell, CurveCellMustBeOneSided) {
