@@ -1,5 +1,7 @@
 #include "normals/prepare_cloud.h"
 
+#include <algorithm>
+
 #include "normals/estimate_noise.h"
 
 namespace nvd::normals {
@@ -20,14 +22,19 @@ void estimateInto(PreparedCloud& out, const NormalOptions& options) {
 PreparedCloud prepareCloud(PointCloud cloud, const PrepareOptions& o) {
   PreparedCloud out;
   out.cloud = std::move(cloud);
-  // The noise of the points as given, estimated once for the normals' k and the denoising.
-  const double noise = estimateNoise(out.cloud);
+  // The noise of the points as given: the normals' k, and the denoising's where the normals are given.
+  double noise = estimateNoise(out.cloud);
   if (out.cloud.hasNormals()) {
     out.normals = "given";
   } else if (o.estimate_missing) {
     NormalOptions first = o.normals;
     first.noise = noise;
     estimateInto(out, first);
+    // Read once more with the estimated normals' signs: a bare neighbourhood straddles the two
+    // sides of a wall thinner than itself and reads half the wall as noise (synthetic 110000, a
+    // plate 5.6 voxels thick at 0.5 % noise: 3.6 voxels bare, 1.2 with the signs, 1.0 put in).
+    // The smaller one: where the signs are wrong they mix the sides again.
+    noise = std::min(noise, estimateNoise(out.cloud));
   }
   if (!o.denoise || !out.cloud.hasNormals() || !(o.voxel > 0)) return out;
   DenoisedCloud denoised = denoisePoints(out.cloud, noise, o.voxel, o.denoising);

@@ -135,5 +135,21 @@ TEST(PrepareCloud, BareNoisyCloudIsDenoisedAndOriented) {
   EXPECT_LT(flipped, 0.002);
 }
 
+// A bare plate 3.6 voxels thick at 0.5 % noise: the noise estimate's neighbourhoods straddle
+// both sides until the estimated normals' signs part them. Read bare, half the wall counted as
+// noise (measured: 4.6 times the noise put in; 3.6 voxels for 1.0 on synthetic 110000, a plate
+// 5.6 voxels thick), and every tolerance after it took both sides for one surface.
+TEST(PrepareCloud, BareThinPlateNoiseIsReadOnEachSide) {
+  const Sample s = sampled(cad::test::makeBox(1, 0.55, 0.02), 0.005);
+  normals::PrepareOptions options;
+  options.voxel = kVoxel;
+  const normals::PreparedCloud prepared = normals::prepareCloud(s.bare, options);
+  const double put_in = 0.005 * test::kCanonicalDiagonal;
+  std::printf("thin plate: noise %.5f (bare points alone %.5f) for %.5f put in\n", prepared.denoise.noise_before,
+              normals::estimateNoise(s.bare), put_in);
+  EXPECT_TRUE(prepared.denoise.applied);
+  EXPECT_NEAR(prepared.denoise.noise_before / put_in, 1.0, 0.25);
+}
+
 }  // namespace
 }  // namespace nvd
