@@ -220,6 +220,7 @@ Completion completeModel(Reconstruction model, SolidResult solid, const UdfGrid&
   FitTolerances tol;
   tol.voxel = gridSpacing(udf.resolution);
   tol.noise = model.noise;
+  tol.denoised = fit.denoised;
   const double spacing = std::max(tol.voxel, medianPointSpacing(points.points));
   const double link = std::max(o.min_link_voxels * tol.voxel, o.link_spacings * spacing);
   CompletionReport c;

@@ -38,8 +38,7 @@ struct FitTolerances {
   // RANSAC's inlier distance (a cell one primitive does not explain, the residue, the
   // completion's clusters). A denoised face's points sit within about a sigma of it, and 3
   // sigma lets a plane take 40 degrees of a cylinder it is tangent to, or a cone through both
-  // faces win by its members. (The completion's tolerances do not know whether the points were
-  // denoised, so it gets inlier().)
+  // faces win by its members. The completion's clusters too (ReconstructOptions::denoised).
   double ransacInlier() const { return denoised ? std::max(0.5 * voxel, 1.5 * noise) : inlier(); }
   // Whether the noise, not the grid, sets the inlier distance: then a handful of points cannot
   // show a surface of their own, where a handful of exact samples can.
