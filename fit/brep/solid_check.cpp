@@ -10,10 +10,12 @@
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <unordered_map>
 
 #include "core/number_text.h"
+#include "fit/brep/shape_job_in_child.h"
 #include "fit/brep/shape_measures.h"
 #include "fit/brep/step_round_trip.h"
 
@@ -70,18 +72,24 @@ SolidCheck checkSolid(const TopoDS_Shape& shape) {
 SolidCheck checkRepaired(TopoDS_Shape& shape, double h, std::string* repaired) {
   SolidCheck check = checkSolid(shape);
   if (check.valid || check.solids < 1 || !(check.volume > 0)) return check;
-  try {
-    ShapeFix_Shape fix(shape);
-    fix.SetPrecision(Precision::Confusion());
-    fix.SetMaxTolerance(kMaxFixToleranceVoxels * h);
-    fix.Perform();
-    const SolidCheck fixed = checkSolid(fix.Shape());
+  // In a child process: on some shells ShapeFix recurses without end and overflows the stack
+  // (synthetic 110003 at 1 % noise), which no handler here could catch.
+  const ShapeJobResult fix = runShapeJobInChild(
+      [&](const std::function<void(char)>&) -> std::optional<TopoDS_Shape> {
+        ShapeFix_Shape fixer(shape);
+        fixer.SetPrecision(Precision::Confusion());
+        fixer.SetMaxTolerance(kMaxFixToleranceVoxels * h);
+        fixer.Perform();
+        return fixer.Shape();
+      },
+      kMaxRepairSeconds, kMaxRepairSeconds);
+  if (fix.shape) {
+    const SolidCheck fixed = checkSolid(*fix.shape);
     if (fixed.valid && std::abs(fixed.volume - check.volume) <= kMaxRepairVolumeChange * check.volume) {
-      shape = fix.Shape();
+      shape = *fix.shape;
       if (repaired) *repaired = "ShapeFix";
       return fixed;
     }
-  } catch (const Standard_Failure&) {
   }
   // The same shape read back from STEP, with its pcurves and tolerances rebuilt.
   try {

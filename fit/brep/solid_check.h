@@ -13,6 +13,8 @@ namespace nvd::fit {
 constexpr double kMaxRepairVolumeChange = 1e-3;
 // ShapeFix may raise tolerances up to this (voxels) while repairing a solid.
 constexpr double kMaxFixToleranceVoxels = 0.05;
+// ShapeFix runs in a child process (fit/brep/shape_job_in_child.h) stopped after this long.
+constexpr double kMaxRepairSeconds = 10;
 
 struct SolidCheck {
   bool valid = false, closed = false, manifold = false;
