@@ -4,7 +4,10 @@
 // Why: at scanner noise the boundary cuts spurious cells along edges and corners, and each
 // gets a surface of its own (a thin cylinder along a convex edge, a sliver plane across a
 // corner). Their points lie within the inlier distance (3 sigma of the noise) of the faces
-// beside them, so the data cannot tell them from noise on those faces. The merges do not
+// beside them, so the data cannot tell them from noise on those faces. On denoised points a
+// narrow face of the part does that too (a thin disc's rim and holes, 7 sigma tall), but its
+// own surface fits it several times closer than the neighbours do, which an edge's fragment's
+// does not (neighboursExplain). The merges do not
 // catch them: the fragment is often of another type, and a union's refit is not what is asked;
 // the question is whether the fragment adds anything the neighbours do not already say.
 #include <algorithm>
@@ -21,6 +24,12 @@ namespace {
 
 // A fragment's share of points within the inlier distance of its neighbours for it to go.
 constexpr double kAbsorbedShare = 0.9;
+// On denoised points, a fragment the neighbours miss by more than this many sigmas on average,
+// and by more than kOwnFitRatio times its own surface, is a face of its own. Measured at 1 %
+// noise: edge fragments on occt-misc's screw and mal_tige 0.5-1.5 sigma and 1.2-3.8 times; the
+// four holes and the rim of a thin disc 1.56-1.77 sigma and 3.4-7.1 times.
+constexpr double kOwnFaceMissSigmas = 1.5;
+constexpr double kOwnFitRatio = 3;
 // Its points are sampled down to this many for the test.
 constexpr size_t kMaxTestPoints = 2000;
 
@@ -93,6 +102,8 @@ bool neighboursExplain(const std::vector<SurfaceInstance>& instances, size_t s, 
     own_sum += surfaceDistance(instances[s].surface, p);
   }
   const double n = double(points.size());
+  if (tol.denoised && neighbour_sum > kOwnFaceMissSigmas * tol.noise * n && neighbour_sum > kOwnFitRatio * own_sum)
+    return false;
   return double(explained) >= kAbsorbedShare * n && neighbour_sum <= std::max(own_sum, tol.surface() * n);
 }
 

@@ -49,6 +49,7 @@
 #include "fit/output/write_reconstruction.h"
 #include "grid/cells.h"
 #include "grid/udf.h"
+#include "normals/prepare_cloud.h"
 
 namespace nvd {
 namespace {
@@ -97,6 +98,9 @@ class ReconstructParts : public testing::GpuTest {
   cad::GtPrimitives truth_ = cad::GtPrimitives::PerFace;
   // Gaussian noise on the points, as a share of the canonical diagonal (1.6), seeded.
   double noise_ = 0;
+  // The noisy cloud prepared as reconstruct prepares it (normals/prepare_cloud.h: normals
+  // estimated, points denoised) and fitted with the input's noise, marked denoised.
+  bool denoise_ = false;
 
   // `cut` may add boundary voxels to the ground-truth mask before the cells are extracted (a
   // boundary source that splits a face into several cells).
@@ -115,16 +119,26 @@ class ReconstructParts : public testing::GpuTest {
       cloud.points.push_back((p + Vec3d(gauss(random), gauss(random), gauss(random))).cast<float>());
     if (true_normals)
       for (const auto& n : poisson.samples.normals) cloud.normals.push_back(n.cast<float>());
+    fit::ReconstructOptions fit_options;
+    if (denoise_) {
+      normals::PrepareOptions prepare;
+      prepare.voxel = gridSpacing(kResolution);
+      normals::PreparedCloud prepared = normals::prepareCloud(std::move(cloud), prepare);
+      EXPECT_TRUE(prepared.denoise.applied);
+      cloud = std::move(prepared.cloud);
+      fit_options.noise = prepared.denoise.noise_before;
+      fit_options.denoised = prepared.denoise.applied;
+    }
     const UdfGrid udf = grid::computePointUdf(context(), cloud, kResolution);
     cad::VoronoiLabels labels = cad::computeVoronoiLabels(gt, kResolution);
     if (cut) cut(labels.boundary);
     const grid::CellsResult cells = grid::extractCells(context(), udf, labels.boundary);
     PartResult out;
-    out.reconstruction = fit::reconstruct(udf, cells.labels, cloud);
+    out.reconstruction = fit::reconstruct(udf, cells.labels, cloud, fit_options);
     if (edit) edit(out.reconstruction, udf);
     const fit::SolidResult first = fit::buildModelSolid(out.reconstruction, udf, cloud);
     fit::Completion completed =
-        fit::completeModel(std::move(out.reconstruction), first, udf, cloud, {}, CanonicalFrame{}, completion);
+        fit::completeModel(std::move(out.reconstruction), first, udf, cloud, fit_options, CanonicalFrame{}, completion);
     out.completion = std::move(completed.report);
     out.solid = std::move(completed.solid);
     out.reconstruction = fit::withSolidSurfaces(std::move(completed.model), out.solid);
@@ -531,6 +545,28 @@ TEST_F(ReconstructParts, EdgeCellsAtNoiseAreAbsorbedByTheFaces) {
   EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"plane", 6}}));
   EXPECT_TRUE(p.solid.valid) << p.solid.status;
   EXPECT_NEAR(p.solid.volume / p.cad_volume, 1.0, 0.02);
+}
+
+// A disc with four holes as thin as synthetic 110002 (7.5 sigma at 1 % noise, 7.6 voxels at
+// R = 128), denoised as reconstruct denoises it. Most of a hole's wall lies within the
+// input's 3 sigma of the two flat faces, so the absorption at the input's noise took the holes'
+// cylinders for fragments of the planes: 3 surfaces, the holes filled, +68 % volume, and on
+// 110002 at R = 256 two planes and no solid even with the ground-truth boundary. Their own
+// surfaces fit them 3.4-7.1 times closer than the planes (fit/absorb_fragments.cpp), so they stay.
+TEST_F(ReconstructParts, ThinDiscHolesAtNoiseAreNotAbsorbed) {
+  noise_ = 0.01;
+  denoise_ = true;
+  TopoDS_Shape disc = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp::DZ()), 1.0, 0.217).Shape();
+  disc = BRepAlgoAPI_Cut(disc, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -0.1), gp::DZ()), 0.3, 0.5).Shape()).Shape();
+  for (int k = 0; k < 3; ++k) {
+    const double a = 2 * M_PI * k / 3;
+    const gp_Pnt at(0.65 * std::cos(a), 0.65 * std::sin(a), -0.1);
+    disc = BRepAlgoAPI_Cut(disc, BRepPrimAPI_MakeCylinder(gp_Ax2(at, gp::DZ()), 0.15, 0.5).Shape()).Shape();
+  }
+  const PartResult p = run(disc, "thin_disc_noise");
+  EXPECT_EQ(surfaceTypes(p.reconstruction), (std::map<std::string, int>{{"cylinder", 5}, {"plane", 2}}));
+  EXPECT_TRUE(p.solid.valid) << p.solid.status;
+  EXPECT_NEAR(p.solid.volume / p.cad_volume, 1.0, 0.03);
 }
 
 }  // namespace
