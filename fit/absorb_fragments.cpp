@@ -4,12 +4,12 @@
 // Why: at scanner noise the boundary cuts spurious cells along edges and corners, and each
 // gets a surface of its own (a thin cylinder along a convex edge, a sliver plane across a
 // corner). Their points lie within the inlier distance (3 sigma of the noise) of the faces
-// beside them, so the data cannot tell them from noise on those faces. On denoised points a
-// narrow face of the part does that too (a thin disc's rim and holes, 7 sigma tall), but its
-// own surface fits it several times closer than the neighbours do, which an edge's fragment's
-// does not (neighboursExplain). The merges do not
-// catch them: the fragment is often of another type, and a union's refit is not what is asked;
-// the question is whether the fragment adds anything the neighbours do not already say.
+// beside them, so the data cannot tell them from noise on those faces. The merges do not catch
+// them: the fragment is often of another type, and a union's refit is not what is asked; the
+// question is whether the fragment adds anything the neighbours do not already say. On
+// denoised points a narrow face of the part lies that close too (a thin disc's rim and holes,
+// 7 sigma tall), but its own surface fits it several times closer than the neighbours do,
+// which an edge fragment's does not.
 #include <algorithm>
 #include <numeric>
 
@@ -89,7 +89,8 @@ std::pair<int32_t, double> closestExplaining(const std::vector<SurfaceInstance>&
 // (FitTolerances::surface, 2 sigma at noise) or as its own surface does. The second test
 // keeps the other side of a wall thinner than the inlier distance, and a clean fillet a
 // voxel or two in radius: each lies within it of the faces beside it, but its own surface
-// passes through its points.
+// passes through its points. On denoised points a fragment the neighbours miss by more than
+// kOwnFaceMissSigmas sigmas and by more than kOwnFitRatio times its own fit stays.
 bool neighboursExplain(const std::vector<SurfaceInstance>& instances, size_t s, const std::vector<int32_t>& neighbours,
                        const std::vector<Vec3d>& points, const FitTolerances& tol) {
   const double bar = tol.inlier();

@@ -227,6 +227,12 @@ bool explainedByOwnerNear(const std::vector<int32_t>& owner, int R, size_t v, co
   return false;
 }
 
+ReconstructOptions forDenoisedPoints(ReconstructOptions options, const normals::DenoiseReport& denoise) {
+  if (options.noise < 0 && denoise.applied) options.noise = denoise.noise_before;
+  options.denoised = denoise.applied;
+  return options;
+}
+
 Reconstruction reconstruct(const UdfGrid& udf, const LabelGrid& labels, const PointCloud& points,
                            const ReconstructOptions& o) {
   if (udf.channels != 4 || labels.resolution != udf.resolution)

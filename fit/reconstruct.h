@@ -16,6 +16,7 @@
 #include "core/geometry.h"
 #include "core/grid.h"
 #include "fit/model/reconstruction.h"
+#include "normals/denoise_points.h"
 
 namespace nvd::fit {
 
@@ -28,6 +29,13 @@ struct ReconstructOptions {
   int merge_rounds = 2;
   uint64_t seed = 0;
 };
+
+// `options` for points that normals/denoise_points.h moved (`denoise`): the fit allows for the
+// input's noise, not for the denoised points' smaller spread, whose error is a smooth wave
+// shared by neighbours that tolerances for independent noise do not model (occt-misc's wedge_ok
+// at 0.5 %: with the spread left, 0.37 sigma, as the noise, 24 planes for its 6; with the
+// input's, 7), and marks them denoised. A noise already set is kept.
+ReconstructOptions forDenoisedPoints(ReconstructOptions options, const normals::DenoiseReport& denoise);
 
 // labels: cell id per node (0..cells-1, -1 elsewhere). points: the input cloud in the
 // canonical frame (may be empty: a grid input), used for the noise estimate.

@@ -243,13 +243,7 @@ ReconstructionRun computeCells(gpu::Context& context, const ReconstructionReques
 void fitAndSolid(ReconstructionRun& run, const ReconstructionRequest& request, const StageProgress& progress,
                  const StageStarted& started) {
   announce(started, "fit");
-  fit::ReconstructOptions fit_options = request.fit;
-  // The fit allows for the input's noise, not for the denoised points' smaller spread: their
-  // error is a smooth wave shared by neighbours (normals/denoise_points.h), which tolerances
-  // for independent noise do not model. Measured on occt-misc's wedge_ok at 0.5 % noise:
-  // with the spread left (0.37 sigma) as the noise, 24 planes for its 6; with the input's, 7.
-  if (fit_options.noise < 0 && run.input.denoise.applied) fit_options.noise = run.input.denoise.noise_before;
-  fit_options.denoised = run.input.denoise.applied;
+  const fit::ReconstructOptions fit_options = fit::forDenoisedPoints(request.fit, run.input.denoise);
   if (!run.analytic_cells) {
     run.model = fit::reconstruct(run.input.udf, run.cells.labels, run.input.points, fit_options);
   } else {

@@ -115,11 +115,11 @@ std::vector<ReconstructedCurve> curvesBetween(const Surface& a, const Surface& b
   const size_t stride = std::max<size_t>(1, boundary.size() / kMaxFitPoints);
   for (size_t i = 0; i < boundary.size(); i += stride) fit_points.push_back(boundary[i]);
   auto c = bestCurve(fit_points, kOnBothSurfaces * joint, &error);
-  if (c) trimCurveToPoints(*c, boundary);
   // Two planes meet in their intersection line: a fitted ellipse or circle between them follows
   // a noisy boundary, not the joint (a noisy cube's edges came out as flat ellipses).
   const bool planes = a.type == SurfaceType::Plane && b.type == SurfaceType::Plane;
   if (c && planes && c->type != CurveType::Line) c.reset();
+  if (c) trimCurveToPoints(*c, boundary);
   if (c && error <= kMaxFitError * joint && onBoth(*c)) {
     snapNearCircle(*c);
     ReconstructedCurve rc;

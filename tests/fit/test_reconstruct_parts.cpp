@@ -126,8 +126,7 @@ class ReconstructParts : public testing::GpuTest {
       normals::PreparedCloud prepared = normals::prepareCloud(std::move(cloud), prepare);
       EXPECT_TRUE(prepared.denoise.applied);
       cloud = std::move(prepared.cloud);
-      fit_options.noise = prepared.denoise.noise_before;
-      fit_options.denoised = prepared.denoise.applied;
+      fit_options = fit::forDenoisedPoints(fit_options, prepared.denoise);
     }
     const UdfGrid udf = grid::computePointUdf(context(), cloud, kResolution);
     cad::VoronoiLabels labels = cad::computeVoronoiLabels(gt, kResolution);
